@@ -1,0 +1,25 @@
+# The stable C ABI: libcontour.so.<CONTOUR_ABI_VERSION>, exporting ct_* only.
+add_library(contour_capi SHARED
+    src/capi_errors.cpp
+    src/capi_version.cpp
+)
+add_library(contour::contour ALIAS contour_capi)
+set_target_properties(contour_capi PROPERTIES
+    OUTPUT_NAME contour
+    EXPORT_NAME contour
+    VERSION ${PROJECT_VERSION}
+    SOVERSION ${CONTOUR_ABI_VERSION}
+    C_VISIBILITY_PRESET hidden
+    CXX_VISIBILITY_PRESET hidden
+    VISIBILITY_INLINES_HIDDEN ON)
+target_include_directories(contour_capi PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                               $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_definitions(contour_capi PRIVATE CONTOUR_BUILDING_CAPI)
+target_compile_options(contour_capi PRIVATE -fno-exceptions)
+# The core is linked in whole; a version script keeps every symbol but ct_*
+# local, including those of the static C++ runtime pieces it pulls in.
+target_link_libraries(contour_capi PRIVATE contour_core)
+target_link_options(contour_capi PRIVATE "-Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/src/contour.map"
+                                         -Wl,--no-undefined)
+set_property(TARGET contour_capi APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/contour.map)
+contour_enable_warnings(contour_capi)

@@ -1,0 +1,25 @@
+// Reads an encoded image's dimensions from its header, without decoding.
+//
+// This is the gate in front of the decoder: a forged header that claims a
+// huge image is refused here, before anything is allocated for it.
+#pragma once
+
+#include "contour/status.hpp"
+
+#include <cstdint>
+#include <span>
+
+namespace contour {
+
+enum class ImageFileType : int32_t { png = 1, jpeg = 2, bmp = 3 };
+
+struct ImageHeader {
+    ImageFileType type = ImageFileType::png;
+    int64_t width = 0;
+    int64_t height = 0;
+    bool complete = true;  // false: the data ends before the image does (truncated)
+};
+
+Result<ImageHeader> read_image_header(std::span<const uint8_t> bytes);
+
+}  // namespace contour

@@ -1,0 +1,101 @@
+#!/usr/bin/env bash
+# One-command set-up on a fresh Debian 12 (bookworm) machine, as root.
+#
+#   bash tools/bootstrap.sh demo   install dependencies, build, run the main job on the bundled demo
+#   bash tools/bootstrap.sh test   install dependencies, build, run every test (plain and ASan+UBSan)
+#   bash tools/bootstrap.sh deps   install dependencies only
+#
+# Idempotent: packages already installed are not touched, builds are incremental
+# (Ninja + ccache). Build logs go to build*/bootstrap-*.log and are shown on failure.
+set -euo pipefail
+
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+mode=${1:-}
+jobs=$(nproc 2>/dev/null || echo 2)
+
+say() { printf '== %s\n' "$*"; }
+fail() { printf 'bootstrap: %s\n' "$*" >&2; exit 1; }
+
+install_dependencies() {
+    local wanted missing=()
+    wanted=$(grep -v '^[[:space:]]*#' "$root/tools/debian-packages.txt" | grep -v '^[[:space:]]*$')
+    for package in $wanted; do
+        dpkg-query -W -f='${db:Status-Abbrev}' "$package" 2>/dev/null | grep -q '^ii' || missing+=("$package")
+    done
+    if [ ${#missing[@]} -eq 0 ]; then
+        say "dependencies: all $(echo "$wanted" | wc -w) Debian packages present"
+        return
+    fi
+    [ "$(id -u)" -eq 0 ] || fail "missing packages (${missing[*]}): run as root so apt-get can install them"
+    say "dependencies: installing ${#missing[@]} Debian packages (${missing[*]})"
+    local log=/tmp/contour-apt.log
+    export DEBIAN_FRONTEND=noninteractive
+    if ! { apt-get update -qq && apt-get install -y -qq "${missing[@]}"; } >"$log" 2>&1; then
+        tail -n 40 "$log" >&2
+        fail "apt-get failed (full log: $log)"
+    fi
+}
+
+# run_logged LOG COMMAND...: quiet unless it fails.
+run_logged() {
+    local log=$1
+    shift
+    if ! "$@" >>"$log" 2>&1; then
+        tail -n 60 "$log" >&2
+        fail "failed: $* (full log: $log)"
+    fi
+}
+
+# build DIR [cmake options...] -- [targets...]
+build() {
+    local dir=$1
+    shift
+    local options=() targets=()
+    while [ $# -gt 0 ] && [ "$1" != "--" ]; do options+=("$1"); shift; done
+    [ $# -gt 0 ] && shift
+    targets=("$@")
+    mkdir -p "$dir"
+    local log="$dir/bootstrap-build.log"
+    : >"$log"
+    run_logged "$log" cmake -S "$root" -B "$dir" -G Ninja "${options[@]}"
+    if [ ${#targets[@]} -gt 0 ]; then
+        run_logged "$log" cmake --build "$dir" --parallel "$jobs" --target "${targets[@]}"
+    else
+        run_logged "$log" cmake --build "$dir" --parallel "$jobs"
+    fi
+    say "built $dir ($(grep -c '^\[' "$log" || true) build steps)"
+}
+
+run_tests() {
+    local dir=$1
+    shift
+    say "testing $dir"
+    (cd "$dir" && ctest --output-on-failure --parallel "$jobs" --timeout 900 "$@")
+}
+
+case "$mode" in
+deps)
+    install_dependencies
+    ;;
+demo)
+    install_dependencies
+    build "$root/build" -DCMAKE_BUILD_TYPE=Release -- contour
+    bash "$root/tools/demo/run_demo.sh" "$root/build/tools/contour/contour" "$root/demo-output"
+    ;;
+test)
+    install_dependencies
+    build "$root/build" -DCMAKE_BUILD_TYPE=Release -DCONTOUR_WARNINGS_AS_ERRORS=ON
+    run_tests "$root/build"
+    # Sanitizers: the same tests under ASan + UBSan, no recovery. The package
+    # test is left out: it installs and links a consumer without the sanitizer runtime.
+    build "$root/build-asan" -DCMAKE_BUILD_TYPE=Debug -DCONTOUR_SANITIZE=ON -DCONTOUR_WARNINGS_AS_ERRORS=ON \
+        -DCONTOUR_BUILD_BENCH=OFF
+    ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+        run_tests "$root/build-asan" --exclude-regex '^package\.'
+    say "all tests passed (plain and ASan+UBSan builds)"
+    ;;
+*)
+    sed -n '2,9p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//' >&2
+    exit 2
+    ;;
+esac

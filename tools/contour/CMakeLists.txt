@@ -1,0 +1,7 @@
+add_executable(contour
+    main.cpp
+)
+target_link_libraries(contour PRIVATE contour_core)
+target_compile_options(contour PRIVATE -fno-exceptions)
+contour_enable_warnings(contour)
+install(TARGETS contour RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
