@@ -19,6 +19,11 @@ add_library(contour_core STATIC
     ${CONTOUR_OPENCV_SOURCES}
 )
 add_library(contour::core ALIAS contour_core)
+# Each module lists its own sources (one owner per file list).
+include(src/io/sources.cmake)
+include(src/normals/sources.cmake)
+include(src/model/sources.cmake)
+include(src/mesh/sources.cmake)
 set_target_properties(contour_core PROPERTIES EXPORT_NAME core)
 target_include_directories(contour_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

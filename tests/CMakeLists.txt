@@ -31,6 +31,12 @@ contour_add_gtest(core_tests PREFIX core.
 # opencv_bridge_test reaches the internal bridge header.
 target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/libcontour/src)
 
+add_subdirectory(support)
+add_subdirectory(io)
+add_subdirectory(synth)
+add_subdirectory(normals)
+add_subdirectory(model)
+add_subdirectory(mesh)
 add_subdirectory(capi)
 add_subdirectory(lint)
 # package.*: install into a scratch prefix and build a consumer against it,

@@ -10,3 +10,8 @@ endfunction()
 
 contour_add_benchmark(bench_image_io bench_image_io.cpp)
 target_link_libraries(bench_image_io PRIVATE ${CONTOUR_OPENCV_TARGETS})
+
+# Each module's benchmarks (one owner per file).
+include(normals.cmake)
+include(model.cmake)
+include(mesh.cmake)

@@ -1,0 +1,3 @@
+# Sources of the io module (paths relative to libcontour/).
+target_sources(contour_core PRIVATE
+)

@@ -1,0 +1,3 @@
+# Sources of the normals module (paths relative to libcontour/).
+target_sources(contour_core PRIVATE
+)
