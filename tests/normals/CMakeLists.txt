@@ -1,1 +1,9 @@
-# tests/normals
+# tests/normals: the cross-contour normal estimation (issue 3).
+contour_add_gtest(normals_tests PREFIX normals.
+  SOURCES
+    ellipsoid_sections.cpp
+    estimator_test.cpp
+    network_test.cpp
+    segment_distance_test.cpp
+  LIBS contour_core)
+target_include_directories(normals_tests PRIVATE ${PROJECT_SOURCE_DIR}/libcontour/src)

@@ -1,0 +1,74 @@
+// The state behind NormalEstimator, shared by its translation units.
+//
+// Variables (unknown signs) are numbered: nodes [0, N), one anchor per
+// component [N, N + C), one per piece [N + C, N + C + P) for pieces that meet
+// no node.
+#pragma once
+
+#include "contour/normals/normal_estimator.hpp"
+#include "network.hpp"
+#include "node_pca.hpp"
+#include "orientation.hpp"
+#include "piece_interpolation.hpp"
+
+#include <unordered_map>
+#include <vector>
+
+namespace contour::normals {
+
+struct ComponentState {
+    std::vector<int32_t> nodes;
+    std::vector<int32_t> pieces;
+    std::vector<int32_t> polylines;
+    std::vector<Relation> sorted;      // the component's relations, strongest first
+    std::vector<Relation> frustrated;  // relations the final orientation contradicts
+    bool anchored = false;             // oriented by pins
+    double margin = 0.0;               // |global sign score| when not anchored
+};
+
+struct EstimatorState {
+    NormalOptions options;
+    std::vector<Polyline3> input;
+    Network net;
+    std::unordered_map<int64_t, int32_t> index_of_id;
+    bool improved = true;
+    double radius = 0.0;
+
+    // Pins per polyline and input segment (empty vectors: no pin on that polyline).
+    std::vector<std::vector<char>> pinned;
+    std::vector<std::vector<Vec3>> pin_normal;
+    int32_t pin_count = 0;
+
+    std::vector<NodeEstimate> node_estimates;
+    std::vector<PieceFrame> frames;
+    std::vector<std::vector<Control>> controls;
+    std::vector<std::vector<Relation>> piece_relations;
+    std::vector<std::vector<Vec3>> piece_normals;  // oriented, per segment of the piece
+    std::vector<ComponentState> components;
+
+    std::vector<int32_t> parent;
+    std::vector<int8_t> parity;
+    OrientationOutcome outcome;
+
+    NormalResult result;
+    std::vector<char> polyline_dirty;
+    bool reports_dirty = true;
+
+    int32_t node_count() const { return static_cast<int32_t>(net.nodes.size()); }
+    int32_t anchor_of(int32_t component) const { return node_count() + component; }
+    int32_t piece_variable(int32_t piece) const
+    {
+        return node_count() + static_cast<int32_t>(components.size()) + piece;
+    }
+    int32_t variable_of(const Control& c, int32_t component) const
+    {
+        return c.kind == ControlKind::pin ? anchor_of(component) : c.variable;
+    }
+    const Vec3* pin_of(int32_t polyline, int32_t working_segment) const;
+    PinLookup pin_lookup() const;
+};
+
+// Doubtful places and the pins that would settle the most (doubts.cpp).
+void report_doubts(const EstimatorState& state, std::vector<Doubt>& doubts, std::vector<PinSuggestion>& suggestions);
+
+}  // namespace contour::normals

@@ -1,0 +1,443 @@
+#include "network.hpp"
+
+#include "segment_distance.hpp"
+#include "spatial_grid.hpp"
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <string>
+#include <unordered_set>
+
+namespace contour::normals {
+namespace {
+
+std::string where(const Polyline3& line) { return "polyline " + std::to_string(line.id); }
+
+// Drops repeated vertices (and a repeated closing vertex), keeping the map
+// from input vertices and segments to the working ones.
+Result<WorkingPolyline> clean_polyline(const Polyline3& line, double duplicate_distance)
+{
+    WorkingPolyline w;
+    w.id = line.id;
+    w.closed = line.closed;
+    w.input_vertex_count = static_cast<int32_t>(line.points.size());
+    if (line.points.size() < 2)
+        return Status::error(Errc::invalid_argument, where(line) + " has " + std::to_string(line.points.size()) +
+                                                         " vertex; at least two are needed");
+    for (size_t i = 0; i < line.points.size(); ++i) {
+        if (!line.points[i].allFinite())
+            return Status::error(Errc::invalid_argument,
+                                 where(line) + " vertex " + std::to_string(i) + " has a non-finite coordinate");
+    }
+    w.vertex_of_input.resize(line.points.size());
+    for (size_t i = 0; i < line.points.size(); ++i) {
+        const Vec3& p = line.points[i];
+        if (!w.points.empty() && (p - w.points.back()).norm() <= duplicate_distance) {
+            w.vertex_of_input[i] = static_cast<int32_t>(w.points.size()) - 1;
+            continue;
+        }
+        // The working segment reaching this vertex lies on input segment i - 1.
+        if (!w.points.empty()) w.segment_original.push_back(static_cast<int32_t>(i) - 1);
+        w.vertex_of_input[i] = static_cast<int32_t>(w.points.size());
+        w.points.push_back(p);
+    }
+    // The closing segment of a closed polyline is input segment n - 1, unless
+    // the input repeated its first vertex at the end: then that repeat is
+    // dropped and the segment reaching it closes the loop.
+    int32_t closing_segment = w.input_vertex_count - 1;
+    if (w.closed && w.points.size() > 1 && (w.points.back() - w.points.front()).norm() <= duplicate_distance) {
+        const auto last = static_cast<int32_t>(w.points.size()) - 1;
+        for (int32_t& v : w.vertex_of_input)
+            if (v == last) v = 0;
+        w.points.pop_back();
+        closing_segment = w.segment_original.back();
+        w.segment_original.pop_back();
+    }
+    if (w.points.size() < 2 || (w.closed && w.points.size() < 3))
+        return Status::error(Errc::degenerate, where(line) + " has fewer distinct vertices than a " +
+                                                   (w.closed ? "closed polyline needs (3)" : "polyline needs (2)"));
+    if (w.closed) w.segment_original.push_back(closing_segment);
+    return w;
+}
+
+void fit_plane(WorkingPolyline& w)
+{
+    Vec3 mean = Vec3::Zero();
+    for (const Vec3& p : w.points) mean += p;
+    mean /= static_cast<double>(w.points.size());
+    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+    for (const Vec3& p : w.points) cov += (p - mean) * (p - mean).transpose();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(cov);
+    const Eigen::Vector3d values = solver.eigenvalues().cwiseMax(0.0);
+    w.plane_normal = solver.eigenvectors().col(0);
+    // Planar and not straight: out-of-plane spread small against the second axis,
+    // which itself is not negligible against the first.
+    w.planar = values(1) > 1e-6 * values(2) && values(0) <= 1e-4 * values(1);
+}
+
+void subdivide_long_segments(WorkingPolyline& w, double max_length)
+{
+    std::vector<Vec3> points;
+    std::vector<int32_t> origin;
+    std::vector<int32_t> new_index(w.points.size());
+    const int32_t segments = w.segment_count();
+    for (int32_t s = 0; s < static_cast<int32_t>(w.points.size()); ++s) {
+        new_index[static_cast<size_t>(s)] = static_cast<int32_t>(points.size());
+        points.push_back(w.points[static_cast<size_t>(s)]);
+        if (s >= segments) break;
+        const Vec3& a = w.segment_start(s);
+        const Vec3& b = w.segment_end(s);
+        const int parts = std::max(1, static_cast<int>(std::ceil((b - a).norm() / max_length)));
+        for (int k = 1; k < parts; ++k) {
+            points.push_back(a + (b - a) * (static_cast<double>(k) / parts));
+            origin.push_back(w.segment_original[static_cast<size_t>(s)]);
+        }
+        origin.push_back(w.segment_original[static_cast<size_t>(s)]);
+    }
+    for (int32_t& v : w.vertex_of_input) v = new_index[static_cast<size_t>(v)];
+    w.points = std::move(points);
+    w.segment_original = std::move(origin);
+}
+
+struct SegmentRef {
+    int32_t polyline;
+    int32_t segment;
+};
+
+struct Crossing {
+    SegmentRef a, b;
+    double sa, sb;  // parameters on the two segments
+    Vec3 point;
+};
+
+std::vector<Crossing> find_crossings(const std::vector<WorkingPolyline>& lines, double tolerance, double cell)
+{
+    std::vector<SegmentRef> segments;
+    std::vector<Eigen::AlignedBox3d> boxes;
+    for (int32_t l = 0; l < static_cast<int32_t>(lines.size()); ++l) {
+        const WorkingPolyline& w = lines[static_cast<size_t>(l)];
+        for (int32_t s = 0; s < w.segment_count(); ++s) {
+            Eigen::AlignedBox3d box(w.segment_start(s));
+            box.extend(w.segment_end(s));
+            box.min().array() -= 0.5 * tolerance;
+            box.max().array() += 0.5 * tolerance;
+            segments.push_back({l, s});
+            boxes.push_back(box);
+        }
+    }
+    std::vector<Crossing> crossings;
+    for_each_overlapping_pair(boxes, cell, [&](size_t i, size_t j) {
+        const SegmentRef a = segments[i];
+        const SegmentRef b = segments[j];
+        if (a.polyline == b.polyline) return;  // a section does not cross itself
+        const WorkingPolyline& la = lines[static_cast<size_t>(a.polyline)];
+        const WorkingPolyline& lb = lines[static_cast<size_t>(b.polyline)];
+        const SegmentClosest c = closest_points(la.segment_start(a.segment), la.segment_end(a.segment),
+                                                lb.segment_start(b.segment), lb.segment_end(b.segment));
+        if (c.distance > tolerance) return;
+        const Vec3 pa = la.segment_start(a.segment) + c.s * (la.segment_end(a.segment) - la.segment_start(a.segment));
+        const Vec3 pb = lb.segment_start(b.segment) + c.t * (lb.segment_end(b.segment) - lb.segment_start(b.segment));
+        crossings.push_back({a, b, c.s, c.t, 0.5 * (pa + pb)});
+    });
+    // The pair enumeration order depends on hashing; sort for determinism.
+    std::sort(crossings.begin(), crossings.end(), [](const Crossing& x, const Crossing& y) {
+        return std::tie(x.a.polyline, x.a.segment, x.b.polyline, x.b.segment, x.sa) <
+               std::tie(y.a.polyline, y.a.segment, y.b.polyline, y.b.segment, y.sa);
+    });
+    return crossings;
+}
+
+struct SplitRequest {
+    int32_t segment;
+    double t;
+    int32_t node;
+};
+
+// Arc-length position of (segment, t) along a working polyline.
+std::vector<double> cumulative_lengths(const WorkingPolyline& w)
+{
+    std::vector<double> at(static_cast<size_t>(w.segment_count()) + 1, 0.0);
+    for (int32_t s = 0; s < w.segment_count(); ++s)
+        at[static_cast<size_t>(s) + 1] = at[static_cast<size_t>(s)] + (w.segment_end(s) - w.segment_start(s)).norm();
+    return at;
+}
+
+// Greedy leader clustering: a crossing joins the first node whose seed lies
+// within the tolerance, so clusters cannot chain along near-tangent lines.
+std::vector<int32_t> cluster_crossings(const std::vector<Crossing>& crossings, double tolerance,
+                                       std::vector<Vec3>& seeds)
+{
+    PointGrid grid(tolerance);
+    std::vector<int32_t> node_of(crossings.size(), -1);
+    for (size_t c = 0; c < crossings.size(); ++c) {
+        const int32_t near = grid.nearest_within(crossings[c].point, tolerance, seeds);
+        if (near >= 0) {
+            node_of[c] = near;
+        } else {
+            node_of[c] = static_cast<int32_t>(seeds.size());
+            grid.insert(crossings[c].point, static_cast<int32_t>(seeds.size()));
+            seeds.push_back(crossings[c].point);
+        }
+    }
+    return node_of;
+}
+
+// Inserts the split vertices and records which vertex carries which node. A
+// split within `snap` of a vertex is put on that vertex instead.
+void insert_splits(WorkingPolyline& w, const std::vector<SplitRequest>& requests, double snap)
+{
+    const int32_t segments = w.segment_count();
+    const auto n = static_cast<int32_t>(w.points.size());
+    std::vector<int32_t> vertex_node(w.points.size(), -1);
+    std::vector<SplitRequest> interior;
+    for (const SplitRequest& r : requests) {
+        const double length = (w.segment_end(r.segment) - w.segment_start(r.segment)).norm();
+        int32_t vertex = -1;
+        if (r.t * length <= snap) vertex = r.segment;
+        else if ((1.0 - r.t) * length <= snap) vertex = (r.segment + 1) % n;
+        if (vertex < 0) interior.push_back(r);
+        else if (vertex_node[static_cast<size_t>(vertex)] < 0) vertex_node[static_cast<size_t>(vertex)] = r.node;
+    }
+    std::sort(interior.begin(), interior.end(),
+              [](const SplitRequest& x, const SplitRequest& y) { return std::tie(x.segment, x.t) < std::tie(y.segment, y.t); });
+
+    std::vector<Vec3> points;
+    std::vector<int32_t> origin;
+    std::vector<int32_t> node_of_vertex;
+    std::vector<int32_t> new_index(w.points.size());
+    size_t next = 0;
+    for (int32_t v = 0; v < n; ++v) {
+        new_index[static_cast<size_t>(v)] = static_cast<int32_t>(points.size());
+        points.push_back(w.points[static_cast<size_t>(v)]);
+        node_of_vertex.push_back(vertex_node[static_cast<size_t>(v)]);
+        if (v >= segments) break;
+        const Vec3 a = w.segment_start(v);
+        const Vec3 b = w.segment_end(v);
+        for (; next < interior.size() && interior[next].segment == v; ++next) {
+            points.push_back(a + interior[next].t * (b - a));
+            node_of_vertex.push_back(interior[next].node);
+            origin.push_back(w.segment_original[static_cast<size_t>(v)]);
+        }
+        origin.push_back(w.segment_original[static_cast<size_t>(v)]);
+    }
+    for (int32_t& v : w.vertex_of_input) v = new_index[static_cast<size_t>(v)];
+    w.points = std::move(points);
+    w.segment_original = std::move(origin);
+    w.node_of_vertex = std::move(node_of_vertex);
+}
+
+void split_into_pieces(Network& net)
+{
+    for (int32_t l = 0; l < static_cast<int32_t>(net.polylines.size()); ++l) {
+        WorkingPolyline& w = net.polylines[static_cast<size_t>(l)];
+        const int32_t segments = w.segment_count();
+        const auto n = static_cast<int32_t>(w.points.size());
+        w.piece_of_segment.assign(static_cast<size_t>(segments), -1);
+        std::vector<int32_t> cuts;  // vertices carrying a node
+        for (int32_t v = 0; v < n; ++v)
+            if (w.node_of_vertex[static_cast<size_t>(v)] >= 0) cuts.push_back(v);
+
+        auto add_piece = [&](int32_t first_vertex, int32_t count) {
+            if (count <= 0) return;
+            Piece piece;
+            piece.polyline = l;
+            piece.first_segment = first_vertex % segments;
+            piece.segment_count = count;
+            piece.node_begin = w.node_of_vertex[static_cast<size_t>(first_vertex % n)];
+            piece.node_end = w.node_of_vertex[static_cast<size_t>((first_vertex + count) % n)];
+            for (int32_t k = 0; k < count; ++k) {
+                const int32_t s = piece.segment(k, segments);
+                w.piece_of_segment[static_cast<size_t>(s)] = static_cast<int32_t>(net.pieces.size());
+                piece.length += (w.segment_end(s) - w.segment_start(s)).norm();
+            }
+            net.pieces.push_back(piece);
+        };
+
+        if (w.closed) {
+            if (cuts.empty()) {
+                add_piece(0, segments);
+            } else {
+                for (size_t c = 0; c < cuts.size(); ++c) {
+                    const int32_t from = cuts[c];
+                    const int32_t to = c + 1 < cuts.size() ? cuts[c + 1] : cuts[0] + n;
+                    add_piece(from, to - from);
+                }
+            }
+        } else {
+            int32_t from = 0;
+            for (int32_t cut : cuts) {
+                add_piece(from, cut - from);
+                from = cut;
+            }
+            add_piece(from, segments - from);
+        }
+    }
+    for (int32_t p = 0; p < static_cast<int32_t>(net.pieces.size()); ++p) {
+        const Piece& piece = net.pieces[static_cast<size_t>(p)];
+        if (piece.node_begin >= 0) net.nodes[static_cast<size_t>(piece.node_begin)].ends.push_back({p, true});
+        if (piece.node_end >= 0) net.nodes[static_cast<size_t>(piece.node_end)].ends.push_back({p, false});
+    }
+}
+
+int32_t find_root(std::vector<int32_t>& parent, int32_t x)
+{
+    while (parent[static_cast<size_t>(x)] != x) {
+        parent[static_cast<size_t>(x)] = parent[static_cast<size_t>(parent[static_cast<size_t>(x)])];
+        x = parent[static_cast<size_t>(x)];
+    }
+    return x;
+}
+
+void label_components(Network& net)
+{
+    // Union-find over pieces: pieces sharing a node are connected.
+    std::vector<int32_t> parent(net.pieces.size());
+    std::iota(parent.begin(), parent.end(), 0);
+    for (const Node& node : net.nodes)
+        for (size_t e = 1; e < node.ends.size(); ++e) {
+            const int32_t a = find_root(parent, node.ends[0].piece);
+            const int32_t b = find_root(parent, node.ends[e].piece);
+            if (a != b) parent[static_cast<size_t>(std::max(a, b))] = std::min(a, b);
+        }
+    net.component_of_piece.assign(net.pieces.size(), -1);
+    std::vector<int32_t> label(net.pieces.size(), -1);
+    net.component_count = 0;
+    for (size_t p = 0; p < net.pieces.size(); ++p) {
+        const int32_t root = find_root(parent, static_cast<int32_t>(p));
+        if (label[static_cast<size_t>(root)] < 0) label[static_cast<size_t>(root)] = net.component_count++;
+        net.component_of_piece[p] = label[static_cast<size_t>(root)];
+    }
+}
+
+}  // namespace
+
+double data_diagonal(const std::vector<Polyline3>& polylines)
+{
+    Eigen::AlignedBox3d box;
+    for (const Polyline3& line : polylines)
+        for (const Vec3& p : line.points)
+            if (p.allFinite()) box.extend(p);
+    return box.isEmpty() ? 0.0 : box.diagonal().norm();
+}
+
+Result<Network> build_network(const std::vector<Polyline3>& polylines, const NetworkSettings& settings)
+{
+    if (polylines.empty()) return Status::error(Errc::invalid_argument, "no polylines");
+    {
+        std::unordered_set<int64_t> ids;
+        for (const Polyline3& line : polylines)
+            if (!ids.insert(line.id).second)
+                return Status::error(Errc::invalid_argument, "polyline id " + std::to_string(line.id) + " is used twice");
+    }
+    Network net;
+    for (const Polyline3& line : polylines)
+        for (size_t i = 0; i < line.points.size(); ++i)
+            if (!line.points[i].allFinite())
+                return Status::error(Errc::invalid_argument, "polyline " + std::to_string(line.id) + " vertex " +
+                                                                 std::to_string(i) + " has a non-finite coordinate");
+    net.diagonal = data_diagonal(polylines);
+    {
+        Eigen::AlignedBox3d box;
+        for (const Polyline3& line : polylines)
+            for (const Vec3& p : line.points) box.extend(p);
+        net.origin = box.center();
+    }
+    if (!(net.diagonal > 0.0)) return Status::error(Errc::degenerate, "all vertices coincide");
+    if (settings.tolerance < 0.0 || !std::isfinite(settings.tolerance) || settings.max_segment_length < 0.0 ||
+        !std::isfinite(settings.max_segment_length))
+        return Status::error(Errc::invalid_argument, "tolerance and segment length must be finite and not negative");
+    net.tolerance = settings.tolerance > 0.0 ? settings.tolerance : 0.005 * net.diagonal;
+    const double max_length = settings.max_segment_length > 0.0 ? settings.max_segment_length : 0.02 * net.diagonal;
+    const double duplicate_distance = 1e-9 * net.diagonal;
+
+    size_t vertex_count = 0;
+    for (const Polyline3& line : polylines) {
+        CT_ASSIGN_OR_RETURN(WorkingPolyline w, clean_polyline(line, duplicate_distance));
+        for (Vec3& p : w.points) p -= net.origin;
+        fit_plane(w);
+        subdivide_long_segments(w, max_length);
+        for (const Vec3& p : line.points) net.centroid += p - net.origin;
+        vertex_count += line.points.size();
+        net.polylines.push_back(std::move(w));
+    }
+    net.centroid /= static_cast<double>(vertex_count);
+
+    // Grid cells about the typical segment length keep the candidate lists short.
+    std::vector<double> lengths;
+    for (const WorkingPolyline& w : net.polylines)
+        for (int32_t s = 0; s < w.segment_count(); ++s) lengths.push_back((w.segment_end(s) - w.segment_start(s)).norm());
+    std::nth_element(lengths.begin(), lengths.begin() + static_cast<std::ptrdiff_t>(lengths.size() / 2), lengths.end());
+    // The longest segment spans at most about eight cells per axis.
+    const double longest = *std::max_element(lengths.begin(), lengths.end());
+    const double cell =
+        std::max({2.0 * net.tolerance, 1.5 * lengths[lengths.size() / 2], longest / 8.0, 1e-6 * net.diagonal});
+
+    const std::vector<Crossing> crossings = find_crossings(net.polylines, net.tolerance, cell);
+    std::vector<Vec3> seeds;
+    const std::vector<int32_t> node_of = cluster_crossings(crossings, net.tolerance, seeds);
+
+    // Per node and polyline, incidences within a short arc length of each other
+    // are one pass of the polyline through the node: keep the one nearest the node.
+    struct Incidence {
+        int32_t node, polyline, segment;
+        double t, arc, distance;
+    };
+    std::vector<std::vector<double>> arcs(net.polylines.size());
+    for (size_t l = 0; l < net.polylines.size(); ++l) arcs[l] = cumulative_lengths(net.polylines[l]);
+    std::vector<Incidence> incidences;
+    for (size_t c = 0; c < crossings.size(); ++c) {
+        const Crossing& x = crossings[c];
+        for (int side = 0; side < 2; ++side) {
+            const SegmentRef ref = side == 0 ? x.a : x.b;
+            const double t = side == 0 ? x.sa : x.sb;
+            const WorkingPolyline& w = net.polylines[static_cast<size_t>(ref.polyline)];
+            const std::vector<double>& arc = arcs[static_cast<size_t>(ref.polyline)];
+            const double at = arc[static_cast<size_t>(ref.segment)] +
+                              t * (arc[static_cast<size_t>(ref.segment) + 1] - arc[static_cast<size_t>(ref.segment)]);
+            const Vec3 p = w.segment_start(ref.segment) + t * (w.segment_end(ref.segment) - w.segment_start(ref.segment));
+            incidences.push_back({node_of[c], ref.polyline, ref.segment, t, at, (p - seeds[static_cast<size_t>(node_of[c])]).norm()});
+        }
+    }
+    std::sort(incidences.begin(), incidences.end(), [](const Incidence& x, const Incidence& y) {
+        return std::tie(x.node, x.polyline, x.arc) < std::tie(y.node, y.polyline, y.arc);
+    });
+    std::vector<std::vector<SplitRequest>> splits(net.polylines.size());
+    for (size_t i = 0; i < incidences.size();) {
+        size_t best = i;
+        size_t j = i + 1;
+        while (j < incidences.size() && incidences[j].node == incidences[i].node &&
+               incidences[j].polyline == incidences[i].polyline &&
+               incidences[j].arc - incidences[j - 1].arc <= 2.0 * net.tolerance) {
+            if (incidences[j].distance < incidences[best].distance) best = j;
+            ++j;
+        }
+        const Incidence& keep = incidences[best];
+        splits[static_cast<size_t>(keep.polyline)].push_back({keep.segment, keep.t, keep.node});
+        i = j;
+    }
+
+    // Nodes are numbered by seed; a seed whose incidences all collapsed onto
+    // one polyline pass would be a node of degree < 2 and is dropped below.
+    net.nodes.resize(seeds.size());
+    for (size_t n = 0; n < seeds.size(); ++n) net.nodes[n].position = seeds[n];
+    const double snap = 0.1 * net.tolerance;
+    for (size_t l = 0; l < net.polylines.size(); ++l) {
+        WorkingPolyline& w = net.polylines[l];
+        if (splits[l].empty()) {
+            w.node_of_vertex.assign(w.points.size(), -1);
+            continue;
+        }
+        insert_splits(w, splits[l], snap);
+    }
+    split_into_pieces(net);
+    for (Node& node : net.nodes)
+        std::sort(node.ends.begin(), node.ends.end(),
+                  [](const PieceEnd& x, const PieceEnd& y) { return std::tie(x.piece, x.at_begin) < std::tie(y.piece, y.at_begin); });
+    label_components(net);
+    return net;
+}
+
+}  // namespace contour::normals

@@ -1,0 +1,477 @@
+#include "contour/normals/normal_estimator.hpp"
+
+#include "estimator_state.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace contour {
+
+using normals::Control;
+using normals::ControlKind;
+using normals::EstimatorState;
+using normals::Relation;
+
+struct NormalEstimator::Impl : EstimatorState {};
+
+namespace normals {
+
+const Vec3* EstimatorState::pin_of(int32_t polyline, int32_t working_segment) const
+{
+    const auto& flags = pinned[static_cast<size_t>(polyline)];
+    if (flags.empty()) return nullptr;
+    const int32_t input_segment = net.polylines[static_cast<size_t>(polyline)].segment_original[static_cast<size_t>(working_segment)];
+    return flags[static_cast<size_t>(input_segment)] ? &pin_normal[static_cast<size_t>(polyline)][static_cast<size_t>(input_segment)]
+                                                     : nullptr;
+}
+
+PinLookup EstimatorState::pin_lookup() const
+{
+    if (!improved) return {};  // the baseline ignores pins
+    return [this](int32_t polyline, int32_t segment) { return pin_of(polyline, segment); };
+}
+
+namespace {
+
+void build_piece(EstimatorState& s, int32_t piece)
+{
+    const Piece& p = s.net.pieces[static_cast<size_t>(piece)];
+    const int32_t component = s.net.component_of_piece[static_cast<size_t>(piece)];
+    const PinLookup pins = s.pin_lookup();
+    std::vector<Control>& controls = s.controls[static_cast<size_t>(piece)];
+    controls = piece_controls(s.net, piece, s.node_estimates, pins, s.frames[static_cast<size_t>(piece)],
+                              s.piece_variable(piece));
+    std::vector<Relation>& relations = s.piece_relations[static_cast<size_t>(piece)];
+    relations.clear();
+    auto relate = [&](const Control& x, const Control& y, int32_t order) {
+        const double dot = x.code.dot(y.code);
+        Relation r;
+        r.a = s.variable_of(x, component);
+        r.b = s.variable_of(y, component);
+        r.sign = dot >= 0.0 ? 1 : -1;
+        const bool pinned = x.kind == ControlKind::pin || y.kind == ControlKind::pin;
+        // Pins outrank every estimate; estimates weigh how well the tangent
+        // carries over (|dot|) and how sure the nodes are.
+        r.confidence = pinned ? 2.0 + std::abs(dot) : std::abs(dot) * std::sqrt(std::min(x.reliability, y.reliability));
+        r.piece = piece;
+        r.order = order;
+        relations.push_back(r);
+    };
+    for (size_t k = 0; k + 1 < controls.size(); ++k) relate(controls[k], controls[k + 1], static_cast<int32_t>(k));
+    const WorkingPolyline& w = s.net.polylines[static_cast<size_t>(p.polyline)];
+    if (w.closed && p.node_begin < 0 && controls.size() > 1)
+        relate(controls.back(), controls.front(), static_cast<int32_t>(controls.size()) - 1);
+}
+
+// The global sign of an unanchored component: closed bodies by the divergence
+// theorem, open surfaces up. Returns the score (> 0 keeps the current signs).
+double global_sign_score(const EstimatorState& s, const ComponentState& c)
+{
+    double flux = 0.0;
+    double flux_norm = 0.0;
+    double up = 0.0;
+    double length_sum = 0.0;
+    for (int32_t piece : c.pieces) {
+        const Piece& p = s.net.pieces[static_cast<size_t>(piece)];
+        const WorkingPolyline& w = s.net.polylines[static_cast<size_t>(p.polyline)];
+        const int32_t segments = w.segment_count();
+        const auto& normals = s.piece_normals[static_cast<size_t>(piece)];
+        for (int32_t k = 0; k < p.segment_count; ++k) {
+            const int32_t seg = p.segment(k, segments);
+            const Vec3 mid = 0.5 * (w.segment_start(seg) + w.segment_end(seg));
+            const double length = (w.segment_end(seg) - w.segment_start(seg)).norm();
+            const Vec3 arm = mid - s.net.centroid;
+            // The sum of (x - c) . n over a closed surface is three times its volume,
+            // whatever c is: positive exactly when the normals point out.
+            flux += arm.dot(normals[static_cast<size_t>(k)]) * length;
+            flux_norm += arm.norm() * length;
+            up += normals[static_cast<size_t>(k)].z() * length;
+            length_sum += length;
+        }
+    }
+    const double closed_score = flux_norm > 0.0 ? flux / flux_norm : 0.0;
+    if (s.options.surface == SurfaceKind::open_surface) {
+        const double up_score = length_sum > 0.0 ? up / length_sum : 0.0;
+        if (std::abs(up_score) >= 0.05) return up_score;
+    }
+    return closed_score;
+}
+
+void orient_component(EstimatorState& s, int32_t component)
+{
+    ComponentState& c = s.components[static_cast<size_t>(component)];
+    std::vector<int32_t> variables = c.nodes;
+    variables.push_back(s.anchor_of(component));
+    for (int32_t piece : c.pieces) {
+        const Piece& p = s.net.pieces[static_cast<size_t>(piece)];
+        if (p.node_begin < 0 && p.node_end < 0) variables.push_back(s.piece_variable(piece));
+    }
+    s.outcome.frustrated.clear();
+    s.outcome.tree.clear();
+    if (s.improved) {
+        orient_by_confidence(variables, c.sorted, s.parent, s.parity, s.outcome);
+    } else {
+        std::vector<Relation> in_order;
+        for (int32_t piece : c.pieces)
+            in_order.insert(in_order.end(), s.piece_relations[static_cast<size_t>(piece)].begin(),
+                            s.piece_relations[static_cast<size_t>(piece)].end());
+        orient_breadth_first(variables, in_order, s.outcome.sign.size(), s.outcome);
+        c.frustrated.clear();
+        for (int32_t r : s.outcome.frustrated) c.frustrated.push_back(in_order[static_cast<size_t>(r)]);
+    }
+    if (s.improved) {
+        c.frustrated.clear();
+        for (int32_t r : s.outcome.frustrated) c.frustrated.push_back(c.sorted[static_cast<size_t>(r)]);
+    }
+
+    // Anchored: make the anchor +1, so pins keep the sign the user gave.
+    const int32_t anchor = s.anchor_of(component);
+    c.anchored = false;
+    for (const Relation& r : c.sorted)
+        if (r.a == anchor || r.b == anchor) c.anchored = true;
+    if (c.anchored && s.outcome.sign[static_cast<size_t>(anchor)] < 0)
+        for (int32_t v : variables) s.outcome.sign[static_cast<size_t>(v)] = static_cast<int8_t>(-s.outcome.sign[static_cast<size_t>(v)]);
+
+    const PinLookup pins = s.pin_lookup();
+    std::vector<Control> oriented;
+    for (int32_t piece : c.pieces) {
+        oriented = s.controls[static_cast<size_t>(piece)];
+        for (Control& control : oriented)
+            control.code *= s.outcome.sign[static_cast<size_t>(s.variable_of(control, component))];
+        interpolate_piece(s.net, piece, oriented, s.frames[static_cast<size_t>(piece)], pins,
+                          s.piece_normals[static_cast<size_t>(piece)]);
+    }
+    if (c.anchored) return;
+    const double score = global_sign_score(s, c);
+    c.margin = std::abs(score);
+    if (score >= 0.0) return;
+    for (int32_t v : variables) s.outcome.sign[static_cast<size_t>(v)] = static_cast<int8_t>(-s.outcome.sign[static_cast<size_t>(v)]);
+    for (int32_t piece : c.pieces)
+        for (Vec3& n : s.piece_normals[static_cast<size_t>(piece)]) n = -n;
+}
+
+// Rebuilds the sorted relation list of a component from its pieces' lists,
+// replacing only those of `changed` pieces (a linear merge, no full sort).
+void resort_component(EstimatorState& s, int32_t component, const std::vector<int32_t>& changed)
+{
+    ComponentState& c = s.components[static_cast<size_t>(component)];
+    std::vector<Relation> fresh;
+    for (int32_t piece : changed)
+        fresh.insert(fresh.end(), s.piece_relations[static_cast<size_t>(piece)].begin(),
+                     s.piece_relations[static_cast<size_t>(piece)].end());
+    std::sort(fresh.begin(), fresh.end(), stronger);
+    std::vector<Relation> kept;
+    kept.reserve(c.sorted.size());
+    for (const Relation& r : c.sorted)
+        if (!std::binary_search(changed.begin(), changed.end(), r.piece)) kept.push_back(r);
+    c.sorted.clear();
+    std::merge(kept.begin(), kept.end(), fresh.begin(), fresh.end(), std::back_inserter(c.sorted), stronger);
+}
+
+void mark_component_dirty(EstimatorState& s, int32_t component)
+{
+    for (int32_t l : s.components[static_cast<size_t>(component)].polylines) s.polyline_dirty[static_cast<size_t>(l)] = 1;
+    s.reports_dirty = true;
+}
+
+void build_everything(EstimatorState& s)
+{
+    const PinLookup pins = s.pin_lookup();
+    const NodePcaSettings pca{s.improved ? s.radius : 0.0, s.improved};
+    for (int32_t n = 0; n < s.node_count(); ++n) s.node_estimates[static_cast<size_t>(n)] = estimate_node(s.net, n, pca, pins);
+    for (int32_t p = 0; p < static_cast<int32_t>(s.net.pieces.size()); ++p) build_piece(s, p);
+    for (int32_t c = 0; c < static_cast<int32_t>(s.components.size()); ++c) {
+        ComponentState& comp = s.components[static_cast<size_t>(c)];
+        comp.sorted.clear();
+        for (int32_t piece : comp.pieces)
+            comp.sorted.insert(comp.sorted.end(), s.piece_relations[static_cast<size_t>(piece)].begin(),
+                               s.piece_relations[static_cast<size_t>(piece)].end());
+        std::sort(comp.sorted.begin(), comp.sorted.end(), stronger);
+        orient_component(s, c);
+        mark_component_dirty(s, c);
+    }
+}
+
+// After the pins of one input segment changed: re-estimate the nodes whose
+// neighbourhood holds it, rebuild the pieces around them, re-orient the component.
+void refresh_after_pin(EstimatorState& s, int32_t polyline, int32_t input_segment)
+{
+    const WorkingPolyline& w = s.net.polylines[static_cast<size_t>(polyline)];
+    std::vector<int32_t> nodes;
+    std::vector<int32_t> pieces;
+    for (int32_t ws = 0; ws < w.segment_count(); ++ws) {
+        if (w.segment_original[static_cast<size_t>(ws)] != input_segment) continue;
+        const int32_t piece = w.piece_of_segment[static_cast<size_t>(ws)];
+        const Piece& p = s.net.pieces[static_cast<size_t>(piece)];
+        pieces.push_back(piece);
+        if (p.node_begin >= 0 && ws == p.segment(0, w.segment_count())) nodes.push_back(p.node_begin);
+        if (p.node_end >= 0 && ws == p.segment(p.segment_count - 1, w.segment_count())) nodes.push_back(p.node_end);
+    }
+    const PinLookup pins = s.pin_lookup();
+    const NodePcaSettings pca{s.improved ? s.radius : 0.0, s.improved};
+    for (int32_t n : nodes) {
+        s.node_estimates[static_cast<size_t>(n)] = estimate_node(s.net, n, pca, pins);
+        for (const PieceEnd& end : s.net.nodes[static_cast<size_t>(n)].ends) pieces.push_back(end.piece);
+    }
+    std::sort(pieces.begin(), pieces.end());
+    pieces.erase(std::unique(pieces.begin(), pieces.end()), pieces.end());
+    for (int32_t piece : pieces) build_piece(s, piece);
+    const int32_t component = s.net.component_of_piece[static_cast<size_t>(pieces.front())];
+    resort_component(s, component, pieces);
+    orient_component(s, component);
+    mark_component_dirty(s, component);
+}
+
+Vec3 normalized_or(const Vec3& v, const Vec3& fallback)
+{
+    const double n = v.norm();
+    return n > 1e-12 ? Vec3(v / n) : fallback;
+}
+
+void materialise_polyline(EstimatorState& s, int32_t l)
+{
+    const WorkingPolyline& w = s.net.polylines[static_cast<size_t>(l)];
+    const int32_t segments = w.segment_count();
+    std::vector<Vec3> working(static_cast<size_t>(segments));
+    for (int32_t ws = 0; ws < segments; ++ws) {
+        const int32_t piece = w.piece_of_segment[static_cast<size_t>(ws)];
+        const Piece& p = s.net.pieces[static_cast<size_t>(piece)];
+        const int32_t k = (ws - p.first_segment + segments) % segments;
+        working[static_cast<size_t>(ws)] = s.piece_normals[static_cast<size_t>(piece)][static_cast<size_t>(k)];
+    }
+    const auto input_segments = static_cast<size_t>(w.input_segment_count());
+    std::vector<Vec3>& seg_out = s.result.segment_normals[static_cast<size_t>(l)];
+    seg_out.assign(input_segments, Vec3::Zero());
+    for (int32_t ws = 0; ws < segments; ++ws)
+        seg_out[static_cast<size_t>(w.segment_original[static_cast<size_t>(ws)])] += working[static_cast<size_t>(ws)];
+
+    auto vertex_normal = [&](int32_t v) {
+        Vec3 sum = Vec3::Zero();
+        if (v < segments) sum += working[static_cast<size_t>(v)];
+        if (v > 0) sum += working[static_cast<size_t>(v - 1)];
+        else if (w.closed) sum += working[static_cast<size_t>(segments - 1)];
+        return normalized_or(sum, working[static_cast<size_t>(std::min(v, segments - 1))]);
+    };
+    std::vector<Vec3>& vert_out = s.result.vertex_normals[static_cast<size_t>(l)];
+    vert_out.resize(static_cast<size_t>(w.input_vertex_count));
+    for (int32_t i = 0; i < w.input_vertex_count; ++i)
+        vert_out[static_cast<size_t>(i)] = vertex_normal(w.vertex_of_input[static_cast<size_t>(i)]);
+
+    const auto& flags = s.pinned[static_cast<size_t>(l)];
+    for (size_t j = 0; j < input_segments; ++j) {
+        if (s.improved && !flags.empty() && flags[j]) seg_out[j] = s.pin_normal[static_cast<size_t>(l)][j].normalized();
+        else seg_out[j] = normalized_or(seg_out[j], vert_out[j]);  // zero-length input segments take the vertex's
+    }
+}
+
+void materialise(EstimatorState& s)
+{
+    for (int32_t l = 0; l < static_cast<int32_t>(s.net.polylines.size()); ++l) {
+        if (!s.polyline_dirty[static_cast<size_t>(l)]) continue;
+        materialise_polyline(s, l);
+        s.polyline_dirty[static_cast<size_t>(l)] = 0;
+    }
+    if (!s.reports_dirty) return;
+    s.result.nodes.resize(s.net.nodes.size());
+    for (size_t n = 0; n < s.net.nodes.size(); ++n) {
+        NodeReport& r = s.result.nodes[n];
+        r.position = s.net.nodes[n].position + s.net.origin;
+        r.normal = s.node_estimates[n].normal * s.outcome.sign[n];
+        r.reliability = s.node_estimates[n].reliability;
+        r.degree = static_cast<int32_t>(s.net.nodes[n].ends.size());
+        r.has_pinned_neighbour = s.node_estimates[n].has_pin;
+    }
+    report_doubts(s, s.result.doubts, s.result.suggestions);
+    s.result.stats.pinned_segments = s.pin_count;
+    s.reports_dirty = false;
+}
+
+Status check_segment(const EstimatorState& s, int64_t polyline_id, int32_t segment, int32_t& index)
+{
+    const auto it = s.index_of_id.find(polyline_id);
+    if (it == s.index_of_id.end()) return Status::error(Errc::not_found, "no polyline with id " + std::to_string(polyline_id));
+    index = it->second;
+    const WorkingPolyline& w = s.net.polylines[static_cast<size_t>(index)];
+    if (segment < 0 || segment >= w.input_segment_count())
+        return Status::error(Errc::invalid_argument, "polyline " + std::to_string(polyline_id) + " has " +
+                                                         std::to_string(w.input_segment_count()) + " segments; segment " +
+                                                         std::to_string(segment) + " does not exist");
+    const bool has_length = std::find(w.segment_original.begin(), w.segment_original.end(), segment) != w.segment_original.end();
+    if (!has_length)
+        return Status::error(Errc::invalid_argument, "segment " + std::to_string(segment) + " of polyline " +
+                                                         std::to_string(polyline_id) + " has zero length");
+    return Status::success();
+}
+
+}  // namespace
+}  // namespace normals
+
+NormalEstimator::NormalEstimator(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+NormalEstimator::NormalEstimator(NormalEstimator&&) noexcept = default;
+NormalEstimator& NormalEstimator::operator=(NormalEstimator&&) noexcept = default;
+NormalEstimator::~NormalEstimator() = default;
+
+Result<NormalEstimator> NormalEstimator::create(std::vector<Polyline3> polylines, const NormalOptions& options)
+{
+    using namespace normals;
+    if (options.neighbourhood_radius < 0.0 || !std::isfinite(options.neighbourhood_radius))
+        return Status::error(Errc::invalid_argument, "neighbourhood radius must be finite and not negative");
+    if (options.method != NormalMethod::improved && options.method != NormalMethod::standard_pca)
+        return Status::error(Errc::invalid_argument, "unknown normal method");
+    if (options.surface != SurfaceKind::closed_body && options.surface != SurfaceKind::open_surface)
+        return Status::error(Errc::invalid_argument, "unknown surface kind");
+    CT_ASSIGN_OR_RETURN(Network net, build_network(polylines, {options.crossing_tolerance, options.max_segment_length}));
+
+    auto impl = std::make_unique<Impl>();
+    EstimatorState& s = *impl;
+    s.options = options;
+    s.input = std::move(polylines);
+    s.net = std::move(net);
+    s.improved = options.method == NormalMethod::improved;
+    s.radius = options.neighbourhood_radius > 0.0 ? options.neighbourhood_radius : 2.0 * s.net.tolerance;
+    for (size_t l = 0; l < s.input.size(); ++l) s.index_of_id[s.input[l].id] = static_cast<int32_t>(l);
+
+    const size_t lines = s.net.polylines.size();
+    s.pinned.assign(lines, {});
+    s.pin_normal.assign(lines, {});
+    s.node_estimates.assign(s.net.nodes.size(), {});
+    s.frames.resize(s.net.pieces.size());
+    for (size_t p = 0; p < s.net.pieces.size(); ++p)
+        s.frames[p] = frame_of(s.net.polylines[static_cast<size_t>(s.net.pieces[p].polyline)], s.improved);
+    s.controls.assign(s.net.pieces.size(), {});
+    s.piece_relations.assign(s.net.pieces.size(), {});
+    s.piece_normals.assign(s.net.pieces.size(), {});
+    s.components.assign(static_cast<size_t>(s.net.component_count), {});
+    for (int32_t p = 0; p < static_cast<int32_t>(s.net.pieces.size()); ++p) {
+        ComponentState& c = s.components[static_cast<size_t>(s.net.component_of_piece[static_cast<size_t>(p)])];
+        c.pieces.push_back(p);
+        const int32_t line = s.net.pieces[static_cast<size_t>(p)].polyline;
+        if (c.polylines.empty() || c.polylines.back() != line) c.polylines.push_back(line);
+    }
+    for (ComponentState& c : s.components) {
+        std::sort(c.polylines.begin(), c.polylines.end());
+        c.polylines.erase(std::unique(c.polylines.begin(), c.polylines.end()), c.polylines.end());
+    }
+    for (int32_t n = 0; n < s.node_count(); ++n) {
+        const auto& ends = s.net.nodes[static_cast<size_t>(n)].ends;
+        if (ends.empty()) continue;  // a node all of whose splits were absorbed: no variable needed
+        s.components[static_cast<size_t>(s.net.component_of_piece[static_cast<size_t>(ends.front().piece)])].nodes.push_back(n);
+    }
+    const size_t variables = s.net.nodes.size() + s.components.size() + s.net.pieces.size();
+    s.parent.assign(variables, 0);
+    s.parity.assign(variables, 1);
+    s.outcome.sign.assign(variables, 1);
+    s.outcome.set_of.assign(variables, 0);
+    s.polyline_dirty.assign(lines, 1);
+    s.result.vertex_normals.resize(lines);
+    s.result.segment_normals.resize(lines);
+    s.result.stats.polylines = static_cast<int32_t>(lines);
+    s.result.stats.nodes = s.node_count();
+    s.result.stats.pieces = static_cast<int32_t>(s.net.pieces.size());
+    s.result.stats.components = s.net.component_count;
+    s.result.stats.tolerance = s.net.tolerance;
+    build_everything(s);
+    return NormalEstimator(std::move(impl));
+}
+
+Status NormalEstimator::pin(const SegmentPin& pin)
+{
+    using namespace normals;
+    EstimatorState& s = *impl_;
+    int32_t l = 0;
+    CT_RETURN_IF_ERROR(check_segment(s, pin.polyline_id, pin.segment, l));
+    if (!pin.normal.allFinite() || pin.normal.norm() < 1e-12)
+        return Status::error(Errc::invalid_argument, "pin on polyline " + std::to_string(pin.polyline_id) + " segment " +
+                                                         std::to_string(pin.segment) + ": normal must be finite and non-zero");
+    auto& flags = s.pinned[static_cast<size_t>(l)];
+    if (flags.empty()) {
+        const auto n = static_cast<size_t>(s.net.polylines[static_cast<size_t>(l)].input_segment_count());
+        flags.assign(n, 0);
+        s.pin_normal[static_cast<size_t>(l)].assign(n, Vec3::Zero());
+    }
+    if (!flags[static_cast<size_t>(pin.segment)]) ++s.pin_count;
+    flags[static_cast<size_t>(pin.segment)] = 1;
+    s.pin_normal[static_cast<size_t>(l)][static_cast<size_t>(pin.segment)] = pin.normal.normalized();
+    if (!s.improved) {
+        s.reports_dirty = true;  // the baseline keeps pins but does not use them
+        return Status::success();
+    }
+    refresh_after_pin(s, l, pin.segment);
+    return Status::success();
+}
+
+Status NormalEstimator::unpin(int64_t polyline_id, int32_t segment)
+{
+    using namespace normals;
+    EstimatorState& s = *impl_;
+    int32_t l = 0;
+    CT_RETURN_IF_ERROR(check_segment(s, polyline_id, segment, l));
+    auto& flags = s.pinned[static_cast<size_t>(l)];
+    if (flags.empty() || !flags[static_cast<size_t>(segment)])
+        return Status::error(Errc::not_found, "segment " + std::to_string(segment) + " of polyline " +
+                                                  std::to_string(polyline_id) + " is not pinned");
+    flags[static_cast<size_t>(segment)] = 0;
+    --s.pin_count;
+    if (std::find(flags.begin(), flags.end(), 1) == flags.end()) {
+        flags.clear();
+        s.pin_normal[static_cast<size_t>(l)].clear();
+    }
+    if (s.improved) refresh_after_pin(s, l, segment);
+    s.reports_dirty = true;
+    return Status::success();
+}
+
+Status NormalEstimator::freeze(int64_t polyline_id)
+{
+    using namespace normals;
+    const auto it = impl_->index_of_id.find(polyline_id);
+    if (it == impl_->index_of_id.end()) return Status::error(Errc::not_found, "no polyline with id " + std::to_string(polyline_id));
+    const std::vector<Vec3> current = result().segment_normals[static_cast<size_t>(it->second)];
+    const WorkingPolyline& w = impl_->net.polylines[static_cast<size_t>(it->second)];
+    for (int32_t j = 0; j < static_cast<int32_t>(current.size()); ++j) {
+        if (std::find(w.segment_original.begin(), w.segment_original.end(), j) == w.segment_original.end()) continue;
+        CT_RETURN_IF_ERROR(pin({polyline_id, j, current[static_cast<size_t>(j)]}));
+    }
+    return Status::success();
+}
+
+Status NormalEstimator::unfreeze(int64_t polyline_id)
+{
+    const auto it = impl_->index_of_id.find(polyline_id);
+    if (it == impl_->index_of_id.end()) return Status::error(Errc::not_found, "no polyline with id " + std::to_string(polyline_id));
+    const std::vector<char> flags = impl_->pinned[static_cast<size_t>(it->second)];
+    for (int32_t j = 0; j < static_cast<int32_t>(flags.size()); ++j)
+        if (flags[static_cast<size_t>(j)]) CT_RETURN_IF_ERROR(unpin(polyline_id, j));
+    return Status::success();
+}
+
+std::vector<SegmentPin> NormalEstimator::pins() const
+{
+    std::vector<SegmentPin> out;
+    for (size_t l = 0; l < impl_->pinned.size(); ++l)
+        for (size_t j = 0; j < impl_->pinned[l].size(); ++j)
+            if (impl_->pinned[l][j]) out.push_back({impl_->input[l].id, static_cast<int32_t>(j), impl_->pin_normal[l][j]});
+    return out;
+}
+
+void NormalEstimator::recompute() { normals::build_everything(*impl_); }
+
+const NormalResult& NormalEstimator::result()
+{
+    normals::materialise(*impl_);
+    return impl_->result;
+}
+
+const std::vector<Polyline3>& NormalEstimator::polylines() const { return impl_->input; }
+const NormalOptions& NormalEstimator::options() const { return impl_->options; }
+
+Result<NormalResult> estimate_normals(const std::vector<Polyline3>& polylines, const std::vector<SegmentPin>& pins,
+                                      const NormalOptions& options)
+{
+    CT_ASSIGN_OR_RETURN(NormalEstimator estimator, NormalEstimator::create(polylines, options));
+    for (const SegmentPin& pin : pins) CT_RETURN_IF_ERROR(estimator.pin(pin));
+    return estimator.result();
+}
+
+}  // namespace contour

@@ -1,0 +1,149 @@
+#include "piece_interpolation.hpp"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+
+namespace contour::normals {
+namespace {
+
+Vec3 any_perpendicular(const Vec3& v)
+{
+    const Vec3 axis = std::abs(v.x()) < 0.6 ? Vec3::UnitX() : (std::abs(v.y()) < 0.6 ? Vec3::UnitY() : Vec3::UnitZ());
+    return v.cross(axis).normalized();
+}
+
+Vec3 segment_direction(const WorkingPolyline& w, int32_t s)
+{
+    const Vec3 d = w.segment_end(s) - w.segment_start(s);
+    const double n = d.norm();
+    return n > 0.0 ? Vec3(d / n) : Vec3::UnitX();
+}
+
+}  // namespace
+
+PieceFrame frame_of(const WorkingPolyline& w, bool improved) { return {improved && w.planar, w.plane_normal}; }
+
+Vec3 encode_normal(const Vec3& normal, const Vec3& l, const PieceFrame& frame)
+{
+    if (frame.section_frame) {
+        const Vec3 m = l.cross(frame.plane_normal);
+        const double mn = m.norm();
+        if (mn < 1e-9) return Vec3(0.0, 1.0, 0.0);  // segment along the plane normal: cannot happen on a section
+        Vec3 code(normal.dot(m / mn), normal.dot(frame.plane_normal), 0.0);
+        const double cn = code.norm();
+        return cn > 1e-12 ? Vec3(code / cn) : Vec3(1.0, 0.0, 0.0);
+    }
+    Vec3 t = normal.cross(l);
+    const double tn = t.norm();
+    return tn > 1e-12 ? Vec3(t / tn) : any_perpendicular(l);
+}
+
+Vec3 decode_normal(const Vec3& code, const Vec3& l, const PieceFrame& frame)
+{
+    Vec3 n;
+    if (frame.section_frame) {
+        const Vec3 m = l.cross(frame.plane_normal);
+        const double mn = m.norm();
+        n = mn > 1e-9 ? Vec3(code.x() * (m / mn) + code.y() * frame.plane_normal) : frame.plane_normal;
+    } else {
+        n = l.cross(code);
+    }
+    const double nn = n.norm();
+    if (nn > 1e-12) return n / nn;
+    return frame.section_frame ? frame.plane_normal : any_perpendicular(l);
+}
+
+std::vector<Control> piece_controls(const Network& net, int32_t piece_index, const std::vector<NodeEstimate>& nodes,
+                                    const PinLookup& pins, const PieceFrame& frame, int32_t own_variable)
+{
+    const Piece& piece = net.pieces[static_cast<size_t>(piece_index)];
+    const WorkingPolyline& w = net.polylines[static_cast<size_t>(piece.polyline)];
+    const int32_t segments = w.segment_count();
+    std::vector<Control> controls;
+    // A coplanar node carries only the in-section normal, at no confidence.
+    const Vec3 in_section = frame.section_frame ? Vec3(1.0, 0.0, 0.0) : frame.plane_normal;
+    auto node_code = [&](const NodeEstimate& e, int32_t s) {
+        return e.coplanar ? in_section : encode_normal(e.normal, segment_direction(w, s), frame);
+    };
+    if (piece.node_begin >= 0) {
+        const int32_t s = piece.segment(0, segments);
+        const NodeEstimate& e = nodes[static_cast<size_t>(piece.node_begin)];
+        controls.push_back({0.0, node_code(e, s), ControlKind::node, piece.node_begin, e.reliability, s});
+    }
+    double arc = 0.0;
+    bool pinned = false;
+    for (int32_t k = 0; k < piece.segment_count; ++k) {
+        const int32_t s = piece.segment(k, segments);
+        const double length = (w.segment_end(s) - w.segment_start(s)).norm();
+        if (const Vec3* pin = pins ? pins(piece.polyline, s) : nullptr) {
+            controls.push_back({arc + 0.5 * length, encode_normal(pin->normalized(), segment_direction(w, s), frame),
+                                ControlKind::pin, -1, 1.0, s});
+            pinned = true;
+        }
+        arc += length;
+    }
+    if (piece.node_end >= 0) {
+        const int32_t s = piece.segment(piece.segment_count - 1, segments);
+        const NodeEstimate& e = nodes[static_cast<size_t>(piece.node_end)];
+        controls.push_back({piece.length, node_code(e, s), ControlKind::node, piece.node_end, e.reliability, s});
+    }
+    if (piece.node_begin < 0 && piece.node_end < 0 && !pinned) {
+        // Meets nothing and nobody pinned it: the in-section normal (world: the
+        // plane normal as tangent gives the same), its sign a variable of its own.
+        controls.push_back({0.0, in_section, ControlKind::free_piece, own_variable, 0.0, piece.segment(0, segments)});
+    }
+    return controls;
+}
+
+void interpolate_piece(const Network& net, int32_t piece_index, const std::vector<Control>& oriented,
+                       const PieceFrame& frame, const PinLookup& pins, std::vector<Vec3>& out)
+{
+    const Piece& piece = net.pieces[static_cast<size_t>(piece_index)];
+    const WorkingPolyline& w = net.polylines[static_cast<size_t>(piece.polyline)];
+    const int32_t segments = w.segment_count();
+    out.resize(static_cast<size_t>(piece.segment_count));
+    const bool wraps = w.closed && piece.node_begin < 0 && oriented.size() > 1;
+    double arc = 0.0;
+    size_t next = 0;  // first control with arc > the current position
+    for (int32_t k = 0; k < piece.segment_count; ++k) {
+        const int32_t s = piece.segment(k, segments);
+        const Vec3 l = segment_direction(w, s);
+        const double length = (w.segment_end(s) - w.segment_start(s)).norm();
+        const double at = arc + 0.5 * length;
+        arc += length;
+        if (const Vec3* pin = pins ? pins(piece.polyline, s) : nullptr) {
+            out[static_cast<size_t>(k)] = pin->normalized();  // a pinned normal is never changed
+            continue;
+        }
+        while (next < oriented.size() && oriented[next].arc <= at) ++next;
+        const Control* before = next > 0 ? &oriented[next - 1] : (wraps ? &oriented.back() : nullptr);
+        const Control* after = next < oriented.size() ? &oriented[next] : (wraps ? &oriented.front() : nullptr);
+        Vec3 code;
+        if (before == nullptr && after == nullptr) {
+            code = frame.section_frame ? Vec3(1.0, 0.0, 0.0) : frame.plane_normal;
+        } else if (before == nullptr || after == nullptr || before == after) {
+            code = (before != nullptr ? before : after)->code;
+        } else {
+            double from = before->arc;
+            double to = after->arc;
+            if (from > at) from -= piece.length;  // wrapped around a closed loop
+            if (to < at) to += piece.length;
+            const double span = to - from;
+            const double weight = span > 0.0 ? (at - from) / span : 0.5;
+            Vec3 a = before->code;
+            Vec3 b = after->code;
+            if (a.dot(b) < 0.0) {
+                // The sign rule: align the less reliable control with the other.
+                if (before->reliability >= after->reliability) b = -b;
+                else a = -a;
+            }
+            code = (1.0 - weight) * a + weight * b;
+            if (code.norm() < 1e-9) code = weight < 0.5 ? a : b;
+        }
+        out[static_cast<size_t>(k)] = decode_normal(code, l, frame);
+    }
+}
+
+}  // namespace contour::normals

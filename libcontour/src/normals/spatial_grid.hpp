@@ -1,0 +1,112 @@
+// Uniform grids for the two proximity queries of network construction:
+// which segment boxes overlap, and which node seed lies near a point.
+#pragma once
+
+#include "contour/polyline.hpp"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <tuple>
+#include <unordered_map>
+#include <vector>
+
+namespace contour::normals {
+
+struct CellCoord {
+    int32_t x, y, z;
+    friend bool operator<(const CellCoord& a, const CellCoord& b) { return std::tie(a.x, a.y, a.z) < std::tie(b.x, b.y, b.z); }
+    friend bool operator==(const CellCoord& a, const CellCoord& b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
+};
+
+inline CellCoord cell_of(const Vec3& p, const Vec3& origin, double cell)
+{
+    const Vec3 q = (p - origin) / cell;
+    return {static_cast<int32_t>(std::floor(q.x())), static_cast<int32_t>(std::floor(q.y())),
+            static_cast<int32_t>(std::floor(q.z()))};
+}
+
+// Calls visit(i, j), i < j, once for every pair of boxes that overlap. Each
+// pair is reported from the one cell holding the low corner of its overlap.
+template <class Visit>
+void for_each_overlapping_pair(const std::vector<Eigen::AlignedBox3d>& boxes, double cell, Visit&& visit)
+{
+    if (boxes.empty()) return;
+    Eigen::AlignedBox3d all;
+    for (const auto& b : boxes) all.extend(b);
+    const Vec3 origin = all.min();
+    struct Entry {
+        CellCoord cell;
+        int32_t box;
+    };
+    std::vector<Entry> entries;
+    entries.reserve(boxes.size() * 2);
+    for (size_t i = 0; i < boxes.size(); ++i) {
+        const CellCoord lo = cell_of(boxes[i].min(), origin, cell);
+        const CellCoord hi = cell_of(boxes[i].max(), origin, cell);
+        for (int32_t x = lo.x; x <= hi.x; ++x)
+            for (int32_t y = lo.y; y <= hi.y; ++y)
+                for (int32_t z = lo.z; z <= hi.z; ++z) entries.push_back({{x, y, z}, static_cast<int32_t>(i)});
+    }
+    std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
+        return a.cell < b.cell || (a.cell == b.cell && a.box < b.box);
+    });
+    for (size_t begin = 0; begin < entries.size();) {
+        size_t end = begin + 1;
+        while (end < entries.size() && entries[end].cell == entries[begin].cell) ++end;
+        for (size_t a = begin; a < end; ++a)
+            for (size_t b = a + 1; b < end; ++b) {
+                const auto& ba = boxes[static_cast<size_t>(entries[a].box)];
+                const auto& bb = boxes[static_cast<size_t>(entries[b].box)];
+                if (!ba.intersects(bb)) continue;
+                const Vec3 low = ba.min().cwiseMax(bb.min());
+                if (!(cell_of(low, origin, cell) == entries[begin].cell)) continue;
+                visit(static_cast<size_t>(entries[a].box), static_cast<size_t>(entries[b].box));
+            }
+        begin = end;
+    }
+}
+
+// Points in cells of the query radius: nearest_within looks at 27 cells.
+class PointGrid {
+public:
+    explicit PointGrid(double cell) : cell_(cell) {}
+
+    void insert(const Vec3& p, int32_t index) { cells_[key(cell_of(p, Vec3::Zero(), cell_))].push_back(index); }
+
+    // The lowest-index point within radius of p (radius <= cell), or -1.
+    int32_t nearest_within(const Vec3& p, double radius, const std::vector<Vec3>& points) const
+    {
+        const CellCoord c = cell_of(p, Vec3::Zero(), cell_);
+        int32_t best = -1;
+        double best_distance = radius;
+        for (int32_t dx = -1; dx <= 1; ++dx)
+            for (int32_t dy = -1; dy <= 1; ++dy)
+                for (int32_t dz = -1; dz <= 1; ++dz) {
+                    const auto it = cells_.find(key({c.x + dx, c.y + dy, c.z + dz}));
+                    if (it == cells_.end()) continue;
+                    for (int32_t i : it->second) {
+                        const double d = (points[static_cast<size_t>(i)] - p).norm();
+                        if (d < best_distance || (d == best_distance && best >= 0 && i < best)) {
+                            best_distance = d;
+                            best = i;
+                        }
+                    }
+                }
+        return best;
+    }
+
+private:
+    static uint64_t key(const CellCoord& c)
+    {
+        return (static_cast<uint64_t>(static_cast<uint32_t>(c.x)) * 0x9E3779B185EBCA87ULL) ^
+               (static_cast<uint64_t>(static_cast<uint32_t>(c.y)) * 0xC2B2AE3D27D4EB4FULL) ^
+               (static_cast<uint64_t>(static_cast<uint32_t>(c.z)) * 0x165667B19E3779F9ULL);
+    }
+    double cell_;
+    std::unordered_map<uint64_t, std::vector<int32_t>> cells_;
+};
+
+}  // namespace contour::normals
