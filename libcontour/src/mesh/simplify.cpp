@@ -1,0 +1,125 @@
+#include "contour/mesh/simplify.hpp"
+
+#include "contour/polyline.hpp"
+
+#include "contour/mesh/mesh_checks.hpp"
+#include "contour/mesh/mesh_distance.hpp"
+#include "contour/mesh/vertex_normals.hpp"
+
+#include <meshoptimizer.h>
+
+#include <cfloat>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace contour {
+namespace {
+
+// Runs before giving up and returning the input; each halves the error allowed.
+constexpr int max_attempts = 8;
+
+// Keeps the vertices the simplified index buffer uses, in order of first use. meshopt_simplify
+// never moves a vertex, so the doubles are the original ones.
+Mesh compact(const Mesh& mesh, const std::vector<unsigned int>& indices)
+{
+    Mesh out;
+    out.origin = mesh.origin;
+    std::vector<uint32_t> remap(mesh.vertices.size(), std::numeric_limits<uint32_t>::max());
+    for (size_t n = 0; n + 2 < indices.size(); n += 3) {
+        std::array<uint32_t, 3> t{};
+        for (size_t k = 0; k < 3; ++k) {
+            uint32_t& r = remap[indices[n + k]];
+            if (r == std::numeric_limits<uint32_t>::max()) {
+                r = static_cast<uint32_t>(out.vertices.size());
+                out.vertices.push_back(mesh.vertices[indices[n + k]]);
+            }
+            t[k] = r;
+        }
+        out.triangles.push_back(t);
+    }
+    return out;
+}
+
+// The symmetric distance between the input and a simplification of it. The input is dense, so
+// its vertices and edge midpoints sample it; the simplified triangles are large, so they are
+// sampled more finely.
+Result<double> measured_distance(const Mesh& original, const Mesh& simplified)
+{
+    CT_ASSIGN_OR_RETURN(const SurfaceDistance forward, surface_distance(original, simplified, DistanceOptions{2}));
+    CT_ASSIGN_OR_RETURN(const SurfaceDistance backward, surface_distance(simplified, original, DistanceOptions{8}));
+    return std::max(forward.max, backward.max);
+}
+
+}  // namespace
+
+Result<Mesh> simplify_mesh(const Mesh& mesh, const SimplifyOptions& options, SimplifyStats* stats)
+{
+    CT_RETURN_IF_ERROR(validate_mesh(mesh));
+    if (!std::isfinite(options.max_error) || options.max_error < 0)
+        return Status::error(Errc::invalid_argument, "simplify: max_error must be a non-negative number");
+    if (options.max_error == 0 && options.target_triangles == 0)
+        return Status::error(Errc::invalid_argument, "simplify: give a max_error, a target_triangles, or both");
+
+    SimplifyStats local;
+    local.triangles_before = mesh.triangles.size();
+    const auto finish = [&](Mesh out) -> Result<Mesh> {
+        if (!mesh.normals.empty()) CT_RETURN_IF_ERROR(compute_vertex_normals(out));
+        local.triangles_after = out.triangles.size();
+        if (stats != nullptr) *stats = local;
+        return out;
+    };
+    if (mesh.triangles.empty()) return finish(mesh);
+
+    CT_ASSIGN_OR_RETURN(const MeshReport before, check_mesh(mesh));
+    const bool closed_manifold = before.watertight() && before.manifold();
+
+    // Float positions relative to the centroid: meshoptimizer works in float, and the offsets
+    // from the origin may still be large.
+    Vec3 centroid = Vec3::Zero();
+    for (const Vec3& v : mesh.vertices) centroid += v;
+    centroid /= static_cast<double>(mesh.vertices.size());
+    std::vector<float> positions;
+    positions.reserve(mesh.vertices.size() * 3);
+    for (const Vec3& v : mesh.vertices)
+        for (int a = 0; a < 3; ++a) positions.push_back(static_cast<float>(v[a] - centroid[a]));
+    std::vector<unsigned int> indices;
+    indices.reserve(mesh.triangles.size() * 3);
+    for (const auto& t : mesh.triangles) indices.insert(indices.end(), t.begin(), t.end());
+
+    const float scale = meshopt_simplifyScale(positions.data(), mesh.vertices.size(), 3 * sizeof(float));
+    const size_t target_indices = options.target_triangles * 3;
+    float relative_error = options.max_error > 0 ? static_cast<float>(options.max_error / scale) : FLT_MAX;
+    const unsigned int flags = options.lock_border ? static_cast<unsigned int>(meshopt_SimplifyLockBorder) : 0u;
+
+    std::vector<unsigned int> simplified(indices.size());
+    for (int attempt = 1; attempt <= max_attempts; ++attempt) {
+        local.attempts = attempt;
+        float achieved = 0;
+        const size_t count = meshopt_simplify(simplified.data(), indices.data(), indices.size(), positions.data(),
+                                              mesh.vertices.size(), 3 * sizeof(float), target_indices, relative_error,
+                                              flags, &achieved);
+        Mesh out = compact(mesh, std::vector<unsigned int>(simplified.begin(), simplified.begin() + static_cast<std::ptrdiff_t>(count)));
+        local.estimated_error = static_cast<double>(achieved) * scale;
+
+        bool acceptable = true;
+        if (closed_manifold) {
+            CT_ASSIGN_OR_RETURN(const MeshReport after, check_mesh(out));
+            acceptable = after.watertight() && after.manifold();
+            local.topology_kept = acceptable;
+        }
+        if (acceptable) {
+            CT_ASSIGN_OR_RETURN(local.measured_error, measured_distance(mesh, out));
+            acceptable = options.max_error == 0 || local.measured_error <= options.max_error;
+        }
+        if (acceptable) return finish(std::move(out));
+        relative_error = std::min(relative_error, achieved) / 2;
+    }
+    // Nothing acceptable: the input itself is within any error of itself.
+    local.estimated_error = 0;
+    local.measured_error = 0;
+    local.topology_kept = true;
+    return finish(mesh);
+}
+
+}  // namespace contour
