@@ -29,20 +29,28 @@ std::string mutate(std::string text, std::mt19937_64& random)
         const size_t at = text.empty() ? 0 : pick(text.size() - 1);
         const char byte = kAlphabet[pick(kAlphabet.size() - 1)];
         switch (pick(5)) {
-        case 0:
-            if (!text.empty()) text[at] = byte;
-            break;
-        case 1: text.insert(text.begin() + static_cast<std::ptrdiff_t>(at), byte); break;
-        case 2: text.erase(at, 1 + pick(8)); break;
-        case 3: {  // repeat a line elsewhere: breaks contiguity and vertex order
-            const size_t start = text.rfind('\n', at);
-            const size_t begin = start == std::string::npos ? 0 : start + 1;
-            const std::string line = text.substr(begin, text.find('\n', begin) - begin);
-            text.insert(pick(text.size()), line + "\n");
-            break;
-        }
-        case 4: text.resize(at); break;
-        default: text.insert(at, std::string(1 + pick(3), byte)); break;
+            case 0:
+                if (!text.empty()) text[at] = byte;
+                break;
+            case 1:
+                text.insert(text.begin() + static_cast<std::ptrdiff_t>(at), byte);
+                break;
+            case 2:
+                text.erase(at, 1 + pick(8));
+                break;
+            case 3: {  // repeat a line elsewhere: breaks contiguity and vertex order
+                const size_t start = text.rfind('\n', at);
+                const size_t begin = start == std::string::npos ? 0 : start + 1;
+                const std::string line = text.substr(begin, text.find('\n', begin) - begin);
+                text.insert(pick(text.size()), line + "\n");
+                break;
+            }
+            case 4:
+                text.resize(at);
+                break;
+            default:
+                text.insert(at, std::string(1 + pick(3), byte));
+                break;
         }
     }
     return text;
@@ -52,7 +60,8 @@ std::string polylines_text(int dims)
 {
     std::string text = dims == 3 ? "polyline_id,x,y,z\n" : "polyline_id,x,y\n";
     const auto row = [&](int id, double x, double y) {
-        text += std::to_string(id) + "," + std::to_string(x) + "," + std::to_string(y) + (dims == 3 ? ",1000.25\n" : "\n");
+        text +=
+            std::to_string(id) + "," + std::to_string(x) + "," + std::to_string(y) + (dims == 3 ? ",1000.25\n" : "\n");
     };
     for (int i = 0; i < 6; ++i) row(1, 520000.0 + i, 6700000.0 + i * 0.5);
     for (int i = 0; i < 4; ++i) row(2, i == 3 ? 0.0 : i, i == 3 ? 0.0 : i * i);  // closed: ends where it starts
@@ -121,9 +130,8 @@ TEST(CsvRobustness, PolylinesNeverCrashAndAnswerValueOrOneLineError)
 
 TEST(CsvRobustness, LinesNeverCrashAndAnswerValueOrOneLineError)
 {
-    run(polylines_text(2), "LINES.csv", [](std::string_view text, std::string_view name) {
-        return check_polylines(io::parse_lines_csv(text, name));
-    });
+    run(polylines_text(2), "LINES.csv",
+        [](std::string_view text, std::string_view name) { return check_polylines(io::parse_lines_csv(text, name)); });
 }
 
 TEST(CsvRobustness, PinsNeverCrashAndAnswerValueOrOneLineError)

@@ -7,7 +7,10 @@
 namespace contour {
 namespace {
 
-Result<std::vector<Polyline2>> parse(std::string_view text) { return io::parse_lines_csv(text, "LINES.csv"); }
+Result<std::vector<Polyline2>> parse(std::string_view text)
+{
+    return io::parse_lines_csv(text, "LINES.csv");
+}
 
 TEST(LinesCsv, ReadsPixelPolylinesWithTheClosingRule)
 {

@@ -9,7 +9,10 @@
 namespace contour {
 namespace {
 
-std::string parse_message(std::string_view text) { return io::parse_normals_csv(text, "N.csv").status().message(); }
+std::string parse_message(std::string_view text)
+{
+    return io::parse_normals_csv(text, "N.csv").status().message();
+}
 
 TEST(NormalsCsv, OneRowPerVertexAndExactRoundTrip)
 {
@@ -58,7 +61,8 @@ TEST(NormalsCsv, WriterRefusesMismatchedOrNonFiniteInput)
 TEST(NormalsCsv, ReaderChecksLayout)
 {
     const std::string header = "polyline_id,vertex,x,y,z,nx,ny,nz\n";
-    EXPECT_EQ(parse_message("polyline_id,vertex,x,y,z\n"), "N.csv:1: header must be 'polyline_id,vertex,x,y,z,nx,ny,nz'");
+    EXPECT_EQ(parse_message("polyline_id,vertex,x,y,z\n"),
+              "N.csv:1: header must be 'polyline_id,vertex,x,y,z,nx,ny,nz'");
     EXPECT_EQ(parse_message(header + "1,0,0,0,0,0,0\n"), "N.csv:2: expected 8 fields, got 7");
     EXPECT_EQ(parse_message(header + "1,1,0,0,0,0,0,1\n"), "N.csv:2: expected vertex 0 of polyline 1, got 1");
     EXPECT_EQ(parse_message(header + "1,0,0,0,0,0,0,1\n1,2,0,0,0,0,0,1\n"),

@@ -9,9 +9,15 @@
 namespace contour {
 namespace {
 
-Result<std::vector<io::PinRecord>> parse(std::string_view text) { return io::parse_pins_csv(text, "PINS.csv"); }
+Result<std::vector<io::PinRecord>> parse(std::string_view text)
+{
+    return io::parse_pins_csv(text, "PINS.csv");
+}
 
-std::string parse_message(std::string_view text) { return parse(text).status().message(); }
+std::string parse_message(std::string_view text)
+{
+    return parse(text).status().message();
+}
 
 // Polyline 1: open, 4 vertices (segments start at 0, 1, 2). Polyline 2: closed, 3 vertices (0, 1, 2).
 std::vector<Polyline3> polylines()

@@ -1,21 +1,24 @@
+#include "contour/io/polyline_csv.hpp"
 #include "contour/atomic_file.hpp"
 #include "contour/io/csv_limits.hpp"
-#include "contour/io/polyline_csv.hpp"
 
 #include "../core/test_support.hpp"
 
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <fcntl.h>
-#include <limits>
 #include <sys/mman.h>
 #include <unistd.h>
+#include <cmath>
+#include <limits>
 
 namespace contour {
 namespace {
 
-Result<std::vector<Polyline3>> parse(std::string_view text) { return io::parse_polylines_csv(text, "P.csv"); }
+Result<std::vector<Polyline3>> parse(std::string_view text)
+{
+    return io::parse_polylines_csv(text, "P.csv");
+}
 
 void expect_error(std::string_view text, const std::string& message)
 {
@@ -211,7 +214,7 @@ TEST(PolylineCsv, FileErrorsAreIoAndOversizeIsRefusedBeforeReading)
     ASSERT_NE(mapping, MAP_FAILED);
     const auto oversize = parse(std::string_view(static_cast<const char*>(mapping), size));
     EXPECT_EQ(oversize.status().code(), Errc::out_of_memory);
-    EXPECT_EQ(oversize.status().message(), "P.csv: larger than the limit of 1073741824 bytes");
+    EXPECT_EQ(oversize.status().message(), "P.csv: larger than the limit of 268435456 bytes");
     ::munmap(mapping, size);
 }
 

@@ -24,7 +24,7 @@ TEST(Claudius, HorizonsAreOrderedAlongTheSectionWithUpwardNormals)
     ReferenceSet set;
     ASSERT_TRUE(parse_claudius_section(kSection, "claudius-XSection.csv", set).ok());
     ASSERT_EQ(set.polylines.size(), 2u);
-    EXPECT_EQ(set.description[0], "claudius-XSection Strati 0.000000");
+    EXPECT_EQ(set.description[0], "claudius-XSection Strati 0");
     EXPECT_EQ(set.horizon_value, (std::vector<double>{0, 60}));
     const auto& top = set.polylines[0].points;
     ASSERT_EQ(top.size(), 3u);
@@ -46,7 +46,8 @@ TEST(Claudius, HorizonsAreOrderedAlongTheSectionWithUpwardNormals)
 TEST(Claudius, DipsAreTurnedToPointUp)
 {
     ReferenceSet set;
-    ASSERT_TRUE(parse_claudius_dips("X;Y;Z;OrientX;OrientY;OrientZ;Cutoff\n1;2;3;0;0.6;-0.8;0.5\n", "dips.csv", set).ok());
+    ASSERT_TRUE(
+        parse_claudius_dips("X;Y;Z;OrientX;OrientY;OrientZ;Cutoff\n1;2;3;0;0.6;-0.8;0.5\n", "dips.csv", set).ok());
     ASSERT_EQ(set.orientations.size(), 1u);
     EXPECT_EQ(set.orientations[0].position, Vec3(1, 2, 3));
     EXPECT_TRUE(set.orientations[0].normal.isApprox(Vec3(0, -0.6, 0.8)));
@@ -60,7 +61,7 @@ TEST(Claudius, MalformedFilesAreRefused)
     EXPECT_EQ(message("X;Y;Z;Strati;Cutoff\n1;2;3;0\n1;3;3;0;0\n"), "s.csv:2: expected 5 fields, got 4");
     EXPECT_EQ(message("X;Y;Z;Strati;Cutoff\n1;2;3;0;0\n1;3;inf;0;0\n"), "s.csv:3: field 3 is not a finite number");
     EXPECT_EQ(message("X;Y;Z;Strati;Cutoff\n1;2;3;0;0\n1;3;3;0;0\n1;4;3;9;0\n"),
-              "s.csv: horizon Strati 9.000000 has fewer than 2 picks");
+              "s.csv: horizon Strati 9 has fewer than 2 picks");
 }
 
 // Z of a horizon at a distance s along the section, by linear interpolation.

@@ -73,8 +73,10 @@ TEST(Multitopo, MalformedFilesAreRefusedWithFileAndLine)
     EXPECT_EQ(message("1\n0 0 1 0\n2 1\n0 0 0\n1 0 0\n0 0 1 0\n"), "bad.contour:6: edge joins vertex 0 to itself");
     EXPECT_EQ(message("1\n0 0 1 0\n2 1\n0 0 0\n0 0 0\n0 1 1 0\n"), "bad.contour:6: edge has zero length");
     EXPECT_EQ(message("1\n0 0 0 0\n"), "bad.contour:2: plane normal is zero");
-    EXPECT_EQ(message("1\n0 0 1 0\n2 1\n0 0 0\n1 0\n"), "bad.contour:6: expected a vertex coordinate, got the end of the file");
-    EXPECT_EQ(message("1\n0 0 1 0\n2 1\n0 0 0\n1 nan 0\n"), "bad.contour:5: a vertex coordinate is not a finite number: 'nan'");
+    EXPECT_EQ(message("1\n0 0 1 0\n2 1\n0 0 0\n1 0\n"),
+              "bad.contour:6: expected a vertex coordinate, got the end of the file");
+    EXPECT_EQ(message("1\n0 0 1 0\n2 1\n0 0 0\n1 nan 0\n"),
+              "bad.contour:5: a vertex coordinate is not a finite number: 'nan'");
     EXPECT_EQ(message("1\n0 0 1 0\n2 1\n0 0 0\n1 0 0\n0 1 1 0\nextra\n"),
               "bad.contour:7: unexpected text after the last plane");
     EXPECT_EQ(message("1\n0 0 1 0\n99999999 1\n"), "bad.contour:3: the vertex count 99999999 is outside [0, 12]")
@@ -91,9 +93,12 @@ struct MultitopoFile {
 TEST(Multitopo, SharedFilesLoadWithConsistentOutwardDirections)
 {
     const auto root = testing::shared_data_dir();
-    if (root.empty() || !std::filesystem::is_directory(root / "multitopo")) GTEST_SKIP() << "no ../shared/data/multitopo";
-    const MultitopoFile files[] = {
-        {"liver.contour", 5, 1014}, {"mousebrain.contour", 6, 899}, {"mug.contour", 5, 1083}, {"ringc.contour", 4, 274}};
+    if (root.empty() || !std::filesystem::is_directory(root / "multitopo"))
+        GTEST_SKIP() << "no ../shared/data/multitopo";
+    const MultitopoFile files[] = {{"liver.contour", 5, 1014},
+                                   {"mousebrain.contour", 6, 899},
+                                   {"mug.contour", 5, 1083},
+                                   {"ringc.contour", 4, 274}};
     for (const MultitopoFile& expected : files) {
         SCOPED_TRACE(expected.file);
         const auto set = load_multitopo((root / "multitopo" / expected.file).string());
@@ -115,7 +120,8 @@ TEST(Multitopo, SharedFilesLoadWithConsistentOutwardDirections)
 TEST(Multitopo, SharedFilesPerMaterialAreClosedAndConsistentToo)
 {
     const auto root = testing::shared_data_dir();
-    if (root.empty() || !std::filesystem::is_directory(root / "multitopo")) GTEST_SKIP() << "no ../shared/data/multitopo";
+    if (root.empty() || !std::filesystem::is_directory(root / "multitopo"))
+        GTEST_SKIP() << "no ../shared/data/multitopo";
     const auto set = load_multitopo((root / "multitopo" / "liver.contour").string(), 3);
     ASSERT_TRUE(set.ok()) << set.status().to_string();
     expect_well_formed(*set, 1e-4);

@@ -101,8 +101,8 @@ inline double loop_area(const Polyline3& loop, const Vec3& normal)
 {
     double twice = 0.0;
     for (size_t j = 0; j < loop.points.size(); ++j) {
-        twice += normal.dot((loop.points[j] - loop.points[0]).cross(loop.points[(j + 1) % loop.points.size()] -
-                                                                     loop.points[0]));
+        twice += normal.dot(
+            (loop.points[j] - loop.points[0]).cross(loop.points[(j + 1) % loop.points.size()] - loop.points[0]));
     }
     return 0.5 * twice;
 }

@@ -15,8 +15,7 @@ constexpr std::string_view kFieldNames[] = {"x", "y", "z", "nx", "ny", "nz"};
 
 }  // namespace
 
-Result<std::string> format_normals_csv(std::span<const Polyline3> polylines,
-                                       std::span<const std::vector<Vec3>> normals)
+Result<std::string> format_normals_csv(std::span<const Polyline3> polylines, std::span<const std::vector<Vec3>> normals)
 {
     const auto refuse = [](const std::string& problem) { return Status::error(Errc::invalid_argument, problem); };
     if (normals.size() != polylines.size()) {

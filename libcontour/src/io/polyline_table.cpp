@@ -20,7 +20,10 @@ constexpr std::string_view table_header()
     }
 }
 
-std::string polyline_name(int64_t id) { return "polyline " + std::to_string(id); }
+std::string polyline_name(int64_t id)
+{
+    return "polyline " + std::to_string(id);
+}
 
 // Applies the closing rule to a polyline whose rows are all read.
 template <class Polyline>

@@ -59,12 +59,18 @@ Result<std::vector<std::vector<double>>> read_rows(std::string_view text, std::s
         }
         const size_t expected = static_cast<size_t>(std::count(header.begin(), header.end(), ';')) + 1;
         if (values.size() != expected) {
-            return error_at(name, line, "expected " + std::to_string(expected) + " fields, got " +
-                                            std::to_string(values.size()));
+            return error_at(name, line,
+                            "expected " + std::to_string(expected) + " fields, got " + std::to_string(values.size()));
         }
     }
     if (line == 0) return error_at(name, 1, "header must be '" + std::string(header) + "'");
     return rows;
+}
+
+std::string shortest(double value)
+{
+    char buffer[32];
+    return std::string(buffer, std::to_chars(buffer, buffer + sizeof(buffer), value).ptr);
 }
 
 }  // namespace
@@ -98,8 +104,8 @@ Status parse_claudius_section(std::string_view text, std::string_view name, Refe
     const std::string stem = std::filesystem::path(name).stem().string();
     for (auto& [strati, points] : horizons) {
         if (points.size() < 2) {
-            return Status::error(Errc::parse, std::string(name) + ": horizon Strati " + std::to_string(strati) +
-                                                  " has fewer than 2 picks");
+            return Status::error(
+                Errc::parse, std::string(name) + ": horizon Strati " + shortest(strati) + " has fewer than 2 picks");
         }
         std::stable_sort(points.begin(), points.end(), [&](const Vec3& a, const Vec3& b) {
             return (a - origin).dot(direction) < (b - origin).dot(direction);
@@ -108,7 +114,7 @@ Status parse_claudius_section(std::string_view text, std::string_view name, Refe
         for (size_t j = 0; j + 1 < points.size(); ++j) {
             const Vec3 left = detail::left_perpendicular(normal, points[j], points[j + 1]);
             if (left.z() == 0.0) {
-                return Status::error(Errc::parse, std::string(name) + ": horizon Strati " + std::to_string(strati) +
+                return Status::error(Errc::parse, std::string(name) + ": horizon Strati " + shortest(strati) +
                                                       " has a vertical or zero-length step");
             }
             up.push_back(left.z() > 0.0 ? left : Vec3(-left));
@@ -119,7 +125,7 @@ Status parse_claudius_section(std::string_view text, std::string_view name, Refe
         set.outward_in_plane.push_back(std::move(up));
         set.plane_normal.push_back(normal);
         set.plane_index.push_back(section);
-        set.description.push_back(stem + " Strati " + std::to_string(strati));
+        set.description.push_back(stem + " Strati " + shortest(strati));
         set.horizon_value.push_back(strati);
     }
     return Status::success();

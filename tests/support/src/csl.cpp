@@ -22,8 +22,8 @@ bool parse_loop_header(std::string_view token, LoopHeader& header)
     const size_t h = token.find('h');
     if (!detail::parse_whole_integer(token.substr(0, h), header.vertex_count)) return false;
     header.parent = -1;
-    return h == std::string_view::npos || (detail::parse_whole_integer(token.substr(h + 1), header.parent) &&
-                                           header.parent >= 0);
+    return h == std::string_view::npos ||
+           (detail::parse_whole_integer(token.substr(h + 1), header.parent) && header.parent >= 0);
 }
 
 }  // namespace
@@ -41,7 +41,8 @@ Result<ReferenceSet> parse_csl(std::string_view text, std::string_view name)
 
     for (int64_t plane = 0; plane < plane_count; ++plane) {
         CT_ASSIGN_OR_RETURN(const int64_t plane_id, tokens.integer("a plane id", 0, kMaxPlanes));
-        CT_ASSIGN_OR_RETURN(const int64_t vertex_count, tokens.integer("the vertex count", 0, tokens.remaining_bytes()));
+        CT_ASSIGN_OR_RETURN(const int64_t vertex_count,
+                            tokens.integer("the vertex count", 0, tokens.remaining_bytes()));
         CT_ASSIGN_OR_RETURN(const int64_t loop_count, tokens.integer("the loop count", 0, tokens.remaining_bytes()));
         Vec3 normal;
         for (int axis = 0; axis < 3; ++axis) {
@@ -63,8 +64,10 @@ Result<ReferenceSet> parse_csl(std::string_view text, std::string_view name)
             CT_ASSIGN_OR_RETURN(const std::string_view header_token, tokens.word("a loop header"));
             LoopHeader header;
             if (!parse_loop_header(header_token, header) || header.vertex_count < 3 || header.parent >= loop_count) {
-                return tokens.error("loop header must be <vertices>[h<parent>] with at least 3 vertices and a parent "
-                                    "among the plane's loops: '" + std::string(header_token.substr(0, 40)) + "'");
+                return tokens.error(
+                    "loop header must be <vertices>[h<parent>] with at least 3 vertices and a parent "
+                    "among the plane's loops: '" +
+                    std::string(header_token.substr(0, 40)) + "'");
             }
             CT_RETURN_IF_ERROR(tokens.integer("a loop label", 0, kMaxPlanes).status());  // not needed: holes say h
             Polyline3 polyline;

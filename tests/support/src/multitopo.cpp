@@ -18,7 +18,9 @@ constexpr int64_t kMaxLabel = 1000000;
 Result<ReferenceSet> parse_multitopo(std::string_view text, std::string_view name, int32_t material)
 {
     detail::TextTokens tokens(text, name);
-    const auto in_body = [material](int64_t label) { return material == kAllMaterials ? label != 0 : label == material; };
+    const auto in_body = [material](int64_t label) {
+        return material == kAllMaterials ? label != 0 : label == material;
+    };
 
     ReferenceSet set;
     set.name = std::filesystem::path(name).stem().string();
@@ -33,7 +35,8 @@ Result<ReferenceSet> parse_multitopo(std::string_view text, std::string_view nam
         if (normal.norm() == 0.0) return tokens.error("plane normal is zero");
         normal.normalize();
 
-        CT_ASSIGN_OR_RETURN(const int64_t vertex_count, tokens.integer("the vertex count", 0, tokens.remaining_bytes()));
+        CT_ASSIGN_OR_RETURN(const int64_t vertex_count,
+                            tokens.integer("the vertex count", 0, tokens.remaining_bytes()));
         CT_ASSIGN_OR_RETURN(const int64_t edge_count, tokens.integer("the edge count", 0, tokens.remaining_bytes()));
         std::vector<Vec3> vertices;
         for (int64_t v = 0; v < vertex_count; ++v) {
@@ -51,7 +54,8 @@ Result<ReferenceSet> parse_multitopo(std::string_view text, std::string_view nam
             CT_ASSIGN_OR_RETURN(const int64_t label_a, tokens.integer("a material label", 0, kMaxLabel));
             CT_ASSIGN_OR_RETURN(const int64_t label_b, tokens.integer("a material label", 0, kMaxLabel));
             if (from == to) return tokens.error("edge joins vertex " + std::to_string(from) + " to itself");
-            if (label_a == label_b) return tokens.error("edge has material " + std::to_string(label_a) + " on both sides");
+            if (label_a == label_b)
+                return tokens.error("edge has material " + std::to_string(label_a) + " on both sides");
             if (in_body(label_a) == in_body(label_b)) continue;  // inside the body, or outside it
             const Vec3 left = detail::left_perpendicular(normal, vertices[from], vertices[to]);
             if (left.isZero()) return tokens.error("edge has zero length");

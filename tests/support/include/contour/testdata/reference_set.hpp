@@ -29,10 +29,10 @@ struct ReferenceSet {
     // the body. For open surfaces (Claudius): to the younger, upper side.
     std::vector<std::vector<Vec3>> outward_in_plane;
 
-    std::vector<Vec3> plane_normal;     // per polyline: unit normal of its plane
-    std::vector<int32_t> plane_index;   // per polyline: 0-based plane (section) in the source
+    std::vector<Vec3> plane_normal;        // per polyline: unit normal of its plane
+    std::vector<int32_t> plane_index;      // per polyline: 0-based plane (section) in the source
     std::vector<std::string> description;  // per polyline: where it came from, for messages
-    std::vector<double> horizon_value;  // per polyline: Claudius's Strati (larger = older); empty otherwise
+    std::vector<double> horizon_value;     // per polyline: Claudius's Strati (larger = older); empty otherwise
 
     std::vector<OrientationRecord> orientations;  // Claudius's dips; empty otherwise
 };
