@@ -5,5 +5,6 @@ contour_add_gtest(normals_tests PREFIX normals.
     estimator_test.cpp
     network_test.cpp
     segment_distance_test.cpp
-  LIBS contour_core)
+    shared_data_test.cpp
+  LIBS contour_core contour_test_support)
 target_include_directories(normals_tests PRIVATE ${PROJECT_SOURCE_DIR}/libcontour/src)

@@ -42,7 +42,7 @@ int32_t middle_segment(const EstimatorState& s, int32_t piece)
 }
 
 void analyse_component(const EstimatorState& s, int32_t component, std::vector<int32_t>& parent,
-                       std::vector<Doubt>& doubts, std::vector<PinSuggestion>& suggestions)
+                       std::vector<int32_t>& cluster_slot, std::vector<Doubt>& doubts, std::vector<PinSuggestion>& suggestions)
 {
     const ComponentState& c = s.components[static_cast<size_t>(component)];
     const int32_t anchor = s.anchor_of(component);
@@ -76,7 +76,10 @@ void analyse_component(const EstimatorState& s, int32_t component, std::vector<i
     std::vector<int32_t> variables = c.nodes;
     variables.push_back(anchor);
     for (int32_t piece : c.pieces) variables.push_back(s.piece_variable(piece));
-    for (int32_t v : variables) parent[static_cast<size_t>(v)] = v;
+    for (int32_t v : variables) {
+        parent[static_cast<size_t>(v)] = v;
+        cluster_slot[static_cast<size_t>(v)] = -1;
+    }
     for (const Relation& r : c.sorted) {
         if (r.confidence < kConfidentLink) break;  // sorted strongest first
         const int32_t a = find(parent, r.a);
@@ -93,10 +96,12 @@ void analyse_component(const EstimatorState& s, int32_t component, std::vector<i
     std::vector<Cluster> clusters;
     auto cluster_of_variable = [&](int32_t v) -> Cluster& {
         const int32_t root = find(parent, v);
-        for (Cluster& k : clusters)
-            if (k.root == root) return k;
-        clusters.push_back({root});
-        return clusters.back();
+        int32_t& slot = cluster_slot[static_cast<size_t>(root)];
+        if (slot < 0) {
+            slot = static_cast<int32_t>(clusters.size());
+            clusters.push_back({root});
+        }
+        return clusters[static_cast<size_t>(slot)];
     };
     for (int32_t piece : c.pieces) {
         const auto& controls = s.controls[static_cast<size_t>(piece)];
@@ -161,7 +166,9 @@ void report_doubts(const EstimatorState& s, std::vector<Doubt>& doubts, std::vec
     doubts.clear();
     suggestions.clear();
     std::vector<int32_t> parent(s.parent.size());
-    for (int32_t c = 0; c < static_cast<int32_t>(s.components.size()); ++c) analyse_component(s, c, parent, doubts, suggestions);
+    std::vector<int32_t> cluster_slot(s.parent.size(), -1);
+    for (int32_t c = 0; c < static_cast<int32_t>(s.components.size()); ++c)
+        analyse_component(s, c, parent, cluster_slot, doubts, suggestions);
     std::stable_sort(doubts.begin(), doubts.end(), [](const Doubt& a, const Doubt& b) { return a.severity > b.severity; });
     std::stable_sort(suggestions.begin(), suggestions.end(),
                      [](const PinSuggestion& a, const PinSuggestion& b) { return a.score > b.score; });

@@ -44,6 +44,10 @@ struct EstimatorState {
     std::vector<std::vector<Control>> controls;
     std::vector<std::vector<Relation>> piece_relations;
     std::vector<std::vector<Vec3>> piece_normals;  // oriented, per segment of the piece
+    // The control signs piece_normals were interpolated with: when only the
+    // overall sign changes, the normals are negated instead of recomputed
+    // (interpolation is odd in the signs, so the result is the same to the bit).
+    std::vector<std::vector<int8_t>> piece_signs;
     std::vector<ComponentState> components;
 
     std::vector<int32_t> parent;

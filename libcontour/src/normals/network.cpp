@@ -33,6 +33,8 @@ Result<WorkingPolyline> clean_polyline(const Polyline3& line, double duplicate_d
                                  where(line) + " vertex " + std::to_string(i) + " has a non-finite coordinate");
     }
     w.vertex_of_input.resize(line.points.size());
+    w.points.reserve(line.points.size());
+    w.segment_original.reserve(line.points.size());
     for (size_t i = 0; i < line.points.size(); ++i) {
         const Vec3& p = line.points[i];
         if (!w.points.empty() && (p - w.points.back()).norm() <= duplicate_distance) {
@@ -70,7 +72,8 @@ void fit_plane(WorkingPolyline& w)
     mean /= static_cast<double>(w.points.size());
     Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
     for (const Vec3& p : w.points) cov += (p - mean) * (p - mean).transpose();
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(cov);
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
+    solver.computeDirect(cov);
     const Eigen::Vector3d values = solver.eigenvalues().cwiseMax(0.0);
     w.plane_normal = solver.eigenvectors().col(0);
     // Planar and not straight: out-of-plane spread small against the second axis,
@@ -82,6 +85,8 @@ void subdivide_long_segments(WorkingPolyline& w, double max_length)
 {
     std::vector<Vec3> points;
     std::vector<int32_t> origin;
+    points.reserve(w.points.size());
+    origin.reserve(w.points.size());
     std::vector<int32_t> new_index(w.points.size());
     const int32_t segments = w.segment_count();
     for (int32_t s = 0; s < static_cast<int32_t>(w.points.size()); ++s) {
@@ -117,6 +122,7 @@ std::vector<Crossing> find_crossings(const std::vector<WorkingPolyline>& lines, 
 {
     std::vector<SegmentRef> segments;
     std::vector<Eigen::AlignedBox3d> boxes;
+    std::vector<int32_t> group;
     for (int32_t l = 0; l < static_cast<int32_t>(lines.size()); ++l) {
         const WorkingPolyline& w = lines[static_cast<size_t>(l)];
         for (int32_t s = 0; s < w.segment_count(); ++s) {
@@ -126,13 +132,13 @@ std::vector<Crossing> find_crossings(const std::vector<WorkingPolyline>& lines, 
             box.max().array() += 0.5 * tolerance;
             segments.push_back({l, s});
             boxes.push_back(box);
+            group.push_back(l);
         }
     }
     std::vector<Crossing> crossings;
-    for_each_overlapping_pair(boxes, cell, [&](size_t i, size_t j) {
+    for_each_overlapping_pair(boxes, group, cell, [&](size_t i, size_t j) {
         const SegmentRef a = segments[i];
         const SegmentRef b = segments[j];
-        if (a.polyline == b.polyline) return;  // a section does not cross itself
         const WorkingPolyline& la = lines[static_cast<size_t>(a.polyline)];
         const WorkingPolyline& lb = lines[static_cast<size_t>(b.polyline)];
         const SegmentClosest c = closest_points(la.segment_start(a.segment), la.segment_end(a.segment),
@@ -170,7 +176,7 @@ std::vector<double> cumulative_lengths(const WorkingPolyline& w)
 std::vector<int32_t> cluster_crossings(const std::vector<Crossing>& crossings, double tolerance,
                                        std::vector<Vec3>& seeds)
 {
-    PointGrid grid(tolerance);
+    PointGrid grid(tolerance, crossings.size());
     std::vector<int32_t> node_of(crossings.size(), -1);
     for (size_t c = 0; c < crossings.size(); ++c) {
         const int32_t near = grid.nearest_within(crossings[c].point, tolerance, seeds);
@@ -207,6 +213,9 @@ void insert_splits(WorkingPolyline& w, const std::vector<SplitRequest>& requests
     std::vector<Vec3> points;
     std::vector<int32_t> origin;
     std::vector<int32_t> node_of_vertex;
+    points.reserve(w.points.size() + interior.size());
+    origin.reserve(w.points.size() + interior.size());
+    node_of_vertex.reserve(w.points.size() + interior.size());
     std::vector<int32_t> new_index(w.points.size());
     size_t next = 0;
     for (int32_t v = 0; v < n; ++v) {
@@ -350,7 +359,7 @@ Result<Network> build_network(const std::vector<Polyline3>& polylines, const Net
         !std::isfinite(settings.max_segment_length))
         return Status::error(Errc::invalid_argument, "tolerance and segment length must be finite and not negative");
     net.tolerance = settings.tolerance > 0.0 ? settings.tolerance : 0.005 * net.diagonal;
-    const double max_length = settings.max_segment_length > 0.0 ? settings.max_segment_length : 0.02 * net.diagonal;
+    const double max_length = settings.max_segment_length > 0.0 ? settings.max_segment_length : 0.05 * net.diagonal;
     const double duplicate_distance = 1e-9 * net.diagonal;
 
     size_t vertex_count = 0;

@@ -76,7 +76,7 @@ struct Network {
 
 struct NetworkSettings {
     double tolerance = 0.0;           // 0: 0.5 % of the diagonal
-    double max_segment_length = 0.0;  // 0: 2 % of the diagonal
+    double max_segment_length = 0.0;  // 0: 5 % of the diagonal
 };
 
 // Validates (finite coordinates, at least two distinct vertices, unique ids)

@@ -89,7 +89,10 @@ NodeEstimate estimate_node(const Network& net, int32_t node_index, const NodePca
         estimate.normal = net.polylines[static_cast<size_t>(net.pieces[static_cast<size_t>(node.ends.front().piece)].polyline)].plane_normal;
         return estimate;
     }
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(scatter);
+    // The closed-form 3 x 3 solver: plenty accurate for a normal, and several
+    // times faster than the iterative one.
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
+    solver.computeDirect(scatter);
     const Eigen::Vector3d lambda = solver.eigenvalues().cwiseMax(0.0);
     estimate.normal = solver.eigenvectors().col(0);
     if (lambda(2) <= 0.0 || lambda(1) <= 1e-12 * lambda(2)) {

@@ -42,6 +42,7 @@ void build_piece(EstimatorState& s, int32_t piece)
     std::vector<Control>& controls = s.controls[static_cast<size_t>(piece)];
     controls = piece_controls(s.net, piece, s.node_estimates, pins, s.frames[static_cast<size_t>(piece)],
                               s.piece_variable(piece));
+    s.piece_signs[static_cast<size_t>(piece)].clear();  // controls changed: interpolate afresh
     std::vector<Relation>& relations = s.piece_relations[static_cast<size_t>(piece)];
     relations.clear();
     auto relate = [&](const Control& x, const Control& y, int32_t order) {
@@ -98,6 +99,13 @@ double global_sign_score(const EstimatorState& s, const ComponentState& c)
     return closed_score;
 }
 
+bool has_pin_control(const std::vector<Control>& controls)
+{
+    for (const Control& c : controls)
+        if (c.kind == ControlKind::pin) return true;
+    return false;
+}
+
 void orient_component(EstimatorState& s, int32_t component)
 {
     ComponentState& c = s.components[static_cast<size_t>(component)];
@@ -135,20 +143,35 @@ void orient_component(EstimatorState& s, int32_t component)
 
     const PinLookup pins = s.pin_lookup();
     std::vector<Control> oriented;
+    std::vector<int8_t> signs;
     for (int32_t piece : c.pieces) {
-        oriented = s.controls[static_cast<size_t>(piece)];
-        for (Control& control : oriented)
-            control.code *= s.outcome.sign[static_cast<size_t>(s.variable_of(control, component))];
-        interpolate_piece(s.net, piece, oriented, s.frames[static_cast<size_t>(piece)], pins,
-                          s.piece_normals[static_cast<size_t>(piece)]);
+        const auto& controls = s.controls[static_cast<size_t>(piece)];
+        signs.resize(controls.size());
+        for (size_t k = 0; k < controls.size(); ++k)
+            signs[k] = s.outcome.sign[static_cast<size_t>(s.variable_of(controls[k], component))];
+        std::vector<int8_t>& before = s.piece_signs[static_cast<size_t>(piece)];
+        std::vector<Vec3>& normals = s.piece_normals[static_cast<size_t>(piece)];
+        if (before == signs && !normals.empty()) continue;
+        bool negated = before.size() == signs.size() && !normals.empty() && !signs.empty();
+        for (size_t k = 0; negated && k < signs.size(); ++k) negated = before[k] == -signs[k];
+        if (negated && !has_pin_control(controls)) {
+            for (Vec3& n : normals) n = -n;
+        } else {
+            oriented = controls;
+            for (size_t k = 0; k < oriented.size(); ++k) oriented[k].code *= signs[k];
+            interpolate_piece(s.net, piece, oriented, s.frames[static_cast<size_t>(piece)], pins, normals);
+        }
+        before = signs;
     }
     if (c.anchored) return;
     const double score = global_sign_score(s, c);
     c.margin = std::abs(score);
     if (score >= 0.0) return;
     for (int32_t v : variables) s.outcome.sign[static_cast<size_t>(v)] = static_cast<int8_t>(-s.outcome.sign[static_cast<size_t>(v)]);
-    for (int32_t piece : c.pieces)
+    for (int32_t piece : c.pieces) {
         for (Vec3& n : s.piece_normals[static_cast<size_t>(piece)]) n = -n;
+        for (int8_t& sign : s.piece_signs[static_cast<size_t>(piece)]) sign = static_cast<int8_t>(-sign);
+    }
 }
 
 // Rebuilds the sorted relation list of a component from its pieces' lists,
@@ -342,6 +365,7 @@ Result<NormalEstimator> NormalEstimator::create(std::vector<Polyline3> polylines
     s.controls.assign(s.net.pieces.size(), {});
     s.piece_relations.assign(s.net.pieces.size(), {});
     s.piece_normals.assign(s.net.pieces.size(), {});
+    s.piece_signs.assign(s.net.pieces.size(), {});
     s.components.assign(static_cast<size_t>(s.net.component_count), {});
     for (int32_t p = 0; p < static_cast<int32_t>(s.net.pieces.size()); ++p) {
         ComponentState& c = s.components[static_cast<size_t>(s.net.component_of_piece[static_cast<size_t>(p)])];

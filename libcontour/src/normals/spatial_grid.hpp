@@ -28,42 +28,48 @@ inline CellCoord cell_of(const Vec3& p, const Vec3& origin, double cell)
             static_cast<int32_t>(std::floor(q.z()))};
 }
 
-// Calls visit(i, j), i < j, once for every pair of boxes that overlap. Each
+// Calls visit(i, j), i < j, once for every pair of boxes of different groups
+// (a polyline does not cross itself) that overlap. Each
 // pair is reported from the one cell holding the low corner of its overlap.
+// Cells are packed into one 64-bit key (21 bits an axis) so that sorting the
+// (cell, box) entries is a sort of plain integers.
 template <class Visit>
-void for_each_overlapping_pair(const std::vector<Eigen::AlignedBox3d>& boxes, double cell, Visit&& visit)
+void for_each_overlapping_pair(const std::vector<Eigen::AlignedBox3d>& boxes, const std::vector<int32_t>& group,
+                               double cell, Visit&& visit)
 {
     if (boxes.empty()) return;
     Eigen::AlignedBox3d all;
     for (const auto& b : boxes) all.extend(b);
     const Vec3 origin = all.min();
-    struct Entry {
-        CellCoord cell;
-        int32_t box;
+    constexpr double kMaxCells = double(1 << 20);
+    cell = std::max(cell, all.diagonal().maxCoeff() / kMaxCells);
+    auto key_of = [&](const CellCoord& c) {
+        return (static_cast<uint64_t>(c.x) << 42) | (static_cast<uint64_t>(c.y) << 21) | static_cast<uint64_t>(c.z);
     };
-    std::vector<Entry> entries;
-    entries.reserve(boxes.size() * 2);
+    std::vector<std::pair<uint64_t, int32_t>> entries;
+    entries.reserve(boxes.size() * 3);
     for (size_t i = 0; i < boxes.size(); ++i) {
         const CellCoord lo = cell_of(boxes[i].min(), origin, cell);
         const CellCoord hi = cell_of(boxes[i].max(), origin, cell);
         for (int32_t x = lo.x; x <= hi.x; ++x)
             for (int32_t y = lo.y; y <= hi.y; ++y)
-                for (int32_t z = lo.z; z <= hi.z; ++z) entries.push_back({{x, y, z}, static_cast<int32_t>(i)});
+                for (int32_t z = lo.z; z <= hi.z; ++z) entries.emplace_back(key_of({x, y, z}), static_cast<int32_t>(i));
     }
-    std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
-        return a.cell < b.cell || (a.cell == b.cell && a.box < b.box);
+    std::sort(entries.begin(), entries.end(), [](const auto& x, const auto& y) {
+        return x.first < y.first || (x.first == y.first && x.second < y.second);
     });
     for (size_t begin = 0; begin < entries.size();) {
         size_t end = begin + 1;
-        while (end < entries.size() && entries[end].cell == entries[begin].cell) ++end;
+        while (end < entries.size() && entries[end].first == entries[begin].first) ++end;
         for (size_t a = begin; a < end; ++a)
             for (size_t b = a + 1; b < end; ++b) {
-                const auto& ba = boxes[static_cast<size_t>(entries[a].box)];
-                const auto& bb = boxes[static_cast<size_t>(entries[b].box)];
+                if (group[static_cast<size_t>(entries[a].second)] == group[static_cast<size_t>(entries[b].second)]) continue;
+                const auto& ba = boxes[static_cast<size_t>(entries[a].second)];
+                const auto& bb = boxes[static_cast<size_t>(entries[b].second)];
                 if (!ba.intersects(bb)) continue;
                 const Vec3 low = ba.min().cwiseMax(bb.min());
-                if (!(cell_of(low, origin, cell) == entries[begin].cell)) continue;
-                visit(static_cast<size_t>(entries[a].box), static_cast<size_t>(entries[b].box));
+                if (key_of(cell_of(low, origin, cell)) != entries[begin].first) continue;
+                visit(static_cast<size_t>(entries[a].second), static_cast<size_t>(entries[b].second));
             }
         begin = end;
     }
@@ -72,7 +78,7 @@ void for_each_overlapping_pair(const std::vector<Eigen::AlignedBox3d>& boxes, do
 // Points in cells of the query radius: nearest_within looks at 27 cells.
 class PointGrid {
 public:
-    explicit PointGrid(double cell) : cell_(cell) {}
+    PointGrid(double cell, size_t expected) : cell_(cell) { cells_.reserve(expected); }
 
     void insert(const Vec3& p, int32_t index) { cells_[key(cell_of(p, Vec3::Zero(), cell_))].push_back(index); }
 
