@@ -1,1 +1,13 @@
-# tests/model
+# tests/model: constraints, the dense and partition-of-unity RBF solvers, model updates.
+contour_add_gtest(model_tests PREFIX model.
+  SOURCES
+    constraints_test.cpp
+    dense_rbf_test.cpp
+    growing_cholesky_test.cpp
+    kd_tree_test.cpp
+    partition_test.cpp
+    rbf_model_test.cpp
+    rbf_updates_test.cpp
+  LIBS contour_core)
+# The solver tests reach the internal headers of libcontour/src/model.
+target_include_directories(model_tests PRIVATE ${PROJECT_SOURCE_DIR}/libcontour/src/model)

@@ -1,3 +1,12 @@
 # Sources of the model module (paths relative to libcontour/).
 target_sources(contour_core PRIVATE
+    src/model/constraints.cpp
+    src/model/dense_rbf.cpp
+    src/model/growing_cholesky.cpp
+    src/model/kd_tree.cpp
+    src/model/partition_cells.cpp
+    src/model/partition_of_unity.cpp
+    src/model/rbf_model.cpp
+    src/model/rbf_terms.cpp
+    src/model/sphere_tree.cpp
 )

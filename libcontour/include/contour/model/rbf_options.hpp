@@ -1,0 +1,50 @@
+// How the RBF interpolant is solved: kernel, solver, partition of unity, progress.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+
+namespace contour {
+
+// Values are stable (they will cross the C ABI).
+enum class RbfKernel : int32_t {
+    cubic = 0,   // phi(r) = r^3, conditionally positive definite of order 2: smooth (C2) surfaces
+    linear = 1,  // phi(r) = r, the 3D biharmonic spline of Carr et al.: C0 at the centres
+};
+
+enum class RbfSolver : int32_t {
+    automatic = 0,           // dense up to SolveOptions::automatic_dense_max constraints, else partition of unity
+    dense = 1,               // exact global interpolant; refuses more than SolveOptions::dense_limit constraints
+    partition_of_unity = 2,  // local dense solves on overlapping spheres, blended with Wendland weights
+};
+
+// Called with the fraction of the work done, in [0, 1]; returning false cancels (Errc::cancelled).
+using ProgressFn = std::function<bool(double fraction)>;
+
+struct PartitionOptions {
+    // A cell whose support sphere holds more constraints than this is split into eight.
+    size_t max_points = 300;
+    // A leaf's local interpolant uses every constraint in its support and, where that is fewer than
+    // min_points or flat, the nearest ones beyond until it is neither. Flat: the spread across the
+    // best-fit plane is below min_thickness times the smaller of the support radius and the data's
+    // extent (one section alone leaves the linear polynomial undetermined across its plane).
+    size_t min_points = 100;
+    double min_thickness = 0.05;
+    // Support radius over the cell's half diagonal; > 1 so that neighbouring supports overlap.
+    double overlap = 1.2;
+};
+
+struct SolveOptions {
+    RbfKernel kernel = RbfKernel::cubic;
+    RbfSolver solver = RbfSolver::automatic;
+    // The dense solver never builds a matrix for more constraints than this (Errc::out_of_memory beyond).
+    size_t dense_limit = 4000;
+    size_t automatic_dense_max = 1500;
+    PartitionOptions partition;
+    // A system whose estimated reciprocal condition number is below this is refused (Errc::numerical).
+    double min_rcond = 1e-14;
+    ProgressFn progress;
+};
+
+}  // namespace contour

@@ -1,0 +1,242 @@
+#include "contour/model/constraints.hpp"
+
+#include "kd_tree.hpp"
+
+#include <cmath>
+#include <string>
+#include <unordered_set>
+
+namespace contour {
+namespace {
+
+std::string polyline_name(const OrientedPolyline& polyline) { return "polyline " + std::to_string(polyline.line.id); }
+
+bool finite(const Vec3& v) { return v.allFinite(); }
+
+// An on-surface sample before merging, in the local frame.
+struct Sample {
+    Vec3 position;
+    Vec3 normal;  // unit
+    int64_t polyline_id;
+    uint32_t index;
+};
+
+Vec3 blend_normals(const Vec3& a, const Vec3& b, double t)
+{
+    const Vec3 n = (1 - t) * a + t * b;
+    const double length = n.norm();
+    // Opposite vertex normals (a bad input, not ours to fix) give no direction: take the nearer one.
+    if (length < 1e-6) return t < 0.5 ? a : b;
+    return n / length;
+}
+
+// Samples every vertex and, on segments longer than the spacing, evenly spaced points between.
+void sample_polyline(const OrientedPolyline& polyline, const ModelFrame& frame, std::vector<Sample>& out)
+{
+    const auto& points = polyline.line.points;
+    const size_t count = points.size();
+    uint32_t index = 0;
+    auto emit = [&](const Vec3& local, const Vec3& normal) {
+        out.push_back({local, normal, polyline.line.id, index++});
+    };
+    auto vertex = [&](size_t i) { return frame.to_local(points[i]); };
+    auto normal = [&](size_t i) -> Vec3 { return polyline.normals[i].normalized(); };
+
+    const size_t segments = polyline.line.segment_count();
+    if (segments == 0) {
+        emit(vertex(0), normal(0));
+        return;
+    }
+    for (size_t s = 0; s < segments; ++s) {
+        const size_t a = s, b = (s + 1) % count;
+        const Vec3 pa = vertex(a), pb = vertex(b);
+        const Vec3 na = normal(a), nb = normal(b);
+        emit(pa, na);
+        const double length = (points[b] - points[a]).norm();
+        const auto pieces = static_cast<size_t>(std::ceil(length / frame.spacing));
+        for (size_t j = 1; j < pieces; ++j) {
+            const double t = static_cast<double>(j) / static_cast<double>(pieces);
+            emit(pa + t * (pb - pa), blend_normals(na, nb, t));
+        }
+    }
+    if (!polyline.line.closed) emit(vertex(count - 1), normal(count - 1));
+}
+
+// The number of samples sample_polyline would emit, computed before anything is allocated.
+double sample_count(const OrientedPolyline& polyline, double spacing)
+{
+    const auto& points = polyline.line.points;
+    const size_t segments = polyline.line.segment_count();
+    double count = polyline.line.closed ? 0 : 1;
+    for (size_t s = 0; s < segments; ++s) {
+        const double length = (points[(s + 1) % points.size()] - points[s]).norm();
+        count += std::max(1.0, std::ceil(length / spacing));
+    }
+    return count;
+}
+
+// Carr et al.'s rule: an off-surface point must be nearer to its own sample than to any other, or
+// it lands on the wrong side of a neighbouring surface. Halve eps until it is, at most three times.
+bool place_offset(const model_detail::KdTree& tree, const std::vector<Vec3>& kept, uint32_t self, const Vec3& normal,
+                  double sign, const ModelFrame& frame, Vec3& position, double& value, std::vector<uint32_t>& scratch)
+{
+    double eps = frame.offset;
+    for (int attempt = 0; attempt < 4; ++attempt, eps *= 0.5) {
+        const double local_eps = eps * frame.scale;
+        const Vec3 candidate = kept[self] + sign * local_eps * normal;
+        scratch.clear();
+        tree.within(candidate, local_eps, scratch);
+        bool nearer_surface = false;
+        for (uint32_t other : scratch)
+            if (other != self && (kept[other] - candidate).norm() < local_eps * (1 - 1e-9)) nearer_surface = true;
+        if (!nearer_surface) {
+            position = candidate;
+            value = sign * eps;
+            return true;
+        }
+    }
+    return false;
+}
+
+}  // namespace
+
+Status validate_oriented_polylines(std::span<const OrientedPolyline> polylines)
+{
+    std::unordered_set<int64_t> ids;
+    for (const OrientedPolyline& polyline : polylines) {
+        const auto& points = polyline.line.points;
+        if (points.empty()) return Status::error(Errc::invalid_argument, polyline_name(polyline) + " has no vertices");
+        if (polyline.normals.size() != points.size())
+            return Status::error(Errc::invalid_argument, polyline_name(polyline) + " has " +
+                                                             std::to_string(points.size()) + " vertices but " +
+                                                             std::to_string(polyline.normals.size()) + " normals");
+        for (size_t i = 0; i < points.size(); ++i) {
+            const std::string where = polyline_name(polyline) + " vertex " + std::to_string(i);
+            if (!finite(points[i])) return Status::error(Errc::invalid_argument, where + ": coordinate is not finite");
+            if (!finite(polyline.normals[i]))
+                return Status::error(Errc::invalid_argument, where + ": normal is not finite");
+            if (polyline.normals[i].norm() < 1e-12)
+                return Status::error(Errc::invalid_argument, where + ": normal has zero length");
+        }
+        if (!ids.insert(polyline.line.id).second)
+            return Status::error(Errc::invalid_argument, "polyline id " + std::to_string(polyline.line.id) +
+                                                             " appears more than once");
+    }
+    return Status::success();
+}
+
+Result<ModelFrame> make_model_frame(std::span<const OrientedPolyline> polylines, const ConstraintOptions& options)
+{
+    auto positive = [](double v) { return std::isfinite(v) && v > 0; };
+    auto non_negative = [](double v) { return std::isfinite(v) && v >= 0; };
+    if (!non_negative(options.spacing) || !positive(options.spacing_fraction))
+        return Status::error(Errc::invalid_argument, "constraint spacing must be positive (or 0 for the default)");
+    if (!non_negative(options.offset) || !positive(options.offset_fraction))
+        return Status::error(Errc::invalid_argument, "constraint offset must be positive (or 0 for the default)");
+    if (!std::isfinite(options.merge_fraction) || options.merge_fraction < 0 || options.merge_fraction >= 1)
+        return Status::error(Errc::invalid_argument, "merge_fraction must lie in [0, 1)");
+    CT_RETURN_IF_ERROR(validate_oriented_polylines(polylines));
+    if (polylines.empty()) return Status::error(Errc::degenerate, "no polylines to model");
+
+    // Relative to the first vertex, so that sums of mine-grid coordinates lose no digits.
+    const Vec3 reference = polylines.front().line.points.front();
+    Eigen::AlignedBox3d box;
+    Vec3 sum = Vec3::Zero();
+    size_t count = 0;
+    for (const OrientedPolyline& polyline : polylines)
+        for (const Vec3& p : polyline.line.points) {
+            box.extend(p - reference);
+            sum += p - reference;
+            ++count;
+        }
+    const double diagonal = box.diagonal().norm();
+    if (!(diagonal > 0)) return Status::error(Errc::degenerate, "all polyline vertices coincide");
+
+    ModelFrame frame;
+    frame.origin = reference + sum / static_cast<double>(count);
+    frame.scale = options.normalize_scale ? 2 / diagonal : 1;
+    frame.spacing = options.spacing > 0 ? options.spacing : options.spacing_fraction * diagonal;
+    frame.offset = options.offset > 0 ? options.offset : options.offset_fraction * diagonal;
+    frame.merge_radius = options.merge_fraction * frame.spacing;
+    frame.coarsest_cell = diagonal / 2;
+    return frame;
+}
+
+Result<ConstraintSet> make_constraints(std::span<const OrientedPolyline> polylines, const ModelFrame& frame)
+{
+    if (!(frame.scale > 0) || !(frame.spacing > 0) || !(frame.offset > 0) || !(frame.merge_radius >= 0) ||
+        !std::isfinite(frame.scale * frame.spacing * frame.offset * frame.merge_radius) || !frame.origin.allFinite())
+        return Status::error(Errc::invalid_argument, "model frame has a non-positive or non-finite distance");
+    CT_RETURN_IF_ERROR(validate_oriented_polylines(polylines));
+
+    double expected = 0;
+    for (const OrientedPolyline& polyline : polylines) expected += sample_count(polyline, frame.spacing);
+    if (expected > static_cast<double>(kMaxConstraintSamples))
+        return Status::error(Errc::out_of_memory, "a spacing of " + std::to_string(frame.spacing) + " m gives " +
+                                                      std::to_string(static_cast<size_t>(expected)) +
+                                                      " samples, more than the limit of " +
+                                                      std::to_string(kMaxConstraintSamples));
+
+    std::vector<Sample> samples;
+    samples.reserve(static_cast<size_t>(expected));
+    for (const OrientedPolyline& polyline : polylines) sample_polyline(polyline, frame, samples);
+
+    ConstraintSet set;
+    set.stats.samples = samples.size();
+
+    // Greedy in input order: a sample near an earlier kept one is dropped, so earlier data always wins.
+    std::vector<Vec3> positions(samples.size());
+    for (size_t i = 0; i < samples.size(); ++i) positions[i] = samples[i].position;
+    std::vector<uint8_t> keep(samples.size(), 1);
+    {
+        const model_detail::KdTree tree(positions);
+        std::vector<uint32_t> near;
+        const double radius = frame.merge_radius * frame.scale;
+        for (size_t i = 0; i < samples.size(); ++i) {
+            near.clear();
+            tree.within(positions[i], radius, near);
+            for (uint32_t j : near)
+                if (j < i && keep[j]) {
+                    keep[i] = 0;
+                    ++set.stats.merged;
+                    break;
+                }
+        }
+    }
+
+    std::vector<Vec3> kept;
+    std::vector<uint32_t> kept_sample;
+    for (size_t i = 0; i < samples.size(); ++i)
+        if (keep[i]) {
+            kept.push_back(positions[i]);
+            kept_sample.push_back(static_cast<uint32_t>(i));
+        }
+
+    const model_detail::KdTree tree(kept);
+    std::vector<uint32_t> scratch;
+    set.constraints.reserve(3 * kept.size());
+    size_t off_surface = 0;
+    for (size_t k = 0; k < kept.size(); ++k) {
+        const Sample& sample = samples[kept_sample[k]];
+        set.constraints.push_back({kept[k], 0.0, {sample.polyline_id, sample.index, ConstraintKind::on_surface}});
+        for (const auto kind : {ConstraintKind::outside, ConstraintKind::inside}) {
+            const double sign = kind == ConstraintKind::outside ? 1.0 : -1.0;
+            Vec3 position;
+            double value = 0;
+            if (!place_offset(tree, kept, static_cast<uint32_t>(k), sample.normal, sign, frame, position, value,
+                              scratch)) {
+                ++set.stats.offsets_dropped;
+                continue;
+            }
+            if (std::abs(value) < frame.offset) ++set.stats.offsets_shortened;
+            set.constraints.push_back({position, value, {sample.polyline_id, sample.index, kind}});
+            ++off_surface;
+        }
+    }
+    if (off_surface == 0)
+        return Status::error(Errc::degenerate, "no off-surface constraint survived: every normal points into "
+                                               "another surface closer than eps/8");
+    return set;
+}
+
+}  // namespace contour

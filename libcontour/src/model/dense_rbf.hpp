@@ -1,0 +1,81 @@
+// The exact RBF interpolant with a linear polynomial, solved densely and
+// kept up to date as constraints are appended or removed.
+//
+// The saddle-point system [A P; P^T 0] is indefinite (Eigen's LDLT fails on
+// it). We project the polynomial out with a null-space basis built from four
+// anchor points: every other point j contributes the column e_j - sum_a
+// lambda_a(x_j) e_a, lambda being its barycentric coordinates in the anchor
+// tetrahedron. B = Z^T A Z is then definite (phi = r^3: positive; phi = r:
+// negative, we factor -B), and because a point's column involves only itself
+// and the anchors, appending a point borders B and its Cholesky factor.
+#pragma once
+
+#include "contour/model/rbf_options.hpp"
+#include "contour/polyline.hpp"
+#include "contour/status.hpp"
+#include "growing_cholesky.hpp"
+#include "rbf_terms.hpp"
+
+#include <array>
+#include <span>
+#include <vector>
+
+namespace contour::model_detail {
+
+class DenseRbf {
+public:
+    struct Options {
+        RbfKernel kernel = RbfKernel::cubic;
+        size_t max_points = 4000;
+        double min_rcond = 1e-14;
+        const ProgressFn* progress = nullptr;
+    };
+
+    // Interpolates values at points (local coordinates, ideally centred and of size ~1). Anchors are
+    // chosen among the points flagged in `anchor_candidates` when they span 3D (all points if empty).
+    static Result<DenseRbf> fit(std::span<const Vec3> points, std::span<const double> values,
+                                std::span<const uint8_t> anchor_candidates, const Options& options);
+
+    // Appends points after the existing ones. On failure the interpolant is unchanged.
+    Status append(std::span<const Vec3> points, std::span<const double> values, const Options& options);
+
+    // Removes the points at ascending unique indices. Errc::unsupported if one is an anchor (refit
+    // instead). On any failure the object is left unusable: callers work on a copy.
+    Status remove(std::span<const size_t> indices, const Options& options);
+
+    size_t size() const { return points_.size(); }
+    bool is_anchor(size_t index) const;
+    const RbfTerms& terms() const { return terms_; }
+    double rcond() const { return rcond_; }
+
+private:
+    static constexpr size_t kColumnBlock = 192;
+
+    void add_factor_points(std::span<const Vec3> points, std::span<const double> values);
+    // B for factor rows [0, rows) and factor columns [first, first + count) into out (rows x count).
+    void kernel_block(size_t rows, size_t first, size_t count, Eigen::MatrixXd& out) const;
+    Status factor_from(size_t first, const Options& options);
+    Status finish(const Options& options);
+    double projected_norm1() const;
+
+    RbfKernel kernel_ = RbfKernel::cubic;
+    double sign_ = 1;  // the kernel's sign that makes B positive definite
+
+    std::vector<Vec3> points_;
+    std::vector<double> values_;
+    std::array<size_t, 4> anchors_{};     // indices into points_
+    std::vector<int64_t> factor_index_;   // points_ index -> row of B, -1 for anchors
+    Eigen::Matrix4d barycentric_;         // lambda(x) = barycentric_ * [1; x]
+    Eigen::Matrix4d anchor_kernel_;       // sign * phi between anchors
+    Eigen::Vector4d anchor_values_;
+
+    // Per row of B: coordinates, value, barycentric coordinates and sign * phi to the anchors.
+    std::vector<double> fx_, fy_, fz_, fvalue_;
+    Eigen::Matrix<double, Eigen::Dynamic, 4> lambda_, to_anchors_;
+
+    GrowingCholesky cholesky_;
+    RbfTerms terms_;
+    double rcond_ = 1;
+};
+
+}  // namespace contour::model_detail

@@ -1,0 +1,49 @@
+// A Cholesky factor B = L L^T that grows by bordering and shrinks by
+// deleting rows, without refactoring: appending k rows to an n x n factor
+// costs O(n^2 k), deleting k rows O(k n^2) instead of O(n^3) for a fresh one.
+// The dense RBF solver keeps its projected kernel matrix this way.
+#pragma once
+
+#include "contour/status.hpp"
+
+#include <Eigen/Core>
+
+#include <span>
+
+namespace contour::model_detail {
+
+class GrowingCholesky {
+public:
+    size_t size() const { return n_; }
+    void reserve(size_t capacity);
+
+    // Borders the factor with k new rows and columns. `column_block` ((n + k) x k) holds the new
+    // columns of B: rows [0, n) against the existing rows, rows [n, n + k) the new diagonal block
+    // (lower part read). It is overwritten. Errc::numerical if the bordered B is not positive
+    // definite to working precision; the factor is then unchanged.
+    Status append(Eigen::MatrixXd& column_block);
+
+    // Forgets trailing rows: the leading part of a Cholesky factor does not depend on them.
+    void truncate(size_t n);
+
+    // Deletes rows and columns (ascending, unique indices) by rank-one updates of the trailing factor.
+    void remove(std::span<const size_t> indices);
+
+    // b := B^{-1} b.
+    void solve_in_place(Eigen::Ref<Eigen::VectorXd> b) const;
+
+    // Estimate of ||B^{-1}||_1 (Hager-Higham): a few solves instead of an inverse.
+    double inverse_norm1_estimate() const;
+
+    // The smallest and largest diagonal entries of L (their squared ratio bounds the condition number).
+    double min_pivot() const;
+    double max_pivot() const;
+
+private:
+    auto factor() const { return storage_.topLeftCorner(static_cast<Eigen::Index>(n_), static_cast<Eigen::Index>(n_)); }
+
+    Eigen::MatrixXd storage_;  // L in the lower triangle of the leading n x n block
+    size_t n_ = 0;
+};
+
+}  // namespace contour::model_detail

@@ -1,0 +1,181 @@
+#include "partition_of_unity.hpp"
+
+#include "dense_rbf.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace contour::model_detail {
+namespace {
+
+// Wendland's compactly supported C2 function psi(t) = (1 - t)^4 (4t + 1) on [0, 1).
+double wendland(double t)
+{
+    if (t >= 1) return 0;
+    const double u = 1 - t;
+    const double u2 = u * u;
+    return u2 * u2 * (4 * t + 1);
+}
+
+Vec3 to_leaf(const PartitionOfUnity::Leaf& leaf, const Vec3& local) { return (local - leaf.centre) / leaf.radius; }
+
+std::string describe(const PartitionCell& cell)
+{
+    return "partition cell " + std::to_string(cell.key.level) + "/" + std::to_string(cell.key.i) + "," +
+           std::to_string(cell.key.j) + "," + std::to_string(cell.key.k) + " (" + std::to_string(cell.members.size()) +
+           " constraints)";
+}
+
+// Evaluation works in chunks so that the (leaf, point) pairs stay small whatever the caller's batch.
+constexpr size_t kChunk = 2048;
+
+}  // namespace
+
+Result<PartitionOfUnity> PartitionOfUnity::fit(std::span<const Vec3> points, std::span<const double> values,
+                                               std::span<const uint64_t> ids, const Eigen::AlignedBox3d& domain,
+                                               double coarsest, const SolveOptions& options,
+                                               const PartitionOfUnity* previous, const ProgressFn* progress,
+                                               FitStats* stats)
+{
+    const KdTree tree(points);
+    CT_ASSIGN_OR_RETURN(std::vector<PartitionCell> cells,
+                        partition_cells(points, tree, domain, coarsest, options.partition));
+
+    double total_work = 0;
+    for (const PartitionCell& cell : cells) total_work += std::pow(static_cast<double>(cell.members.size()), 3);
+
+    PartitionOfUnity pu;
+    pu.leaves_.reserve(cells.size());
+    FitStats counts;
+    double work = 0;
+    size_t previous_at = 0;  // both leaf lists are in CellKey order: walk them together
+    DenseRbf::Options dense;
+    dense.kernel = options.kernel;
+    dense.max_points = options.dense_limit;
+    dense.min_rcond = options.min_rcond;
+    std::vector<Vec3> local_points;
+    std::vector<double> local_values;
+    for (const PartitionCell& cell : cells) {
+        Leaf leaf;
+        leaf.key = cell.key;
+        leaf.centre = cell.centre;
+        leaf.radius = cell.support;
+        leaf.reach = cell.reach;
+        leaf.members.reserve(cell.members.size());
+        for (uint32_t m : cell.members) leaf.members.push_back(ids[m]);
+
+        if (previous != nullptr) {
+            const auto& old = previous->leaves_;
+            while (previous_at < old.size() && old[previous_at].key < cell.key) ++previous_at;
+            if (previous_at < old.size() && old[previous_at].key == cell.key &&
+                old[previous_at].radius == cell.support && old[previous_at].reach == cell.reach &&
+                old[previous_at].members == leaf.members) {
+                leaf.fit = old[previous_at].fit;
+                leaf.rcond = old[previous_at].rcond;
+            }
+        }
+        if (leaf.fit) {
+            ++counts.reused;
+        } else {
+            local_points.clear();
+            local_values.clear();
+            for (uint32_t m : cell.members) {
+                local_points.push_back((points[m] - cell.centre) / cell.support);
+                local_values.push_back(values[m]);
+            }
+            auto fitted = DenseRbf::fit(local_points, local_values, {}, dense);
+            if (!fitted.ok()) return fitted.status().with_context(describe(cell));
+            leaf.rcond = fitted->rcond();
+            leaf.fit = std::make_shared<const RbfTerms>(fitted->terms());
+            ++counts.solved;
+        }
+        pu.leaves_.push_back(std::move(leaf));
+        work += std::pow(static_cast<double>(cell.members.size()), 3);
+        if (progress != nullptr && *progress && !(*progress)(work / total_work))
+            return Status::error(Errc::cancelled, "RBF solve cancelled");
+    }
+
+    std::vector<Vec3> centres;
+    std::vector<double> radii;
+    for (const Leaf& leaf : pu.leaves_) {
+        centres.push_back(leaf.centre);
+        radii.push_back(leaf.radius);
+    }
+    pu.tree_ = SphereTree(centres, radii);
+    if (stats != nullptr) *stats = counts;
+    return pu;
+}
+
+double PartitionOfUnity::fallback_value(const Vec3& local) const
+{
+    // Outside every sphere (beyond the domain): continue the interpolant of the relatively nearest one.
+    size_t best = 0;
+    double best_ratio = INFINITY;
+    for (size_t i = 0; i < leaves_.size(); ++i) {
+        const double ratio = (local - leaves_[i].centre).norm() / leaves_[i].radius;
+        if (ratio < best_ratio) best = i, best_ratio = ratio;
+    }
+    return evaluate_terms(*leaves_[best].fit, to_leaf(leaves_[best], local));
+}
+
+double PartitionOfUnity::value(const Vec3& local) const
+{
+    double sum = 0, weight_sum = 0;
+    tree_.containing(local, [&](uint32_t i, double d2) {
+        const Leaf& leaf = leaves_[i];
+        const double w = wendland(std::sqrt(d2) / leaf.radius);
+        if (w <= 0) return;
+        sum += w * evaluate_terms(*leaf.fit, to_leaf(leaf, local));
+        weight_sum += w;
+    });
+    return weight_sum > 0 ? sum / weight_sum : fallback_value(local);
+}
+
+void PartitionOfUnity::values(std::span<const Vec3> local, std::span<double> out) const
+{
+    struct Pair {
+        uint32_t leaf;
+        uint32_t point;
+        double weight;
+    };
+    std::vector<Pair> pairs;
+    std::vector<double> sum(kChunk), weight_sum(kChunk);
+    std::vector<double> x, y, z, f;
+    for (size_t start = 0; start < local.size(); start += kChunk) {
+        const size_t count = std::min(kChunk, local.size() - start);
+        pairs.clear();
+        for (size_t p = 0; p < count; ++p) {
+            tree_.containing(local[start + p], [&](uint32_t i, double d2) {
+                const double w = wendland(std::sqrt(d2) / leaves_[i].radius);
+                if (w > 0) pairs.push_back({i, static_cast<uint32_t>(p), w});
+            });
+        }
+        std::sort(pairs.begin(), pairs.end(),
+                  [](const Pair& a, const Pair& b) { return a.leaf != b.leaf ? a.leaf < b.leaf : a.point < b.point; });
+        std::fill_n(sum.begin(), count, 0.0);
+        std::fill_n(weight_sum.begin(), count, 0.0);
+        for (size_t run = 0; run < pairs.size();) {
+            size_t end = run;
+            while (end < pairs.size() && pairs[end].leaf == pairs[run].leaf) ++end;
+            const Leaf& leaf = leaves_[pairs[run].leaf];
+            const size_t m = end - run;
+            x.resize(m), y.resize(m), z.resize(m), f.resize(m);
+            for (size_t q = 0; q < m; ++q) {
+                const Vec3 v = to_leaf(leaf, local[start + pairs[run + q].point]);
+                x[q] = v.x(), y[q] = v.y(), z[q] = v.z();
+            }
+            evaluate_terms(*leaf.fit, x.data(), y.data(), z.data(), m, f.data());
+            for (size_t q = 0; q < m; ++q) {
+                const Pair& pair = pairs[run + q];
+                sum[pair.point] += pair.weight * f[q];
+                weight_sum[pair.point] += pair.weight;
+            }
+            run = end;
+        }
+        for (size_t p = 0; p < count; ++p)
+            out[start + p] = weight_sum[p] > 0 ? sum[p] / weight_sum[p] : fallback_value(local[start + p]);
+    }
+}
+
+}  // namespace contour::model_detail

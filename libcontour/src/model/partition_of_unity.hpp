@@ -1,0 +1,61 @@
+// The partition-of-unity RBF (Wendland 2002; Ohtake et al. 2003's MPU
+// blending): local dense interpolants on the overlapping leaf spheres of
+// partition_cells, blended as f(x) = sum_i w_i(x) f_i(x) / sum_i w_i(x) with
+// Wendland's C2 weight w_i(x) = psi(|x - c_i| / R_i). Cost grows linearly
+// with the data instead of cubically, and evaluation touches only the few
+// spheres that contain the point.
+#pragma once
+
+#include "contour/model/rbf_options.hpp"
+#include "contour/polyline.hpp"
+#include "contour/status.hpp"
+#include "partition_cells.hpp"
+#include "rbf_terms.hpp"
+#include "sphere_tree.hpp"
+
+#include <Eigen/Geometry>
+
+#include <memory>
+#include <span>
+#include <vector>
+
+namespace contour::model_detail {
+
+class PartitionOfUnity {
+public:
+    struct Leaf {
+        CellKey key;
+        Vec3 centre = Vec3::Zero();
+        double radius = 0;                    // support
+        double reach = 0;                     // see PartitionCell
+        std::vector<uint64_t> members;        // identities of its constraints, in canonical order
+        std::shared_ptr<const RbfTerms> fit;  // in (x - centre) / radius coordinates; shared when reused
+        double rcond = 1;
+    };
+
+    struct FitStats {
+        size_t solved = 0, reused = 0;
+    };
+
+    // points/values: the constraints in local coordinates; ids: each constraint's identity, equal
+    // only for identical constraints. A leaf of `previous` with the same cell, radius and ids is
+    // reused instead of solved again.
+    static Result<PartitionOfUnity> fit(std::span<const Vec3> points, std::span<const double> values,
+                                        std::span<const uint64_t> ids, const Eigen::AlignedBox3d& domain,
+                                        double coarsest, const SolveOptions& options,
+                                        const PartitionOfUnity* previous, const ProgressFn* progress,
+                                        FitStats* stats);
+
+    double value(const Vec3& local) const;
+    void values(std::span<const Vec3> local, std::span<double> out) const;
+
+    const std::vector<Leaf>& leaves() const { return leaves_; }
+
+private:
+    double fallback_value(const Vec3& local) const;
+
+    std::vector<Leaf> leaves_;
+    SphereTree tree_;
+};
+
+}  // namespace contour::model_detail

@@ -1,0 +1,124 @@
+#include "partition_of_unity.hpp"
+
+#include "../core/test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace contour::model_detail {
+namespace {
+
+// Samples of a wavy sheet z = 0.1 sin(3x) cos(2y) with off-surface points at +-0.02.
+struct Sheet {
+    std::vector<Vec3> points;
+    std::vector<double> values;
+    std::vector<uint64_t> ids;
+};
+
+Sheet wavy_sheet(int n)
+{
+    Sheet sheet;
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+            const double x = -1 + 2.0 * i / (n - 1), y = -1 + 2.0 * j / (n - 1);
+            const Vec3 p(x, y, 0.1 * std::sin(3 * x) * std::cos(2 * y));
+            const Vec3 normal = Vec3(-0.3 * std::cos(3 * x) * std::cos(2 * y), 0.2 * std::sin(3 * x) * std::sin(2 * y), 1)
+                                    .normalized();
+            for (const double s : {0.0, 0.02, -0.02}) {
+                sheet.points.push_back(p + s * normal);
+                sheet.values.push_back(s);
+                sheet.ids.push_back(sheet.ids.size() + 1);
+            }
+        }
+    return sheet;
+}
+
+Eigen::AlignedBox3d domain() { return Eigen::AlignedBox3d(Vec3(-1.2, -1.2, -0.5), Vec3(1.2, 1.2, 0.5)); }
+
+PartitionOptions small_cells()
+{
+    PartitionOptions options;
+    options.max_points = 120;
+    options.min_points = 40;
+    return options;
+}
+
+TEST(PartitionCells, CoverTheDomainAndHoldTheirSupportsConstraints)
+{
+    const Sheet sheet = wavy_sheet(30);
+    const KdTree tree(sheet.points);
+    auto cells = partition_cells(sheet.points, tree, domain(), 1.0, small_cells());
+    ASSERT_TRUE(cells.ok()) << cells.status().to_string();
+    EXPECT_GT(cells->size(), 20u);
+    for (const PartitionCell& cell : *cells) {
+        EXPECT_GE(cell.members.size(), 40u);
+        EXPECT_GE(cell.reach, cell.support);
+        EXPECT_TRUE(std::is_sorted(cell.members.begin(), cell.members.end()));
+        for (uint32_t i = 0; i < sheet.points.size(); ++i) {
+            if ((sheet.points[i] - cell.centre).norm() <= cell.support) {
+                ASSERT_TRUE(std::binary_search(cell.members.begin(), cell.members.end(), i));
+            }
+        }
+    }
+    std::mt19937 rng(1);
+    std::uniform_real_distribution<double> u(0, 1);
+    for (int q = 0; q < 2000; ++q) {
+        const Vec3 p = domain().min() + domain().sizes().cwiseProduct(Vec3(u(rng), u(rng), u(rng)));
+        const bool covered = std::any_of(cells->begin(), cells->end(), [&](const PartitionCell& c) {
+            return (p - c.centre).norm() < c.support;
+        });
+        ASSERT_TRUE(covered) << p.transpose();
+    }
+}
+
+TEST(PartitionOfUnity, InterpolatesAndBlendsSmoothly)
+{
+    const Sheet sheet = wavy_sheet(30);
+    SolveOptions options;
+    options.partition = small_cells();
+    auto pu = PartitionOfUnity::fit(sheet.points, sheet.values, sheet.ids, domain(), 1.0, options, nullptr, nullptr,
+                                    nullptr);
+    ASSERT_TRUE(pu.ok()) << pu.status().to_string();
+    for (size_t i = 0; i < sheet.points.size(); ++i) EXPECT_NEAR(pu->value(sheet.points[i]), sheet.values[i], 1e-9);
+
+    // Between the samples the field follows the sheet: its zero lies near the true height.
+    std::mt19937 rng(2);
+    std::uniform_real_distribution<double> u(-0.9, 0.9);
+    std::vector<Vec3> probes;
+    for (int q = 0; q < 500; ++q) {
+        const double x = u(rng), y = u(rng);
+        probes.emplace_back(x, y, 0.1 * std::sin(3 * x) * std::cos(2 * y));
+    }
+    std::vector<double> f(probes.size());
+    pu->values(probes, f);
+    for (size_t i = 0; i < probes.size(); ++i) {
+        EXPECT_NEAR(f[i], 0, 2e-3) << probes[i].transpose();
+        EXPECT_NEAR(f[i], pu->value(probes[i]), 1e-12);
+    }
+}
+
+TEST(PartitionOfUnity, ReusesUnchangedCellsExactly)
+{
+    Sheet sheet = wavy_sheet(30);
+    SolveOptions options;
+    options.partition = small_cells();
+    auto first = PartitionOfUnity::fit(sheet.points, sheet.values, sheet.ids, domain(), 1.0, options, nullptr, nullptr,
+                                       nullptr);
+    ASSERT_TRUE(first.ok());
+    // Move one corner sample: only the cells that see it are solved again.
+    sheet.points[0].z() += 0.01;
+    sheet.ids[0] = 100000;
+    PartitionOfUnity::FitStats stats;
+    auto second = PartitionOfUnity::fit(sheet.points, sheet.values, sheet.ids, domain(), 1.0, options, &*first,
+                                        nullptr, &stats);
+    auto fresh = PartitionOfUnity::fit(sheet.points, sheet.values, sheet.ids, domain(), 1.0, options, nullptr, nullptr,
+                                       nullptr);
+    ASSERT_TRUE(second.ok() && fresh.ok());
+    EXPECT_GT(stats.reused, 5 * stats.solved);
+    EXPECT_GT(stats.solved, 0u);
+    for (const Vec3& p : sheet.points) EXPECT_EQ(second->value(p), fresh->value(p));
+}
+
+}  // namespace
+}  // namespace contour::model_detail
