@@ -3,6 +3,9 @@ contour_add_gtest(mesh_tests PREFIX mesh.
   SOURCES
     cube_polygonizer_test.cpp
     marching_cubes_test.cpp
+    mesh_checks_test.cpp
+    mesh_file_test.cpp
+    remesh_test.cpp
   LIBS contour_core)
 # cube_polygonizer_test reaches an internal header of the module.
 target_include_directories(mesh_tests PRIVATE ${PROJECT_SOURCE_DIR}/libcontour/src)

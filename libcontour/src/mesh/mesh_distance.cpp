@@ -67,8 +67,9 @@ public:
     // Distance from p (in the mesh's frame) to the nearest triangle.
     double nearest(const Vec3& p) const
     {
-        // Rings of cells around the clamped point: every cell beyond ring r lies at least
-        // r cells away from the clamped point, and no closer to p than to it (projection onto a box).
+        // Rings of cells around the clamped point, until the best distance found is below the
+        // distance to any cell not yet visited (measured from the clamped point: a point of the
+        // box is no closer to it than to p, by the projection onto a convex set).
         const Vec3 clamped = p.cwiseMax(box_.min()).cwiseMin(box_.max());
         const auto centre = cell_of(clamped);
         const int64_t max_ring = std::max({dims_[0], dims_[1], dims_[2]});
@@ -86,7 +87,16 @@ public:
                                                                           mesh_.vertices[tri[2]]));
                         }
                     }
-            if (best <= static_cast<double>(ring) * cell_) break;
+            // Cells beyond this ring lie outside the block of cells visited so far.
+            double beyond = std::numeric_limits<double>::infinity();
+            for (int a = 0; a < 3; ++a) {
+                const size_t axis = static_cast<size_t>(a);
+                const double low = box_.min()[a] + static_cast<double>(centre[axis] - ring) * cell_;
+                const double high = box_.min()[a] + static_cast<double>(centre[axis] + ring + 1) * cell_;
+                if (centre[axis] - ring > 0) beyond = std::min(beyond, clamped[a] - low);
+                if (centre[axis] + ring + 1 < dims_[axis]) beyond = std::min(beyond, high - clamped[a]);
+            }
+            if (best <= beyond) break;
         }
         return best;
     }
@@ -140,11 +150,15 @@ Status one_sided(const Mesh& from, const Mesh& to, const DistanceOptions& option
         for (uint32_t v : t) used[v] = true;
     for (size_t v = 0; v < from.vertices.size(); ++v)
         if (used[v]) acc.add(grid.nearest(from.vertices[v] + shift));
-    const int n = options.subdivisions;
     for (const auto& t : from.triangles) {
         const Vec3 a = from.vertices[t[0]] + shift;
         const Vec3 b = from.vertices[t[1]] + shift;
         const Vec3 c = from.vertices[t[2]] + shift;
+        int n = options.subdivisions;
+        if (options.spacing > 0) {
+            const double longest = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
+            n = std::max(n, static_cast<int>(std::min(64.0, std::ceil(longest / options.spacing))));
+        }
         for (int i = 0; i <= n; ++i)
             for (int j = 0; i + j <= n; ++j) {
                 if ((i == n && j == 0) || (i == 0 && j == n) || (i == 0 && j == 0)) continue;  // the vertices
@@ -153,6 +167,15 @@ Status one_sided(const Mesh& from, const Mesh& to, const DistanceOptions& option
                 acc.add(grid.nearest(a + u * (b - a) + w * (c - a)));
             }
     }
+    return Status::success();
+}
+
+Status check_options(const DistanceOptions& options)
+{
+    if (options.subdivisions < 1 || options.subdivisions > 64)
+        return Status::error(Errc::invalid_argument, "distance subdivisions must be in 1..64");
+    if (!std::isfinite(options.spacing) || options.spacing < 0)
+        return Status::error(Errc::invalid_argument, "distance sample spacing must be a non-negative number");
     return Status::success();
 }
 
@@ -207,8 +230,7 @@ Result<SurfaceDistance> surface_distance(const Mesh& from, const Mesh& to, const
 {
     CT_RETURN_IF_ERROR(check_input(from, "from"));
     CT_RETURN_IF_ERROR(check_input(to, "to"));
-    if (options.subdivisions < 1 || options.subdivisions > 64)
-        return Status::error(Errc::invalid_argument, "distance subdivisions must be in 1..64");
+    CT_RETURN_IF_ERROR(check_options(options));
     Accumulator acc;
     CT_RETURN_IF_ERROR(one_sided(from, to, options, acc));
     return summary(acc);
@@ -218,8 +240,7 @@ Result<SurfaceDistance> hausdorff_distance(const Mesh& a, const Mesh& b, const D
 {
     CT_RETURN_IF_ERROR(check_input(a, "a"));
     CT_RETURN_IF_ERROR(check_input(b, "b"));
-    if (options.subdivisions < 1 || options.subdivisions > 64)
-        return Status::error(Errc::invalid_argument, "distance subdivisions must be in 1..64");
+    CT_RETURN_IF_ERROR(check_options(options));
     Accumulator acc;
     CT_RETURN_IF_ERROR(one_sided(a, b, options, acc));
     CT_RETURN_IF_ERROR(one_sided(b, a, options, acc));

@@ -9,6 +9,7 @@
 #include <meshoptimizer.h>
 
 #include <cfloat>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -16,7 +17,7 @@
 namespace contour {
 namespace {
 
-// Runs before giving up and returning the input; each halves the error allowed.
+// Runs before giving up and returning the input; each halves the error aimed at.
 constexpr int max_attempts = 8;
 
 // Keeps the vertices the simplified index buffer uses, in order of first use. meshopt_simplify
@@ -43,12 +44,21 @@ Mesh compact(const Mesh& mesh, const std::vector<unsigned int>& indices)
 
 // The symmetric distance between the input and a simplification of it. The input is dense, so
 // its vertices and edge midpoints sample it; the simplified triangles are large, so they are
-// sampled more finely.
-Result<double> measured_distance(const Mesh& original, const Mesh& simplified)
+// sampled as densely as the input's edges.
+Result<double> measured_distance(const Mesh& original, const Mesh& simplified, double original_edge)
 {
-    CT_ASSIGN_OR_RETURN(const SurfaceDistance forward, surface_distance(original, simplified, DistanceOptions{2}));
-    CT_ASSIGN_OR_RETURN(const SurfaceDistance backward, surface_distance(simplified, original, DistanceOptions{8}));
+    CT_ASSIGN_OR_RETURN(const SurfaceDistance forward, surface_distance(original, simplified, DistanceOptions{2, 0}));
+    CT_ASSIGN_OR_RETURN(const SurfaceDistance backward,
+                        surface_distance(simplified, original, DistanceOptions{2, original_edge}));
     return std::max(forward.max, backward.max);
+}
+
+double mean_edge_length(const Mesh& mesh)
+{
+    double sum = 0;
+    for (const auto& t : mesh.triangles)
+        for (size_t k = 0; k < 3; ++k) sum += (mesh.vertices[t[(k + 1) % 3]] - mesh.vertices[t[k]]).norm();
+    return sum / static_cast<double>(3 * mesh.triangles.size());
 }
 
 }  // namespace
@@ -89,7 +99,10 @@ Result<Mesh> simplify_mesh(const Mesh& mesh, const SimplifyOptions& options, Sim
 
     const float scale = meshopt_simplifyScale(positions.data(), mesh.vertices.size(), 3 * sizeof(float));
     const size_t target_indices = options.target_triangles * 3;
-    float relative_error = options.max_error > 0 ? static_cast<float>(options.max_error / scale) : FLT_MAX;
+    // meshoptimizer's quadric error runs below the Hausdorff distance (about half of it on
+    // marching-cubes surfaces), so the first run aims at half the error allowed.
+    float relative_error = options.max_error > 0 ? static_cast<float>(options.max_error / 2 / scale) : FLT_MAX;
+    const double edge = std::max(mean_edge_length(mesh), 1e-9);
     const unsigned int flags = options.lock_border ? static_cast<unsigned int>(meshopt_SimplifyLockBorder) : 0u;
 
     std::vector<unsigned int> simplified(indices.size());
@@ -109,7 +122,7 @@ Result<Mesh> simplify_mesh(const Mesh& mesh, const SimplifyOptions& options, Sim
             local.topology_kept = acceptable;
         }
         if (acceptable) {
-            CT_ASSIGN_OR_RETURN(local.measured_error, measured_distance(mesh, out));
+            CT_ASSIGN_OR_RETURN(local.measured_error, measured_distance(mesh, out, edge));
             acceptable = options.max_error == 0 || local.measured_error <= options.max_error;
         }
         if (acceptable) return finish(std::move(out));

@@ -18,8 +18,11 @@ struct SurfaceDistance {
 };
 
 // Samples per triangle side: 1 takes the vertices only, n > 1 adds the points (i/n, j/n).
+// With a spacing, a triangle whose longest side exceeds it is subdivided finer, so that samples
+// lie at most about `spacing` apart (at most 64 per side).
 struct DistanceOptions {
     int subdivisions = 3;
+    double spacing = 0;  // metres; 0: subdivisions alone
 };
 
 // One-sided: from the surface of `from` to the surface of `to`. Errors: invalid_argument
