@@ -6,5 +6,6 @@ contour_add_gtest(normals_tests PREFIX normals.
     network_test.cpp
     segment_distance_test.cpp
     shared_data_test.cpp
-  LIBS contour_core contour_test_support)
+    synthetic_bodies_test.cpp
+  LIBS contour_core contour_test_support contour_synth)
 target_include_directories(normals_tests PRIVATE ${PROJECT_SOURCE_DIR}/libcontour/src)

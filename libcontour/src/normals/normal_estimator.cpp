@@ -2,6 +2,8 @@
 
 #include "estimator_state.hpp"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -33,6 +35,10 @@ PinLookup EstimatorState::pin_lookup() const
 }
 
 namespace {
+
+// How far around a component its local centre reaches, as a part of the
+// data's diagonal: about one drift-to-drift distance on a 150 m body.
+constexpr double kLocalCentreReach = 0.05;
 
 void build_piece(EstimatorState& s, int32_t piece)
 {
@@ -67,12 +73,39 @@ void build_piece(EstimatorState& s, int32_t piece)
 
 // The global sign of an unanchored component: closed bodies by the divergence
 // theorem, open surfaces up. Returns the score (> 0 keeps the current signs).
-double global_sign_score(const EstimatorState& s, const ComponentState& c)
+// The centre the divergence rule measures a component against: the mean of
+// all data within a reach of the component. For a convex body that is near
+// the body's centre; for a folded or bent one it stays inside the fold that
+// the component belongs to, where the global centroid may lie outside the ore.
+Vec3 local_centre(const EstimatorState& s, const ComponentState& c)
+{
+    const double reach = kLocalCentreReach * s.net.diagonal;
+    Eigen::AlignedBox3d box;
+    for (int32_t piece : c.pieces) {
+        const Piece& p = s.net.pieces[static_cast<size_t>(piece)];
+        const WorkingPolyline& w = s.net.polylines[static_cast<size_t>(p.polyline)];
+        for (int32_t k = 0; k < p.segment_count; ++k) box.extend(w.segment_start(p.segment(k, w.segment_count())));
+    }
+    const Vec3 centre = box.center();
+    const double radius = 0.5 * box.diagonal().norm() + reach;
+    Vec3 sum = Vec3::Zero();
+    double count = 0.0;
+    for (const WorkingPolyline& w : s.net.polylines)
+        for (const Vec3& q : w.points)
+            if ((q - centre).squaredNorm() <= radius * radius) {
+                sum += q;
+                count += 1.0;
+            }
+    return count > 0.0 ? Vec3(sum / count) : s.net.centroid;
+}
+
+// (x - c) . n summed over a component, against its spread: for a closed
+// surface the sum is three times the enclosed volume whatever c is, so it is
+// positive exactly when the normals point out.
+double flux_score(const EstimatorState& s, const ComponentState& c, const Vec3& centre)
 {
     double flux = 0.0;
     double flux_norm = 0.0;
-    double up = 0.0;
-    double length_sum = 0.0;
     for (int32_t piece : c.pieces) {
         const Piece& p = s.net.pieces[static_cast<size_t>(piece)];
         const WorkingPolyline& w = s.net.polylines[static_cast<size_t>(p.polyline)];
@@ -80,23 +113,46 @@ double global_sign_score(const EstimatorState& s, const ComponentState& c)
         const auto& normals = s.piece_normals[static_cast<size_t>(piece)];
         for (int32_t k = 0; k < p.segment_count; ++k) {
             const int32_t seg = p.segment(k, segments);
-            const Vec3 mid = 0.5 * (w.segment_start(seg) + w.segment_end(seg));
+            const Vec3 arm = 0.5 * (w.segment_start(seg) + w.segment_end(seg)) - centre;
             const double length = (w.segment_end(seg) - w.segment_start(seg)).norm();
-            const Vec3 arm = mid - s.net.centroid;
-            // The sum of (x - c) . n over a closed surface is three times its volume,
-            // whatever c is: positive exactly when the normals point out.
             flux += arm.dot(normals[static_cast<size_t>(k)]) * length;
             flux_norm += arm.norm() * length;
+        }
+    }
+    return flux_norm > 0.0 ? flux / flux_norm : 0.0;
+}
+
+double up_score(const EstimatorState& s, const ComponentState& c)
+{
+    double up = 0.0;
+    double length_sum = 0.0;
+    for (int32_t piece : c.pieces) {
+        const Piece& p = s.net.pieces[static_cast<size_t>(piece)];
+        const WorkingPolyline& w = s.net.polylines[static_cast<size_t>(p.polyline)];
+        const auto& normals = s.piece_normals[static_cast<size_t>(piece)];
+        for (int32_t k = 0; k < p.segment_count; ++k) {
+            const int32_t seg = p.segment(k, w.segment_count());
+            const double length = (w.segment_end(seg) - w.segment_start(seg)).norm();
             up += normals[static_cast<size_t>(k)].z() * length;
             length_sum += length;
         }
     }
-    const double closed_score = flux_norm > 0.0 ? flux / flux_norm : 0.0;
+    return length_sum > 0.0 ? up / length_sum : 0.0;
+}
+
+// The global sign of an unanchored component: > 0 keeps the current signs.
+// Closed bodies: the flux rule, measured against the whole data's centroid
+// and against the data near the component, added (each in -1..1). Open
+// surfaces: up, unless nearly vertical.
+double global_sign_score(const EstimatorState& s, const ComponentState& c)
+{
     if (s.options.surface == SurfaceKind::open_surface) {
-        const double up_score = length_sum > 0.0 ? up / length_sum : 0.0;
-        if (std::abs(up_score) >= 0.05) return up_score;
+        const double up = up_score(s, c);
+        if (std::abs(up) >= 0.05) return up;
     }
-    return closed_score;
+    double score = flux_score(s, c, s.net.centroid);
+    if (s.net.component_count > 1) score += flux_score(s, c, local_centre(s, c));
+    return score;
 }
 
 bool has_pin_control(const std::vector<Control>& controls)
@@ -283,7 +339,7 @@ void materialise_polyline(EstimatorState& s, int32_t l)
 
     const auto& flags = s.pinned[static_cast<size_t>(l)];
     for (size_t j = 0; j < input_segments; ++j) {
-        if (s.improved && !flags.empty() && flags[j]) seg_out[j] = s.pin_normal[static_cast<size_t>(l)][j].normalized();
+        if (s.improved && !flags.empty() && flags[j]) seg_out[j] = s.pin_normal[static_cast<size_t>(l)][j];  // stored unit
         else seg_out[j] = normalized_or(seg_out[j], vert_out[j]);  // zero-length input segments take the vertex's
     }
 }

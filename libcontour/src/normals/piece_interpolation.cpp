@@ -8,6 +8,8 @@
 namespace contour::normals {
 namespace {
 
+constexpr double kReliabilityFloor = 0.05;
+
 Vec3 any_perpendicular(const Vec3& v)
 {
     const Vec3 axis = std::abs(v.x()) < 0.6 ? Vec3::UnitX() : (std::abs(v.y()) < 0.6 ? Vec3::UnitY() : Vec3::UnitZ());
@@ -130,8 +132,7 @@ void interpolate_piece(const Network& net, int32_t piece_index, const std::vecto
             double to = after->arc;
             if (from > at) from -= piece.length;  // wrapped around a closed loop
             if (to < at) to += piece.length;
-            const double span = to - from;
-            const double weight = span > 0.0 ? (at - from) / span : 0.5;
+            const double weight = to > from ? (at - from) / (to - from) : 0.5;
             Vec3 a = before->code;
             Vec3 b = after->code;
             if (a.dot(b) < 0.0) {
@@ -139,7 +140,11 @@ void interpolate_piece(const Network& net, int32_t piece_index, const std::vecto
                 if (before->reliability >= after->reliability) b = -b;
                 else a = -a;
             }
-            code = (1.0 - weight) * a + weight * b;
+            // Weighted by reliability as well as distance: a node whose PCA is
+            // poor (a shallow crossing) gives way to a sure one nearby.
+            const double wa = (1.0 - weight) * std::max(before->reliability, kReliabilityFloor);
+            const double wb = weight * std::max(after->reliability, kReliabilityFloor);
+            code = (wa * a + wb * b) / (wa + wb);
             if (code.norm() < 1e-9) code = weight < 0.5 ? a : b;
         }
         out[static_cast<size_t>(k)] = decode_normal(code, l, frame);

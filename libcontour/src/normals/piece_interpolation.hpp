@@ -44,7 +44,8 @@ std::vector<Control> piece_controls(const Network& net, int32_t piece, const std
                                     const PinLookup& pins, const PieceFrame& frame, int32_t own_variable);
 
 // Segment normals of the piece (one per segment, in piece order) from
-// controls whose codes are already oriented (multiplied by their signs).
+// controls whose codes are already oriented (multiplied by their signs),
+// weighted by distance and reliability.
 // Where two neighbouring controls disagree in sign, the less reliable one
 // is flipped for that stretch: the disagreement is reported elsewhere.
 void interpolate_piece(const Network& net, int32_t piece, const std::vector<Control>& oriented, const PieceFrame& frame,
