@@ -42,13 +42,15 @@ void add_family(std::vector<Polyline3>& lines, const Vec3& axes, int axis, int c
     }
 }
 
-// About 2 * n * n nodes: n x-sections crossing n z-sections twice each.
+// About 2 * n * n nodes: n x-sections crossing n z-sections twice each. The
+// lens grows with n so that sections stay about 6 m apart, as a mine's do:
+// 100 000 nodes is a large mine, not a denser sampling of one orebody.
 std::vector<Polyline3> lens_grid(int n)
 {
-    const Vec3 axes(75.0, 25.0, 40.0);
+    const double scale = n / 23.0;
+    const Vec3 axes(75.0 * scale, 25.0 * scale, 40.0 * scale);
     std::vector<Polyline3> lines;
-    // Vertices a few per crossing interval, as digitised sections have.
-    const double spacing = 1.6 * 75.0 / n;
+    const double spacing = 1.0;  // a vertex a metre, as digitised sections have
     add_family(lines, axes, 0, n, spacing);
     add_family(lines, axes, 2, n, spacing);
     return lines;
@@ -84,12 +86,22 @@ void BM_normals_paper_size(benchmark::State& state)
 }
 BENCHMARK(BM_normals_paper_size)->Unit(benchmark::kMicrosecond);
 
+// The crossing tolerance of digitised data (a metre or less), not 0.5 % of a
+// mine-sized diagonal.
+contour::NormalOptions mine_options()
+{
+    contour::NormalOptions options;
+    options.crossing_tolerance = 0.5;
+    options.max_segment_length = 4.0;
+    return options;
+}
+
 void BM_normals_scaling(benchmark::State& state)
 {
     const std::vector<Polyline3> lines = lens_grid(static_cast<int>(state.range(0)));
     contour::NormalResult last;
     for (auto _ : state) {
-        auto result = contour::estimate_normals(lines, {});
+        auto result = contour::estimate_normals(lines, {}, mine_options());
         if (!result.ok()) state.SkipWithError(result.status().message().c_str());
         last = std::move(result).value();
     }
@@ -105,7 +117,7 @@ BENCHMARK(BM_normals_scaling)->Arg(5)->Arg(23)->Arg(71)->Arg(224)->Unit(benchmar
 void BM_normals_repin_10k(benchmark::State& state)
 {
     const std::vector<Polyline3> lines = lens_grid(71);
-    auto estimator = contour::NormalEstimator::create(lines);
+    auto estimator = contour::NormalEstimator::create(lines, mine_options());
     if (!estimator.ok()) {
         state.SkipWithError(estimator.status().message().c_str());
         return;

@@ -32,7 +32,7 @@ struct NormalOptions {
     // data's bounding-box diagonal.
     double crossing_tolerance = 0.0;
     // Segments longer than this are subdivided before the network is built.
-    // 0: 2 % of the diagonal.
+    // 0: 5 % of the diagonal.
     double max_segment_length = 0.0;
     // Neighbourhood radius for the directions at a node (chords, robust to
     // digitisation noise). 0: twice the crossing tolerance.
