@@ -24,6 +24,7 @@ include(src/io/sources.cmake)
 include(src/normals/sources.cmake)
 include(src/model/sources.cmake)
 include(src/mesh/sources.cmake)
+include(src/pipeline/sources.cmake)
 set_target_properties(contour_core PROPERTIES EXPORT_NAME core)
 target_include_directories(contour_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

@@ -37,6 +37,7 @@ add_subdirectory(synth)
 add_subdirectory(normals)
 add_subdirectory(model)
 add_subdirectory(mesh)
+add_subdirectory(cli)
 add_subdirectory(capi)
 add_subdirectory(lint)
 # package.*: install into a scratch prefix and build a consumer against it,

@@ -1,5 +1,7 @@
 add_executable(contour
+    command_line.cpp
     main.cpp
+    model_command.cpp
 )
 target_link_libraries(contour PRIVATE contour_core)
 target_compile_options(contour PRIVATE -fno-exceptions)

@@ -2,10 +2,14 @@
 //
 // Each subcommand is a public contract documented by its --help; keep the
 // options and file formats exactly as the issues define them.
+#include "model_command.hpp"
+
 #include "contour/version.hpp"
 
 #include <cstdio>
 #include <cstring>
+#include <string>
+#include <vector>
 
 namespace {
 
@@ -13,6 +17,7 @@ const char kUsage[] =
     "usage: contour <command> [options]\n"
     "\n"
     "commands:\n"
+    "  model        polylines (and pins) to an oriented orebody mesh\n"
     "  version      print the library version\n"
     "\n"
     "Run 'contour <command> --help' for a command's options.\n";
@@ -26,10 +31,13 @@ int main(int argc, char** argv)
         std::fputs(kUsage, argc < 2 ? stderr : stdout);
         return argc < 2 ? 2 : 0;
     }
-    if (std::strcmp(argv[1], "version") == 0 || std::strcmp(argv[1], "--version") == 0) {
+    const std::string command = argv[1];
+    const std::vector<std::string> args(argv + 2, argv + argc);
+    if (command == "version" || command == "--version") {
         std::printf("contour %s\n", contour::version_string());
         return 0;
     }
-    std::fprintf(stderr, "contour: unknown command '%s'\n%s", argv[1], kUsage);
+    if (command == "model") return contour::cli::run_model_command(args);
+    std::fprintf(stderr, "contour: unknown command '%s'\n%s", command.c_str(), kUsage);
     return 2;
 }

@@ -1,5 +1,7 @@
 #include "network.hpp"
 
+#include "contour/normals/network_bounds.hpp"
+
 #include "segment_distance.hpp"
 #include "spatial_grid.hpp"
 
@@ -322,6 +324,16 @@ void label_components(Network& net)
 }
 
 }  // namespace
+
+}  // namespace contour::normals
+
+namespace contour {
+
+double polyline_diagonal(const std::vector<Polyline3>& polylines) { return normals::data_diagonal(polylines); }
+
+}  // namespace contour
+
+namespace contour::normals {
 
 double data_diagonal(const std::vector<Polyline3>& polylines)
 {

@@ -1,0 +1,87 @@
+#include "contour/pipeline/model_pipeline.hpp"
+
+#include "contour/normals/network_bounds.hpp"
+
+#include <chrono>
+
+namespace contour {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point start)
+{
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// Adapts the pipeline's progress callback to one stage's.
+std::function<bool(double)> stage_progress(const ModelPipelineOptions& options, const char* stage)
+{
+    if (!options.progress) return {};
+    return [&options, stage](double fraction) { return options.progress(stage, fraction); };
+}
+
+bool report(const ModelPipelineOptions& options, const char* stage, double fraction)
+{
+    return !options.progress || options.progress(stage, fraction);
+}
+
+Status cancelled(const char* stage) { return Status::error(Errc::cancelled, std::string("cancelled during ") + stage); }
+
+}  // namespace
+
+std::vector<OrientedPolyline> oriented_polylines(const std::vector<Polyline3>& polylines, const NormalResult& normals)
+{
+    std::vector<OrientedPolyline> oriented;
+    oriented.reserve(polylines.size());
+    for (size_t l = 0; l < polylines.size(); ++l) oriented.push_back({polylines[l], normals.vertex_normals[l]});
+    return oriented;
+}
+
+Result<ModelPipelineResult> run_model_pipeline(const std::vector<Polyline3>& polylines,
+                                               const std::vector<SegmentPin>& pins,
+                                               const ModelPipelineOptions& options)
+{
+    if (!(options.cell_size >= 0.0) || !(options.cell_fraction > 0.0) || !(options.simplify_error_fraction >= 0.0))
+        return Status::error(Errc::invalid_argument, "cell size and fractions must be positive");
+    ModelPipelineResult out;
+
+    auto start = std::chrono::steady_clock::now();
+    if (!report(options, "normals", 0.0)) return cancelled("normals");
+    CT_ASSIGN_OR_RETURN(NormalEstimator estimator, NormalEstimator::create(polylines, options.normals));
+    for (const SegmentPin& pin : pins) CT_RETURN_IF_ERROR(estimator.pin(pin));
+    out.normals = estimator.result();
+    out.seconds.normals = seconds_since(start);
+    if (!report(options, "normals", 1.0)) return cancelled("normals");
+
+    start = std::chrono::steady_clock::now();
+    ModelOptions model_options = options.model;
+    if (options.progress) model_options.solve.progress = stage_progress(options, "solve");
+    const std::vector<OrientedPolyline> oriented = oriented_polylines(polylines, out.normals);
+    CT_ASSIGN_OR_RETURN(RbfModel model, RbfModel::build(oriented, model_options));
+    out.model = model.stats();
+    out.seconds.solve = seconds_since(start);
+
+    start = std::chrono::steady_clock::now();
+    const double diagonal = polyline_diagonal(polylines);
+    out.cell_size = options.cell_size > 0.0 ? options.cell_size : options.cell_fraction * diagonal;
+    MarchingCubesOptions mc;
+    mc.cell_size = out.cell_size;
+    mc.progress = stage_progress(options, "mesh");
+    CT_ASSIGN_OR_RETURN(Mesh raw, marching_cubes(model, mc, &out.isosurface));
+    out.seconds.mesh = seconds_since(start);
+    if (raw.empty()) return Status::error(Errc::degenerate, "the model encloses no volume inside its bounds");
+
+    start = std::chrono::steady_clock::now();
+    if (!report(options, "remesh", 0.0)) return cancelled("remesh");
+    RemeshOptions remesh_options;
+    remesh_options.simplify.max_error = options.simplify_error_fraction * out.cell_size;
+    if (options.simplify_error_fraction > 0.0) {
+        CT_ASSIGN_OR_RETURN(out.mesh, remesh(raw, remesh_options, &out.simplify));
+    } else {
+        out.mesh = std::move(raw);
+    }
+    out.seconds.remesh = seconds_since(start);
+    if (!report(options, "remesh", 1.0)) return cancelled("remesh");
+    return out;
+}
+
+}  // namespace contour
