@@ -79,8 +79,8 @@ deps)
     ;;
 demo)
     install_dependencies
-    build "$root/build" -DCMAKE_BUILD_TYPE=Release -- contour
-    bash "$root/tools/demo/run_demo.sh" "$root/build/tools/contour/contour" "$root/demo-output"
+    build "$root/build" -DCMAKE_BUILD_TYPE=Release -- contour make_sections
+    bash "$root/tools/demo/run_demo.sh" "$root/build" "$root/demo-output"
     ;;
 test)
     install_dependencies
