@@ -83,7 +83,7 @@ TEST_P(SharedCurveNetworks, ThreeSuggestedPinsSettleTheRest)
 INSTANTIATE_TEST_SUITE_P(Files, SharedCurveNetworks,
                          ::testing::Values(Case{"multitopo/liver.contour", 0.99, 0.99}, Case{"multitopo/mousebrain.contour", 0.99, 0.99},
                                            Case{"multitopo/mug.contour", 0.99, 0.99}, Case{"multitopo/ringc.contour", 0.6, 0.99},
-                                           Case{"orex/Horsers.csl", 0.97, 0.985}, Case{"orex/Heart-25-even-better.csl", 0.99, 0.99},
+                                           Case{"orex/Horsers.csl", 0.99, 0.99}, Case{"orex/Heart-25-even-better.csl", 0.99, 0.99},
                                            Case{"orex/Armadillo-23-better.csl", 0.985, 0.985}, Case{"orex/ParallelEight.csl", 0.99, 0.99}),
                          [](const ::testing::TestParamInfo<Case>& param) {
                              std::string name = param.param.file;

@@ -111,7 +111,7 @@ TEST_P(MineSpacing, OrientationHoldsAndAccuracyDoesNotRegress)
 
 INSTANTIATE_TEST_SUITE_P(Bodies, MineSpacing,
                          ::testing::Values(Floor{"ellipsoidal_lens", 0.97, 0.999}, Floor{"folded_vein", 0.94, 0.999},
-                                           Floor{"merged_lenses", 0.98, 0.999}, Floor{"thin_steep_tabular", 0.91, 0.97},
+                                           Floor{"merged_lenses", 0.98, 0.999}, Floor{"thin_steep_tabular", 0.91, 0.99},
                                            Floor{"bent_lens", 0.92, 0.999}));
 
 // The real shape of logging data: short open arcs on the ribs, backs and
@@ -141,6 +141,45 @@ TEST_P(DriftWindows, ClustersFarApartStillPointOut)
 INSTANTIATE_TEST_SUITE_P(Bodies, DriftWindows,
                          ::testing::Values("ellipsoidal_lens", "folded_vein", "merged_lenses", "thin_steep_tabular",
                                            "bent_lens"));
+
+// A sparse layout (levels 25 m apart, cross-cuts every 10 m) on the bent lens:
+// without pins part of it comes out inward. The geologist takes the top
+// suggestion, confirms it or pins its opposite, at most three times.
+TEST(SuggestedPins, SettleAFlippedPartWithAtMostThreePins)
+{
+    const auto body = body_named("bent_lens");
+    synth::DriftLayout layout;
+    layout.level_spacing = 25.0;
+    layout.cross_cut_spacing = 10.0;
+    Result<std::vector<synth::DriftWindow>> windows = synth::drift_windows(*body, layout);
+    ASSERT_TRUE(windows.ok());
+    synth::SliceOptions slice;
+    slice.spacing = 0.5;
+    Result<std::vector<synth::SampledPolyline>> sampled = synth::slice_drift_windows(*body, *windows, slice);
+    ASSERT_TRUE(sampled.ok());
+    ASSERT_TRUE(synth::add_digitisation_noise(*sampled, 0.05, 11).ok());
+    const std::vector<Polyline3> lines = polylines_of(*sampled);
+    Result<NormalEstimator> estimator = NormalEstimator::create(lines);
+    ASSERT_TRUE(estimator.ok());
+    const double before = score(*sampled, estimator->result()).outward;
+    ASSERT_LT(before, 0.99) << "the case must start with a flipped part";
+    int pins = 0;
+    while (pins < 3 && score(*sampled, estimator->result()).outward < 0.99) {
+        const auto& suggestions = estimator->result().suggestions;
+        ASSERT_FALSE(suggestions.empty());
+        const PinSuggestion pick = suggestions.front();
+        size_t l = 0;
+        while (lines[l].id != pick.polyline_id) ++l;
+        const auto& truth = (*sampled)[l].true_normals;
+        const Vec3 t = truth[static_cast<size_t>(pick.segment)] + truth[(static_cast<size_t>(pick.segment) + 1) % truth.size()];
+        const Vec3 normal = pick.current_normal.dot(t) >= 0.0 ? pick.current_normal : Vec3(-pick.current_normal);
+        ASSERT_TRUE(estimator->pin({pick.polyline_id, pick.segment, normal}).ok());
+        ++pins;
+    }
+    const double after = score(*sampled, estimator->result()).outward;
+    std::printf("bent lens, sparse drifts: %.4f outward, %.4f after %d suggested pins\n", before, after, pins);
+    EXPECT_GE(after, 0.99);
+}
 
 // The paper's baseline on the same data, for the comparison of its Table 1.
 TEST(StandardPcaBaseline, IsWorseThanTheImprovedMethodOnALens)

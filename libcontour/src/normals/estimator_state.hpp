@@ -52,6 +52,8 @@ struct EstimatorState {
 
     std::vector<int32_t> parent;
     std::vector<int8_t> parity;
+    std::vector<int32_t> cluster_parent;  // scratch of settle_weak_clusters
+    std::vector<double> cluster_link;
     OrientationOutcome outcome;
 
     NormalResult result;

@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <span>
 #include <cmath>
 #include <string>
 
@@ -39,6 +40,7 @@ namespace {
 // How far around a component its local centre reaches, as a part of the
 // data's diagonal: about one drift-to-drift distance on a 150 m body.
 constexpr double kLocalCentreReach = 0.05;
+constexpr double kConfidentLink = 0.5;  // relations at least this sure bind a cluster (as in doubts.cpp)
 
 void build_piece(EstimatorState& s, int32_t piece)
 {
@@ -77,11 +79,11 @@ void build_piece(EstimatorState& s, int32_t piece)
 // all data within a reach of the component. For a convex body that is near
 // the body's centre; for a folded or bent one it stays inside the fold that
 // the component belongs to, where the global centroid may lie outside the ore.
-Vec3 local_centre(const EstimatorState& s, const ComponentState& c)
+Vec3 local_centre(const EstimatorState& s, std::span<const int32_t> pieces)
 {
     const double reach = kLocalCentreReach * s.net.diagonal;
     Eigen::AlignedBox3d box;
-    for (int32_t piece : c.pieces) {
+    for (int32_t piece : pieces) {
         const Piece& p = s.net.pieces[static_cast<size_t>(piece)];
         const WorkingPolyline& w = s.net.polylines[static_cast<size_t>(p.polyline)];
         for (int32_t k = 0; k < p.segment_count; ++k) box.extend(w.segment_start(p.segment(k, w.segment_count())));
@@ -102,11 +104,11 @@ Vec3 local_centre(const EstimatorState& s, const ComponentState& c)
 // (x - c) . n summed over a component, against its spread: for a closed
 // surface the sum is three times the enclosed volume whatever c is, so it is
 // positive exactly when the normals point out.
-double flux_score(const EstimatorState& s, const ComponentState& c, const Vec3& centre)
+double flux_score(const EstimatorState& s, std::span<const int32_t> pieces, const Vec3& centre)
 {
     double flux = 0.0;
     double flux_norm = 0.0;
-    for (int32_t piece : c.pieces) {
+    for (int32_t piece : pieces) {
         const Piece& p = s.net.pieces[static_cast<size_t>(piece)];
         const WorkingPolyline& w = s.net.polylines[static_cast<size_t>(p.polyline)];
         const int32_t segments = w.segment_count();
@@ -120,6 +122,15 @@ double flux_score(const EstimatorState& s, const ComponentState& c, const Vec3& 
         }
     }
     return flux_norm > 0.0 ? flux / flux_norm : 0.0;
+}
+
+// The flux against all the data's centroid plus, where the data falls apart
+// into parts, against the data near these pieces; each in -1..1.
+double closed_body_score(const EstimatorState& s, std::span<const int32_t> pieces, bool local)
+{
+    double score = flux_score(s, pieces, s.net.centroid);
+    if (local) score += flux_score(s, pieces, local_centre(s, pieces));
+    return score;
 }
 
 double up_score(const EstimatorState& s, const ComponentState& c)
@@ -150,9 +161,7 @@ double global_sign_score(const EstimatorState& s, const ComponentState& c)
         const double up = up_score(s, c);
         if (std::abs(up) >= 0.05) return up;
     }
-    double score = flux_score(s, c, s.net.centroid);
-    if (s.net.component_count > 1) score += flux_score(s, c, local_centre(s, c));
-    return score;
+    return closed_body_score(s, c.pieces, s.net.component_count > 1);
 }
 
 bool has_pin_control(const std::vector<Control>& controls)
@@ -162,41 +171,11 @@ bool has_pin_control(const std::vector<Control>& controls)
     return false;
 }
 
-void orient_component(EstimatorState& s, int32_t component)
+// Interpolates the pieces of a component with the current signs; a piece
+// whose control signs are unchanged is kept, one whose signs all flipped is negated.
+void interpolate_component(EstimatorState& s, int32_t component)
 {
-    ComponentState& c = s.components[static_cast<size_t>(component)];
-    std::vector<int32_t> variables = c.nodes;
-    variables.push_back(s.anchor_of(component));
-    for (int32_t piece : c.pieces) {
-        const Piece& p = s.net.pieces[static_cast<size_t>(piece)];
-        if (p.node_begin < 0 && p.node_end < 0) variables.push_back(s.piece_variable(piece));
-    }
-    s.outcome.frustrated.clear();
-    s.outcome.tree.clear();
-    if (s.improved) {
-        orient_by_confidence(variables, c.sorted, s.parent, s.parity, s.outcome);
-    } else {
-        std::vector<Relation> in_order;
-        for (int32_t piece : c.pieces)
-            in_order.insert(in_order.end(), s.piece_relations[static_cast<size_t>(piece)].begin(),
-                            s.piece_relations[static_cast<size_t>(piece)].end());
-        orient_breadth_first(variables, in_order, s.outcome.sign.size(), s.outcome);
-        c.frustrated.clear();
-        for (int32_t r : s.outcome.frustrated) c.frustrated.push_back(in_order[static_cast<size_t>(r)]);
-    }
-    if (s.improved) {
-        c.frustrated.clear();
-        for (int32_t r : s.outcome.frustrated) c.frustrated.push_back(c.sorted[static_cast<size_t>(r)]);
-    }
-
-    // Anchored: make the anchor +1, so pins keep the sign the user gave.
-    const int32_t anchor = s.anchor_of(component);
-    c.anchored = false;
-    for (const Relation& r : c.sorted)
-        if (r.a == anchor || r.b == anchor) c.anchored = true;
-    if (c.anchored && s.outcome.sign[static_cast<size_t>(anchor)] < 0)
-        for (int32_t v : variables) s.outcome.sign[static_cast<size_t>(v)] = static_cast<int8_t>(-s.outcome.sign[static_cast<size_t>(v)]);
-
+    const ComponentState& c = s.components[static_cast<size_t>(component)];
     const PinLookup pins = s.pin_lookup();
     std::vector<Control> oriented;
     std::vector<int8_t> signs;
@@ -219,15 +198,130 @@ void orient_component(EstimatorState& s, int32_t component)
         }
         before = signs;
     }
-    if (c.anchored) return;
-    const double score = global_sign_score(s, c);
-    c.margin = std::abs(score);
-    if (score >= 0.0) return;
-    for (int32_t v : variables) s.outcome.sign[static_cast<size_t>(v)] = static_cast<int8_t>(-s.outcome.sign[static_cast<size_t>(v)]);
-    for (int32_t piece : c.pieces) {
-        for (Vec3& n : s.piece_normals[static_cast<size_t>(piece)]) n = -n;
-        for (int8_t& sign : s.piece_signs[static_cast<size_t>(piece)]) sign = static_cast<int8_t>(-sign);
+}
+
+// Beyond a single tree: a confident cluster that hangs on the rest of its
+// component by a weak link only takes the side its own flux says, when the
+// flux says so more strongly than the link does. Returns whether any flipped.
+bool settle_weak_clusters(EstimatorState& s, int32_t component, const std::vector<int32_t>& variables)
+{
+    const ComponentState& c = s.components[static_cast<size_t>(component)];
+    std::vector<int32_t>& parent = s.cluster_parent;
+    auto find = [&parent](int32_t x) {
+        while (parent[static_cast<size_t>(x)] != x) {
+            parent[static_cast<size_t>(x)] = parent[static_cast<size_t>(parent[static_cast<size_t>(x)])];
+            x = parent[static_cast<size_t>(x)];
+        }
+        return x;
+    };
+    for (int32_t v : variables) parent[static_cast<size_t>(v)] = v;
+    bool weak_links = false;
+    for (const Relation& r : c.sorted) {
+        if (r.confidence < kConfidentLink) {
+            weak_links = true;
+            break;
+        }
+        const int32_t a = find(r.a);
+        const int32_t b = find(r.b);
+        if (a != b) parent[static_cast<size_t>(std::max(a, b))] = std::min(a, b);
     }
+    if (!weak_links) return false;
+    // Pieces by cluster (the cluster of their first control), and each cluster's strongest weak link.
+    std::vector<std::pair<int32_t, int32_t>> piece_roots;  // (root, piece)
+    for (int32_t piece : c.pieces) {
+        const auto& controls = s.controls[static_cast<size_t>(piece)];
+        if (controls.empty()) continue;
+        piece_roots.emplace_back(find(s.variable_of(controls.front(), component)), piece);
+    }
+    std::sort(piece_roots.begin(), piece_roots.end());
+    std::vector<double>& link = s.cluster_link;
+    for (int32_t v : variables) link[static_cast<size_t>(v)] = 0.0;
+    for (const Relation& r : c.sorted) {
+        if (r.confidence >= kConfidentLink) continue;
+        const int32_t a = find(r.a);
+        const int32_t b = find(r.b);
+        if (a == b) continue;
+        link[static_cast<size_t>(a)] = std::max(link[static_cast<size_t>(a)], r.confidence);
+        link[static_cast<size_t>(b)] = std::max(link[static_cast<size_t>(b)], r.confidence);
+    }
+    // The main cluster keeps its side: the pins' one, or else the longest.
+    int32_t main_root = c.anchored ? find(s.anchor_of(component)) : -1;
+    if (main_root < 0) {
+        double longest = -1.0;
+        for (size_t i = 0; i < piece_roots.size();) {
+            double length = 0.0;
+            size_t j = i;
+            for (; j < piece_roots.size() && piece_roots[j].first == piece_roots[i].first; ++j)
+                length += s.net.pieces[static_cast<size_t>(piece_roots[j].second)].length;
+            if (length > longest) {
+                longest = length;
+                main_root = piece_roots[i].first;
+            }
+            i = j;
+        }
+    }
+    bool flipped = false;
+    std::vector<int32_t> pieces;
+    for (size_t i = 0; i < piece_roots.size();) {
+        const int32_t root = piece_roots[i].first;
+        pieces.clear();
+        for (; i < piece_roots.size() && piece_roots[i].first == root; ++i) pieces.push_back(piece_roots[i].second);
+        if (root == main_root) continue;
+        const double score = closed_body_score(s, pieces, true);
+        if (score >= 0.0 || -score <= link[static_cast<size_t>(root)]) continue;
+        for (int32_t v : variables)
+            if (find(v) == root) s.outcome.sign[static_cast<size_t>(v)] = static_cast<int8_t>(-s.outcome.sign[static_cast<size_t>(v)]);
+        flipped = true;
+    }
+    return flipped;
+}
+
+void orient_component(EstimatorState& s, int32_t component)
+{
+    ComponentState& c = s.components[static_cast<size_t>(component)];
+    std::vector<int32_t> variables = c.nodes;
+    variables.push_back(s.anchor_of(component));
+    for (int32_t piece : c.pieces) {
+        const Piece& p = s.net.pieces[static_cast<size_t>(piece)];
+        if (p.node_begin < 0 && p.node_end < 0) variables.push_back(s.piece_variable(piece));
+    }
+    s.outcome.frustrated.clear();
+    s.outcome.tree.clear();
+    if (s.improved) {
+        orient_by_confidence(variables, c.sorted, s.parent, s.parity, s.outcome);
+    } else {
+        std::vector<Relation> in_order;
+        for (int32_t piece : c.pieces)
+            in_order.insert(in_order.end(), s.piece_relations[static_cast<size_t>(piece)].begin(),
+                            s.piece_relations[static_cast<size_t>(piece)].end());
+        orient_breadth_first(variables, in_order, s.outcome.sign.size(), s.outcome);
+    }
+
+    // Anchored: make the anchor +1, so pins keep the sign the user gave.
+    const int32_t anchor = s.anchor_of(component);
+    c.anchored = false;
+    for (const Relation& r : c.sorted)
+        if (r.a == anchor || r.b == anchor) c.anchored = true;
+    if (c.anchored && s.outcome.sign[static_cast<size_t>(anchor)] < 0)
+        for (int32_t v : variables) s.outcome.sign[static_cast<size_t>(v)] = static_cast<int8_t>(-s.outcome.sign[static_cast<size_t>(v)]);
+
+    interpolate_component(s, component);
+    if (!c.anchored) {
+        const double score = global_sign_score(s, c);
+        c.margin = std::abs(score);
+        if (score < 0.0) {
+            for (int32_t v : variables) s.outcome.sign[static_cast<size_t>(v)] = static_cast<int8_t>(-s.outcome.sign[static_cast<size_t>(v)]);
+            for (int32_t piece : c.pieces) {
+                for (Vec3& n : s.piece_normals[static_cast<size_t>(piece)]) n = -n;
+                for (int8_t& sign : s.piece_signs[static_cast<size_t>(piece)]) sign = static_cast<int8_t>(-sign);
+            }
+        }
+    }
+    if (s.improved && settle_weak_clusters(s, component, variables)) interpolate_component(s, component);
+    // Every relation the final orientation contradicts.
+    c.frustrated.clear();
+    for (const Relation& r : c.sorted)
+        if (s.outcome.sign[static_cast<size_t>(r.a)] * s.outcome.sign[static_cast<size_t>(r.b)] != r.sign) c.frustrated.push_back(r);
 }
 
 // Rebuilds the sorted relation list of a component from its pieces' lists,
@@ -440,6 +534,8 @@ Result<NormalEstimator> NormalEstimator::create(std::vector<Polyline3> polylines
     }
     const size_t variables = s.net.nodes.size() + s.components.size() + s.net.pieces.size();
     s.parent.assign(variables, 0);
+    s.cluster_parent.assign(variables, 0);
+    s.cluster_link.assign(variables, 0.0);
     s.parity.assign(variables, 1);
     s.outcome.sign.assign(variables, 1);
     s.outcome.set_of.assign(variables, 0);
