@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Regenerates docs/BENCHMARKS.md: builds the benchmarks (Release), runs every
+# bench_* program with JSON output, and writes the tables with the machine and
+# commit that produced them.
+#   bash tools/bench/run_benchmarks.sh [BUILD_DIR]
+# Run it on a quiet machine: figures from a loaded one say so (load average).
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+build=${1:-$root/build-bench}
+cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCONTOUR_BUILD_BENCH=ON \
+    -DCONTOUR_BUILD_TESTS=OFF >/dev/null
+cmake --build "$build" --parallel "$(nproc)" >/dev/null
+results=$(mktemp -d)
+for bench in "$build"/tools/bench/bench_*; do
+    [ -x "$bench" ] || continue
+    name=$(basename "$bench")
+    echo "running $name" >&2
+    "$bench" --benchmark_format=json --benchmark_out="$results/$name.json" --benchmark_out_format=json \
+        --benchmark_repetitions=3 --benchmark_report_aggregates_only=true >/dev/null
+done
+python3 "$root/tools/bench/report.py" "$results" "$root" > "$root/docs/BENCHMARKS.md"
+echo "wrote docs/BENCHMARKS.md" >&2
