@@ -391,10 +391,11 @@ Result<Network> build_network(const std::vector<Polyline3>& polylines, const Net
     for (const WorkingPolyline& w : net.polylines)
         for (int32_t s = 0; s < w.segment_count(); ++s) lengths.push_back((w.segment_end(s) - w.segment_start(s)).norm());
     std::nth_element(lengths.begin(), lengths.begin() + static_cast<std::ptrdiff_t>(lengths.size() / 2), lengths.end());
-    // The longest segment spans at most about eight cells per axis.
+    // Cells of a few segment lengths: fewer (cell, box) entries to sort, and the
+    // longest segment spans at most about eight cells per axis.
     const double longest = *std::max_element(lengths.begin(), lengths.end());
     const double cell =
-        std::max({2.0 * net.tolerance, 1.5 * lengths[lengths.size() / 2], longest / 8.0, 1e-6 * net.diagonal});
+        std::max({2.0 * net.tolerance, 3.0 * lengths[lengths.size() / 2], longest / 8.0, 1e-6 * net.diagonal});
 
     const std::vector<Crossing> crossings = find_crossings(net.polylines, net.tolerance, cell);
     std::vector<Vec3> seeds;
