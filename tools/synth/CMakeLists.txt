@@ -20,4 +20,8 @@ add_library(contour_synth STATIC
 target_include_directories(contour_synth PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(contour_synth PUBLIC contour_core)
 target_compile_options(contour_synth PRIVATE -fno-exceptions)
+# Optimised even in Debug: the jets (Eigen 3x3 algebra per operation) run ~300
+# times slower at -O0, which turns the sanitizer test run from seconds into
+# a quarter of an hour. The sanitizers still instrument every line.
+target_compile_options(contour_synth PRIVATE $<$<CONFIG:Debug>:-O2>)
 contour_enable_warnings(contour_synth)
