@@ -48,10 +48,12 @@ TEST(PartitionCells, CoverTheDomainAndHoldTheirSupportsConstraints)
 {
     const Sheet sheet = wavy_sheet(30);
     const KdTree tree(sheet.points);
-    auto cells = partition_cells(sheet.points, tree, domain(), 1.0, small_cells());
-    ASSERT_TRUE(cells.ok()) << cells.status().to_string();
-    EXPECT_GT(cells->size(), 20u);
-    for (const PartitionCell& cell : *cells) {
+    auto partition = partition_cells(sheet.points, tree, domain(), 1.0, small_cells());
+    ASSERT_TRUE(partition.ok()) << partition.status().to_string();
+    const std::vector<PartitionCell>& cells = partition->leaves;
+    EXPECT_GT(cells.size(), 20u);
+    EXPECT_FALSE(partition->splits.empty());
+    for (const PartitionCell& cell : cells) {
         EXPECT_GE(cell.members.size(), 40u);
         EXPECT_GE(cell.reach, cell.support);
         EXPECT_TRUE(std::is_sorted(cell.members.begin(), cell.members.end()));
@@ -65,11 +67,49 @@ TEST(PartitionCells, CoverTheDomainAndHoldTheirSupportsConstraints)
     std::uniform_real_distribution<double> u(0, 1);
     for (int q = 0; q < 2000; ++q) {
         const Vec3 p = domain().min() + domain().sizes().cwiseProduct(Vec3(u(rng), u(rng), u(rng)));
-        const bool covered = std::any_of(cells->begin(), cells->end(), [&](const PartitionCell& c) {
+        const bool covered = std::any_of(cells.begin(), cells.end(), [&](const PartitionCell& c) {
             return (p - c.centre).norm() < c.support;
         });
         ASSERT_TRUE(covered) << p.transpose();
     }
+}
+
+TEST(PartitionCells, AHistoryGivesTheSamePartitionForLessWork)
+{
+    const Sheet before = wavy_sheet(30);
+    const KdTree before_tree(before.points);
+    auto earlier = partition_cells(before.points, before_tree, domain(), 1.0, small_cells());
+    ASSERT_TRUE(earlier.ok());
+
+    // One sample moves: it disappears from where it was and appears where it is now.
+    Sheet after = before;
+    after.points[100] += Vec3(0.05, 0, 0.02);
+    std::vector<int64_t> index_now(before.points.size());
+    for (size_t i = 0; i < index_now.size(); ++i) index_now[i] = i == 100 ? -1 : static_cast<int64_t>(i);
+    const KdTree changes(std::vector<Vec3>{before.points[100], after.points[100]});
+    const PartitionHistory history{&*earlier, index_now, &changes};
+
+    const KdTree tree(after.points);
+    auto updated = partition_cells(after.points, tree, domain(), 1.0, small_cells(), &history);
+    auto fresh = partition_cells(after.points, tree, domain(), 1.0, small_cells());
+    ASSERT_TRUE(updated.ok() && fresh.ok());
+    EXPECT_GT(updated->leaves_kept, 5 * (updated->leaves.size() - updated->leaves_kept));
+    EXPECT_EQ(updated->splits, fresh->splits);
+    ASSERT_EQ(updated->leaves.size(), fresh->leaves.size());
+    for (size_t i = 0; i < fresh->leaves.size(); ++i) {
+        EXPECT_EQ(updated->leaves[i].key, fresh->leaves[i].key);
+        EXPECT_EQ(updated->leaves[i].support, fresh->leaves[i].support);
+        EXPECT_EQ(updated->leaves[i].members, fresh->leaves[i].members);
+    }
+}
+
+TEST(PartitionCells, AllConstraintsInOnePlaneAreRefused)
+{
+    Sheet flat = wavy_sheet(10);
+    for (Vec3& p : flat.points) p.z() = 0;
+    const KdTree tree(flat.points);
+    auto partition = partition_cells(flat.points, tree, domain(), 1.0, small_cells());
+    EXPECT_EQ(partition.status().code(), Errc::numerical);
 }
 
 TEST(PartitionOfUnity, InterpolatesAndBlendsSmoothly)

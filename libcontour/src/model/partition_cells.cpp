@@ -12,8 +12,9 @@ namespace {
 // Cells never get smaller than this fraction of the coarsest (depth 14): a pile of identical points
 // cannot split forever.
 constexpr int kMaxLevel = 14;
-// The search radius for a leaf's nearest constraints grows by this factor per step.
-constexpr double kGrowth = 1.25;
+// The search radius for a leaf's nearest constraints grows by this factor per step (the members
+// chosen do not depend on it: they are the nearest among all that were found).
+constexpr double kGrowth = 1.5;
 
 struct Builder {
     std::span<const Vec3> points;
@@ -21,7 +22,8 @@ struct Builder {
     double coarsest;
     const PartitionOptions& options;
     double domain_diagonal;
-    std::vector<PartitionCell> leaves;
+    const PartitionHistory* history;
+    Partition result;
     std::vector<uint32_t> scratch;
 
     double side(int level) const { return std::ldexp(coarsest, -level); }
@@ -33,59 +35,113 @@ struct Builder {
                                       static_cast<double>(key.k)) +
                                  Vec3::Constant(0.5));
         const double radius = options.overlap * s * std::sqrt(3.0) / 2;
-        if (key.level < kMaxLevel && tree.more_than(centre, radius, options.max_points)) {
+        if (key.level < kMaxLevel && split(key, centre, radius)) {
+            result.splits.push_back(key);
             for (int child = 0; child < 8; ++child)
                 CT_RETURN_IF_ERROR(visit({key.level + 1, 2 * key.i + (child & 1), 2 * key.j + ((child >> 1) & 1),
                                           2 * key.k + ((child >> 2) & 1)}));
             return Status::success();
         }
+        if (keep_earlier_leaf(key)) return Status::success();
         return make_leaf(key, centre, radius);
+    }
+
+    bool changed_within(const Vec3& centre, double radius) const
+    {
+        return history->changes->more_than(centre, radius, 0);
+    }
+
+    bool split(const CellKey& key, const Vec3& centre, double support) const
+    {
+        if (history != nullptr && !changed_within(centre, support)) {
+            const auto& earlier = history->earlier->splits;
+            if (std::binary_search(earlier.begin(), earlier.end(), key)) return true;
+            const auto& leaves = history->earlier->leaves;
+            const auto leaf = std::lower_bound(leaves.begin(), leaves.end(), key,
+                                               [](const PartitionCell& c, const CellKey& k) { return c.key < k; });
+            if (leaf != leaves.end() && leaf->key == key) return false;
+        }
+        return tree.more_than(centre, support, options.max_points);
+    }
+
+    // The earlier leaf at key, if nothing changed within its search radius: its members, renumbered.
+    bool keep_earlier_leaf(const CellKey& key)
+    {
+        if (history == nullptr) return false;
+        const auto& leaves = history->earlier->leaves;
+        const auto leaf = std::lower_bound(leaves.begin(), leaves.end(), key,
+                                           [](const PartitionCell& c, const CellKey& k) { return c.key < k; });
+        if (leaf == leaves.end() || leaf->key != key || changed_within(leaf->centre, leaf->searched)) return false;
+        PartitionCell kept = *leaf;
+        for (uint32_t& m : kept.members) m = static_cast<uint32_t>(history->index_now[m]);
+        result.leaves.push_back(std::move(kept));
+        ++result.leaves_kept;
+        return true;
     }
 
     Status make_leaf(const CellKey& key, const Vec3& centre, double support)
     {
         // The local interpolant uses every constraint in its support (so that it interpolates all the
-        // constraints where it has weight) and, where those are too few or flat (one section alone
-        // leaves the linear polynomial undetermined across its plane), the nearest ones beyond. The
-        // support stays small, so evaluation touches few spheres.
+        // constraints where it has weight), topped up with the nearest ones to min_points. Where those
+        // are flat (one section alone leaves the linear polynomial undetermined across its plane), it
+        // adds the nearest constraints off that plane, not merely the next nearest, which may all lie
+        // on the same section. The support stays small, so evaluation touches few spheres.
         scratch.clear();
         tree.within(centre, support, scratch);
-        size_t wanted = std::max(scratch.size(), std::min(options.min_points, points.size()));
+        const size_t wanted = std::max(scratch.size(), std::min(options.min_points, points.size()));
+        const size_t extra_wanted = (wanted + 3) / 4;
         double reach = support;
-        for (;;) {
-            scratch.clear();
-            tree.within(centre, reach, scratch);
-            if (scratch.size() < wanted) {
-                if (reach > 4 * domain_diagonal)
-                    return Status::error(Errc::internal, "a partition cell found no data within its reach");
-                reach *= kGrowth;
-                continue;
+        std::vector<uint32_t> members;
+        for (bool first = true;; first = false) {
+            if (!first) {
+                scratch.clear();
+                tree.within(centre, reach, scratch);
             }
-            nearest_first(centre, wanted);
-            const Flatness shape = flatness(points, std::span(scratch).first(wanted));
-            // All the data and still flat: the dense solver decides whether it is flat beyond use.
-            if (shape.thickness >= options.min_thickness * std::min(support, shape.extent) ||
-                wanted == points.size())
-                break;
-            wanted = std::min(points.size(), wanted + (wanted + 3) / 4);
+            const bool everything = scratch.size() == points.size();
+            if (scratch.size() >= wanted) {
+                nearest_first(centre, scratch.begin(), scratch.end(), wanted);
+                const auto base = std::span(scratch).first(wanted);
+                const Flatness shape = flatness(points, base);
+                const double required = options.min_thickness * std::min(support, shape.extent);
+                members.assign(base.begin(), base.end());
+                if (shape.thickness >= required) break;
+                // Off the plane by enough that a quarter as many points give the required spread.
+                const auto off_plane = std::partition(scratch.begin() + static_cast<std::ptrdiff_t>(wanted),
+                                                      scratch.end(), [&](uint32_t i) {
+                                                          return std::abs((points[i] - shape.mean).dot(shape.normal)) >=
+                                                                 2.5 * required;
+                                                      });
+                const auto available = static_cast<size_t>(off_plane - (scratch.begin() + static_cast<std::ptrdiff_t>(wanted)));
+                if (available >= extra_wanted || everything) {
+                    const size_t extra = std::min(available, extra_wanted);
+                    nearest_first(centre, scratch.begin() + static_cast<std::ptrdiff_t>(wanted), off_plane, extra);
+                    members.insert(members.end(), scratch.begin() + static_cast<std::ptrdiff_t>(wanted),
+                                   scratch.begin() + static_cast<std::ptrdiff_t>(wanted + extra));
+                    // All the data and still flat: the dense solver decides whether it is flat beyond use.
+                    break;
+                }
+            }
+            if (reach > 4 * domain_diagonal)
+                return Status::error(Errc::internal, "a partition cell found no data within its reach");
+            reach *= kGrowth;
         }
-        scratch.resize(wanted);
-        const double farthest = (points[scratch.back()] - centre).norm();
-        std::sort(scratch.begin(), scratch.end());
-        leaves.push_back({key, centre, support, std::max(support, farthest), scratch});
+        double farthest = support;
+        for (uint32_t i : members) farthest = std::max(farthest, (points[i] - centre).norm());
+        std::sort(members.begin(), members.end());
+        result.leaves.push_back({key, centre, support, farthest, reach, std::move(members)});
         return Status::success();
     }
 
-    // Moves the `count` constraints nearest to centre to the front of scratch, nearest first (ties by
-    // index, so that the choice does not depend on the tree's order).
-    void nearest_first(const Vec3& centre, size_t count)
+    // Moves the `count` constraints of [first, last) nearest to centre to its front, nearest first
+    // (ties by index, so that the choice does not depend on the tree's order).
+    void nearest_first(const Vec3& centre, std::vector<uint32_t>::iterator first, std::vector<uint32_t>::iterator last,
+                       size_t count)
     {
         auto closer = [&](uint32_t a, uint32_t b) {
             const double da = (points[a] - centre).squaredNorm(), db = (points[b] - centre).squaredNorm();
             return da != db ? da < db : a < b;
         };
-        std::partial_sort(scratch.begin(), scratch.begin() + static_cast<std::ptrdiff_t>(count), scratch.end(),
-                          closer);
+        std::partial_sort(first, first + static_cast<std::ptrdiff_t>(count), last, closer);
     }
 };
 
@@ -103,8 +159,9 @@ Flatness flatness(std::span<const Vec3> points, std::span<const uint32_t> member
         covariance += d * d.transpose();
     }
     covariance /= static_cast<double>(members.size());
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(covariance, Eigen::EigenvaluesOnly);
-    return {std::sqrt(std::max(0.0, eigen.eigenvalues()[0])), std::sqrt(std::max(0.0, eigen.eigenvalues()[2]))};
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(covariance);
+    return {std::sqrt(std::max(0.0, eigen.eigenvalues()[0])), std::sqrt(std::max(0.0, eigen.eigenvalues()[2])), mean,
+            eigen.eigenvectors().col(0)};
 }
 
 Status validate_partition_options(const PartitionOptions& options)
@@ -116,23 +173,30 @@ Status validate_partition_options(const PartitionOptions& options)
     return Status::success();
 }
 
-Result<std::vector<PartitionCell>> partition_cells(std::span<const Vec3> points, const KdTree& tree,
-                                                   const Eigen::AlignedBox3d& domain, double coarsest,
-                                                   const PartitionOptions& options)
+Result<Partition> partition_cells(std::span<const Vec3> points, const KdTree& tree, const Eigen::AlignedBox3d& domain,
+                                  double coarsest, const PartitionOptions& options, const PartitionHistory* history)
 {
     if (points.empty()) return Status::error(Errc::degenerate, "no constraints to partition");
     if (!(coarsest > 0) || domain.isEmpty()) return Status::error(Errc::internal, "empty partition domain");
     CT_RETURN_IF_ERROR(validate_partition_options(options));
-    Builder builder{points, tree, coarsest, options, domain.diagonal().norm(), {}, {}};
+    std::vector<uint32_t> all(points.size());
+    for (uint32_t i = 0; i < all.size(); ++i) all[i] = i;
+    const Flatness whole = flatness(points, all);
+    // The same judgement as the dense solver's, made once here instead of in every grown cell.
+    if (!(whole.thickness > 1e-6 * whole.extent))
+        return Status::error(Errc::numerical, "the constraints lie in one plane: the linear polynomial is "
+                                              "undetermined across it (add data off that plane)");
+    Builder builder{points, tree, coarsest, options, domain.diagonal().norm(), history, {}, {}};
     const Eigen::Array3d low = (domain.min().array() / coarsest).floor();
     const Eigen::Array3d high = (domain.max().array() / coarsest).floor();
     for (auto i = static_cast<int64_t>(low.x()); i <= static_cast<int64_t>(high.x()); ++i)
         for (auto j = static_cast<int64_t>(low.y()); j <= static_cast<int64_t>(high.y()); ++j)
             for (auto k = static_cast<int64_t>(low.z()); k <= static_cast<int64_t>(high.z()); ++k)
                 CT_RETURN_IF_ERROR(builder.visit({0, i, j, k}));
-    std::sort(builder.leaves.begin(), builder.leaves.end(),
+    std::sort(builder.result.leaves.begin(), builder.result.leaves.end(),
               [](const PartitionCell& a, const PartitionCell& b) { return a.key < b.key; });
-    return std::move(builder.leaves);
+    std::sort(builder.result.splits.begin(), builder.result.splits.end());
+    return std::move(builder.result);
 }
 
 }  // namespace contour::model_detail

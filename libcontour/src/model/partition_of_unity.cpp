@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <unordered_map>
+#include <unordered_set>
 
 namespace contour::model_detail {
 namespace {
@@ -39,8 +41,28 @@ Result<PartitionOfUnity> PartitionOfUnity::fit(std::span<const Vec3> points, std
                                                FitStats* stats)
 {
     const KdTree tree(points);
-    CT_ASSIGN_OR_RETURN(std::vector<PartitionCell> cells,
-                        partition_cells(points, tree, domain, coarsest, options.partition));
+    // Where the constraints changed since `previous`: only cells that can see those are recomputed.
+    std::vector<int64_t> index_now;
+    std::vector<Vec3> changed;
+    if (previous != nullptr) {
+        std::unordered_map<uint64_t, int64_t> now;
+        now.reserve(ids.size());
+        for (size_t i = 0; i < ids.size(); ++i) now.emplace(ids[i], static_cast<int64_t>(i));
+        std::unordered_set<uint64_t> before(previous->ids_.begin(), previous->ids_.end());
+        index_now.resize(previous->ids_.size());
+        for (size_t i = 0; i < previous->ids_.size(); ++i) {
+            const auto it = now.find(previous->ids_[i]);
+            index_now[i] = it == now.end() ? -1 : it->second;
+            if (it == now.end()) changed.push_back(previous->points_[i]);
+        }
+        for (size_t i = 0; i < ids.size(); ++i)
+            if (!before.count(ids[i])) changed.push_back(points[i]);
+    }
+    const KdTree changes(changed);
+    const PartitionHistory history{previous != nullptr ? &previous->partition_ : nullptr, index_now, &changes};
+    CT_ASSIGN_OR_RETURN(Partition partition, partition_cells(points, tree, domain, coarsest, options.partition,
+                                                             previous != nullptr ? &history : nullptr));
+    const std::vector<PartitionCell>& cells = partition.leaves;
 
     double total_work = 0;
     for (const PartitionCell& cell : cells) total_work += std::pow(static_cast<double>(cell.members.size()), 3);
@@ -103,6 +125,9 @@ Result<PartitionOfUnity> PartitionOfUnity::fit(std::span<const Vec3> points, std
         radii.push_back(leaf.radius);
     }
     pu.tree_ = SphereTree(centres, radii);
+    pu.partition_ = std::move(partition);
+    pu.points_.assign(points.begin(), points.end());
+    pu.ids_.assign(ids.begin(), ids.end());
     if (stats != nullptr) *stats = counts;
     return pu;
 }

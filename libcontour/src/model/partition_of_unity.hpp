@@ -56,6 +56,10 @@ private:
 
     std::vector<Leaf> leaves_;
     SphereTree tree_;
+    // For the next update: the partition (members as indices into points_) and the constraints.
+    Partition partition_;
+    std::vector<Vec3> points_;
+    std::vector<uint64_t> ids_;
 };
 
 }  // namespace contour::model_detail
