@@ -11,6 +11,9 @@ set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 mode=${1:-}
+# Paths below the checkout are hashed relative to it, so a fresh clone in
+# another folder (as CI makes) still hits the compiler cache.
+export CCACHE_BASEDIR="$root"
 jobs=$(nproc 2>/dev/null || echo 2)
 
 say() { printf '== %s\n' "$*"; }
