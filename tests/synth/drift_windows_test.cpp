@@ -143,6 +143,9 @@ TEST(DriftLayout, InvalidLayoutIsRejected)
     layout = {};
     layout.drift_azimuth_deg = NAN;
     EXPECT_EQ(drift_windows(**lens, layout).status().code(), Errc::invalid_argument);
+    layout = {};
+    layout.advance = 1e-6;
+    EXPECT_EQ(drift_windows(**lens, layout).status().code(), Errc::out_of_memory);
 }
 
 TEST(DriftLayout, FamiliesCanBeLeftOut)

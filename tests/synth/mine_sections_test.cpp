@@ -91,6 +91,9 @@ TEST(MineSections, OptionsSelectTheFamilies)
     bad.raise_dip_deg = 0.0;
     EXPECT_EQ(mine_sections((*lens)->bounds(), bad).status().code(), Errc::invalid_argument);
     EXPECT_EQ(mine_sections(Eigen::AlignedBox3d(), {}).status().code(), Errc::invalid_argument);
+    bad = {};
+    bad.cross_cut_spacing = 1e-6;
+    EXPECT_EQ(mine_sections((*lens)->bounds(), bad).status().code(), Errc::out_of_memory);
 }
 
 class EveryBodysSections : public ::testing::TestWithParam<int> {

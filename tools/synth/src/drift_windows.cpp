@@ -7,12 +7,14 @@
 #include <cmath>
 #include <cstdio>
 #include <optional>
+#include <string>
 
 namespace contour::synth {
 namespace {
 
 constexpr double kOreSearchAlongStep = 2.0;  // metres between samples when looking for the ore on a level
 constexpr double kOreSearchAcrossStep = 1.0;
+constexpr double kMaxRounds = 1e6;
 
 Status check_layout(const DriftLayout& layout)
 {
@@ -49,10 +51,14 @@ public:
     {
         std::optional<double> best;
         double best_score = 0.0;
-        for (double b = -half_across; b <= half_across; b += kOreSearchAcrossStep) {
+        const auto across_samples = static_cast<int64_t>(std::floor(2.0 * half_across / kOreSearchAcrossStep)) + 1;
+        const auto along_samples = static_cast<int64_t>(std::floor(2.0 * half_along / kOreSearchAlongStep)) + 1;
+        for (int64_t i = 0; i < across_samples; ++i) {
+            const double b = -half_across + static_cast<double>(i) * kOreSearchAcrossStep;
             double score = 0.0;
-            for (double a = -half_along; a <= half_along; a += kOreSearchAlongStep) {
-                const Vec3 p = centre + a * strike + b * across;
+            for (int64_t j = 0; j < along_samples; ++j) {
+                const Vec3 p =
+                    centre + (-half_along + static_cast<double>(j) * kOreSearchAlongStep) * strike + b * across;
                 score += std::max(0.0, -body_.value(Vec3(p.x(), p.y(), z)));
             }
             if (score > best_score) {
@@ -148,11 +154,21 @@ Result<std::vector<DriftWindow>> drift_windows(const Body& body, const DriftLayo
     const Vec3 centre = bounds.center();
     const DriftMapper mapper(body, layout);
 
+    // Bound the work before doing it: levels x drifts x rounds.
+    const double levels =
+        detail::multiple_count(bounds.min().z() - layout.drift_height, bounds.max().z(), layout.level_spacing);
+    const double cross_cuts = detail::multiple_count(-half_along, half_along, layout.cross_cut_spacing);
+    const double rounds = std::ceil(2.0 * std::max(half_along, half_across) / layout.advance);
+    if (levels * (1.0 + cross_cuts) * rounds > kMaxRounds) {
+        return Status::error(Errc::out_of_memory, "drift layout: the spacings and advance ask for more than " +
+                                                      std::to_string(static_cast<int>(kMaxRounds)) + " rounds");
+    }
+
     std::vector<DriftWindow> windows;
-    const double spacing = layout.level_spacing;
-    for (double k = std::floor((bounds.min().z() - layout.drift_height) / spacing) + 1.0;
-         k * spacing < bounds.max().z(); k += 1.0) {
-        const double floor_rl = k * spacing;
+    const double first_level = detail::first_multiple(bounds.min().z() - layout.drift_height, layout.level_spacing);
+    const double first_cut = detail::first_multiple(-half_along, layout.cross_cut_spacing);
+    for (int64_t level = 0; level < static_cast<int64_t>(levels); ++level) {
+        const double floor_rl = (first_level + static_cast<double>(level)) * layout.level_spacing;
         const Vec3 level_centre(centre.x(), centre.y(), floor_rl);
         std::optional<double> ore_offset;
         if (layout.ore_drives) {
@@ -165,15 +181,14 @@ Result<std::vector<DriftWindow>> drift_windows(const Body& body, const DriftLayo
             mapper.map(ore_drive, windows);
         }
         if (!layout.cross_cuts) continue;
-        const double reach = std::ceil(half_along / layout.cross_cut_spacing) - 1.0;
-        int number = 1;
-        for (double c = -reach; c <= reach; c += 1.0, ++number) {
+        for (int64_t cut = 0; cut < static_cast<int64_t>(cross_cuts); ++cut) {
             char name[16];
-            std::snprintf(name, sizeof name, "XC%02d", number);
+            std::snprintf(name, sizeof name, "XC%02d", static_cast<int>(cut) + 1);
             std::optional<double> junction;
             if (ore_offset) junction = *ore_offset + half_across;
-            const Drift cross_cut{level_centre + c * layout.cross_cut_spacing * strike - half_across * across, across,
-                                  2.0 * half_across, level_station(floor_rl, name), junction};
+            const double along = (first_cut + static_cast<double>(cut)) * layout.cross_cut_spacing;
+            const Drift cross_cut{level_centre + along * strike - half_across * across, across, 2.0 * half_across,
+                                  level_station(floor_rl, name), junction};
             mapper.map(cross_cut, windows);
         }
     }

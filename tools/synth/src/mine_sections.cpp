@@ -6,9 +6,12 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <string>
 
 namespace contour::synth {
 namespace {
+
+constexpr double kMaxPlanes = 100000.0;
 
 Status check_options(const Eigen::AlignedBox3d& bounds, const MineSectionOptions& options)
 {
@@ -53,22 +56,26 @@ Result<std::vector<SectionPlane>> mine_sections(const Eigen::AlignedBox3d& bound
     const Vec3 centre = bounds.center();
     std::vector<SectionPlane> planes;
 
-    if (options.levels) {
-        const double spacing = options.level_spacing;
-        for (double k = std::floor(bounds.min().z() / spacing) + 1.0; k * spacing < bounds.max().z(); k += 1.0) {
-            const double rl = k * spacing;
-            planes.push_back(detail::covering_window(bounds, Vec3(centre.x(), centre.y(), rl), strike, across,
-                                                     options.margin, level_name(rl)));
-        }
+    const double half_along = detail::half_extent(bounds, strike);
+    const double levels =
+        options.levels ? detail::multiple_count(bounds.min().z(), bounds.max().z(), options.level_spacing) : 0.0;
+    const double cross_cuts =
+        options.cross_cuts ? detail::multiple_count(-half_along, half_along, options.cross_cut_spacing) : 0.0;
+    if (levels + cross_cuts > kMaxPlanes) {
+        return Status::error(Errc::out_of_memory, "mine sections: the spacings ask for more than " +
+                                                      std::to_string(static_cast<int>(kMaxPlanes)) + " planes");
     }
-    if (options.cross_cuts) {
-        const double spacing = options.cross_cut_spacing;
-        const double reach = std::ceil(detail::half_extent(bounds, strike) / spacing) - 1.0;
-        int number = 1;
-        for (double k = -reach; k <= reach; k += 1.0) {
-            planes.push_back(detail::covering_window(bounds, centre + k * spacing * strike, across, up, options.margin,
-                                                     numbered("XC", number++)));
-        }
+    const double first_level = detail::first_multiple(bounds.min().z(), options.level_spacing);
+    for (int64_t k = 0; k < static_cast<int64_t>(levels); ++k) {
+        const double rl = (first_level + static_cast<double>(k)) * options.level_spacing;
+        planes.push_back(detail::covering_window(bounds, Vec3(centre.x(), centre.y(), rl), strike, across,
+                                                 options.margin, level_name(rl)));
+    }
+    const double first_cut = detail::first_multiple(-half_along, options.cross_cut_spacing);
+    for (int64_t k = 0; k < static_cast<int64_t>(cross_cuts); ++k) {
+        const double along = (first_cut + static_cast<double>(k)) * options.cross_cut_spacing;
+        planes.push_back(detail::covering_window(bounds, centre + along * strike, across, up, options.margin,
+                                                 numbered("XC", static_cast<int>(k) + 1)));
     }
     if (options.longitudinal) {
         planes.push_back(detail::covering_window(bounds, centre, strike, up, options.margin, "LONG"));

@@ -90,7 +90,7 @@ private:
                 if ((far_value < 0.0) == (value < 0.0)) continue;
                 const auto along = [&](double lambda) { return field_(chord_point + lambda * (far - chord_point)); };
                 const double lambda = detail::illinois_root(along, value, far_value, tolerance_);
-                const Vec2 root = chord_point + lambda * (far - chord_point);
+                Vec2 root = chord_point + lambda * (far - chord_point);
                 if (in_window(root)) return root;
             }
         }

@@ -54,7 +54,7 @@ Vec3 project_to_surface(const Body& body, const Vec3& point)
 {
     const double size = body.bounds().diagonal().norm();
     const double tolerance = 1e-10 * size;
-    const Vec3 newton_foot = newton_onto_surface(body, point, tolerance);
+    Vec3 newton_foot = newton_onto_surface(body, point, tolerance);
     // The Newton foot is not the nearest point on a curved surface: solve the
     // Lagrange conditions from it by Newton's method, with backtracking.
     Vec3 x = newton_foot;

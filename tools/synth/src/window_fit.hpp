@@ -6,7 +6,9 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <string>
 #include <utility>
@@ -34,6 +36,17 @@ inline SectionPlane covering_window(const Eigen::AlignedBox3d& box, const Vec3& 
     plane.half_v = half_extent(box, v) + margin;
     plane.name = std::move(name);
     return plane;
+}
+
+// Whole multiples k * spacing strictly between low and high: k runs from
+// first_multiple() for multiple_count() values (a double, for the size check).
+inline double first_multiple(double low, double spacing)
+{
+    return std::floor(low / spacing) + 1.0;
+}
+inline double multiple_count(double low, double high, double spacing)
+{
+    return std::max(0.0, std::ceil(high / spacing) - first_multiple(low, spacing));
 }
 
 // Unit horizontal directions of an azimuth (clockwise from grid north): along it,

@@ -44,7 +44,8 @@ struct DriftWindow {
 // Levels bottom to top; per level the ore drive, then the cross-cuts along
 // strike; per drift its mapped rounds in the order of advance, each as left
 // rib, right rib, back, face. Errors: invalid_argument for non-positive sizes,
-// a negative margin, non-finite values.
+// a negative margin, non-finite values; out_of_memory if the layout could
+// produce more than 10^6 rounds.
 Result<std::vector<DriftWindow>> drift_windows(const Body& body, const DriftLayout& layout = {});
 
 // Slices every window: ids continue from options.first_id, sketch_id = window

@@ -29,7 +29,8 @@ struct MineSectionOptions {
 
 // Levels (bottom to top), cross-cuts (along strike), longitudinal, raise. Only
 // planes that cut the bounds. Errors: invalid_argument for non-positive spacings,
-// a negative margin, a raise dip outside (0, 90], or empty or non-finite bounds.
+// a negative margin, a raise dip outside (0, 90], or empty or non-finite bounds;
+// out_of_memory if the spacings ask for more than 100 000 planes.
 Result<std::vector<SectionPlane>> mine_sections(const Eigen::AlignedBox3d& bounds,
                                                 const MineSectionOptions& options = {});
 
