@@ -8,6 +8,7 @@ contour_add_gtest(model_tests PREFIX model.
     partition_test.cpp
     rbf_model_test.cpp
     rbf_updates_test.cpp
-  LIBS contour_core)
+    shared_data_test.cpp
+  LIBS contour_core contour_test_support)
 # The solver tests reach the internal headers of libcontour/src/model.
 target_include_directories(model_tests PRIVATE ${PROJECT_SOURCE_DIR}/libcontour/src/model)

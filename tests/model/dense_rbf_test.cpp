@@ -102,6 +102,8 @@ TEST_P(DenseRbfKernels, AppendingEqualsFittingEverything)
     ASSERT_TRUE(whole.ok());
     EXPECT_EQ(grown->size(), 400u);
     EXPECT_LT(max_difference(grown->terms(), whole->terms(), random_points(200, 6)), 1e-8);
+    // The same matrix up to the order of its rows: the same condition estimate, within the estimator's slack.
+    EXPECT_NEAR(std::log10(grown->rcond()), std::log10(whole->rcond()), 0.5);
 }
 
 TEST_P(DenseRbfKernels, RemovingEqualsFittingTheRest)
@@ -123,6 +125,7 @@ TEST_P(DenseRbfKernels, RemovingEqualsFittingTheRest)
     auto rest = DenseRbf::fit(rest_points, rest_values, {}, options_for(GetParam()));
     ASSERT_TRUE(rest.ok());
     EXPECT_LT(max_difference(rbf->terms(), rest->terms(), random_points(200, 8)), 1e-8);
+    EXPECT_NEAR(std::log10(rbf->rcond()), std::log10(rest->rcond()), 0.5);
 }
 
 std::string kernel_name(const ::testing::TestParamInfo<RbfKernel>& param)

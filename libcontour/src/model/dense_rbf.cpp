@@ -144,6 +144,7 @@ void DenseRbf::add_factor_points(std::span<const Vec3> points, std::span<const d
         fy_.push_back(p.y());
         fz_.push_back(p.z());
         fvalue_.push_back(values[i]);
+        column_sums_.push_back(0);
         lambda_.row(idx(old + i)) = (barycentric_ * Eigen::Vector4d(1, p.x(), p.y(), p.z())).transpose();
         for (int a = 0; a < 4; ++a)
             to_anchors_(idx(old + i), a) =
@@ -181,6 +182,12 @@ Status DenseRbf::factor_from(size_t first, const Options& options)
     for (size_t start = first; start < total; start += kColumnBlock) {
         const size_t count = std::min(kColumnBlock, total - start);
         kernel_block(start + count, start, count, block);
+        // Column sums of |B| while the block is still B: each entry above the diagonal block also
+        // belongs to the transposed row.
+        const Eigen::MatrixXd magnitude = block.cwiseAbs();
+        Eigen::Map<Eigen::VectorXd> sums(column_sums_.data(), idx(total));
+        sums.segment(idx(start), idx(count)) = magnitude.colwise().sum().transpose();
+        sums.head(idx(start)) += magnitude.topRows(idx(start)).rowwise().sum();
         CT_RETURN_IF_ERROR(cholesky_.append(block));
         if (options.progress != nullptr && *options.progress) {
             const double done = std::pow(static_cast<double>(start + count), 3) - begin_work;
@@ -191,17 +198,16 @@ Status DenseRbf::factor_from(size_t first, const Options& options)
     return Status::success();
 }
 
-double DenseRbf::projected_norm1() const
+void DenseRbf::recompute_column_sums()
 {
     const size_t total = fx_.size();
-    double norm = 0;
     Eigen::MatrixXd block;
     for (size_t start = 0; start < total; start += kColumnBlock) {
         const size_t count = std::min(kColumnBlock, total - start);
         kernel_block(total, start, count, block);
-        norm = std::max(norm, block.cwiseAbs().colwise().sum().maxCoeff());
+        const Eigen::VectorXd sums = block.cwiseAbs().colwise().sum().transpose();
+        std::copy(sums.data(), sums.data() + sums.size(), column_sums_.begin() + static_cast<std::ptrdiff_t>(start));
     }
-    return norm;
 }
 
 Status DenseRbf::finish(const Options& options)
@@ -221,7 +227,8 @@ Status DenseRbf::finish(const Options& options)
 
     double rcond = 1;
     if (total > 0) {
-        rcond = 1 / (projected_norm1() * cholesky_.inverse_norm1_estimate());
+        const double norm = *std::max_element(column_sums_.begin(), column_sums_.end());
+        rcond = 1 / (norm * cholesky_.inverse_norm1_estimate());
         if (!(rcond >= options.min_rcond))
             return Status::error(Errc::numerical, "the RBF system is too ill-conditioned to trust (reciprocal "
                                                   "condition number " + std::to_string(rcond) +
@@ -254,6 +261,7 @@ Status DenseRbf::append(std::span<const Vec3> points, std::span<const double> va
                                                       std::to_string(options.max_points));
     const size_t old_points = points_.size();
     const size_t old_rows = fx_.size();
+    const std::vector<double> old_sums = column_sums_;
     points_.insert(points_.end(), points.begin(), points.end());
     values_.insert(values_.end(), values.begin(), values.end());
     for (size_t i = 0; i < points.size(); ++i) factor_index_.push_back(static_cast<int64_t>(old_rows + i));
@@ -268,6 +276,7 @@ Status DenseRbf::append(std::span<const Vec3> points, std::span<const double> va
         for (auto* column : {&fx_, &fy_, &fz_, &fvalue_}) column->resize(old_rows);
         lambda_.conservativeResize(idx(old_rows), 4);
         to_anchors_.conservativeResize(idx(old_rows), 4);
+        column_sums_ = old_sums;
         cholesky_.truncate(old_rows);
     }
     return status;
@@ -308,9 +317,10 @@ Status DenseRbf::remove(std::span<const size_t> indices, const Options& options)
     points_.resize(kept);
     values_.resize(kept);
     factor_index_.resize(kept);
-    for (auto* column : {&fx_, &fy_, &fz_, &fvalue_}) column->resize(kept_rows);
+    for (auto* column : {&fx_, &fy_, &fz_, &fvalue_, &column_sums_}) column->resize(kept_rows);
     lambda_.conservativeResize(idx(kept_rows), 4);
     to_anchors_.conservativeResize(idx(kept_rows), 4);
+    recompute_column_sums();
     return finish(options);
 }
 

@@ -56,7 +56,7 @@ private:
     void kernel_block(size_t rows, size_t first, size_t count, Eigen::MatrixXd& out) const;
     Status factor_from(size_t first, const Options& options);
     Status finish(const Options& options);
-    double projected_norm1() const;
+    void recompute_column_sums();
 
     RbfKernel kernel_ = RbfKernel::cubic;
     double sign_ = 1;  // the kernel's sign that makes B positive definite
@@ -73,6 +73,7 @@ private:
     std::vector<double> fx_, fy_, fz_, fvalue_;
     Eigen::Matrix<double, Eigen::Dynamic, 4> lambda_, to_anchors_;
 
+    std::vector<double> column_sums_;  // sum_i |B_ij|: ||B||_1 for the condition estimate
     GrowingCholesky cholesky_;
     RbfTerms terms_;
     double rcond_ = 1;

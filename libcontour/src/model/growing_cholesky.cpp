@@ -104,7 +104,7 @@ void GrowingCholesky::remove(std::span<const size_t> indices)
     }
 }
 
-void GrowingCholesky::solve_in_place(Eigen::Ref<Eigen::VectorXd> b) const
+void GrowingCholesky::solve_in_place(Eigen::VectorXd& b) const
 {
     factor().triangularView<Eigen::Lower>().solveInPlace(b);
     factor().transpose().triangularView<Eigen::Upper>().solveInPlace(b);

@@ -30,7 +30,7 @@ public:
     void remove(std::span<const size_t> indices);
 
     // b := B^{-1} b.
-    void solve_in_place(Eigen::Ref<Eigen::VectorXd> b) const;
+    void solve_in_place(Eigen::VectorXd& b) const;
 
     // Estimate of ||B^{-1}||_1 (Hager-Higham): a few solves instead of an inverse.
     double inverse_norm1_estimate() const;
