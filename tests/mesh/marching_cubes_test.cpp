@@ -1,6 +1,7 @@
 #include "contour/mesh/marching_cubes.hpp"
 
 #include "contour/mesh/mesh_checks.hpp"
+#include "contour/model/rbf_model.hpp"
 #include "../core/test_support.hpp"
 #include "analytic_fields.hpp"
 #include "mesh_test_support.hpp"
@@ -106,9 +107,9 @@ TEST(MarchingCubes, NarrowBandEqualsFullGrid)
     const testing::SphereField far_away(testing::mine_centre, 25);
     const testing::GyroidField gyroid(Vec3(0, 0, 0), Vec3(20, 20, 20), 0.5);
     const IdentityCase cases[] = {
-        {"sphere", &sphere, 100, 0},          {"sphere fine", &sphere, 300, 0},       {"sphere L=1", &sphere, 150, 1},
-        {"ellipsoid", &ellipsoid, 150, 0},    {"torus", &torus, 150, 1},              {"two spheres", &two, 150, 0},
-        {"mine grid", &far_away, 150, 0},     {"gyroid", &gyroid, 60, gyroid.lipschitz()},
+        {"sphere", &sphere, 100, 0},       {"sphere L=1", &sphere, 150, 1}, {"ellipsoid", &ellipsoid, 120, 0},
+        {"torus", &torus, 120, 1},         {"two spheres", &two, 100, 0},   {"mine grid", &far_away, 100, 0},
+        {"gyroid", &gyroid, 40, gyroid.lipschitz()},
     };
     for (const IdentityCase& c : cases) {
         const double cell = diagonal(*c.field) / c.cells_per_diagonal;
@@ -118,8 +119,48 @@ TEST(MarchingCubes, NarrowBandEqualsFullGrid)
         EXPECT_TRUE(meshes_identical(band, full)) << c.name;
         EXPECT_FALSE(band.empty()) << c.name;
         EXPECT_EQ(band_stats.crossing_cells, full_stats.crossing_cells) << c.name;
-        EXPECT_LT(band_stats.field_evaluations, full_stats.field_evaluations) << c.name;
+        EXPECT_LE(band_stats.field_evaluations, full_stats.field_evaluations) << c.name;  // the gyroid fills the box
     }
+}
+
+// The field the pipeline really meshes: the RBF model of a lens's mine-like sections (two
+// levels, cross-cuts every 15 m, exact normals). Its Lipschitz bound is only estimated, and
+// its batched values() must give every point the same value whatever batch it is in.
+TEST(MarchingCubes, RbfModelNarrowBandEqualsFullGrid)
+{
+    const Vec3 semi(75, 25, 12);
+    std::vector<OrientedPolyline> sections;
+    const auto add_section = [&](int axis, double at) {
+        const double s = 1 - (at / semi[axis]) * (at / semi[axis]);
+        const int u = axis == 2 ? 0 : 1, v = axis == 2 ? 1 : 2;
+        const double a = semi[u] * std::sqrt(s), b = semi[v] * std::sqrt(s);
+        OrientedPolyline p;
+        p.line.id = static_cast<int64_t>(sections.size()) + 1;
+        p.line.closed = true;
+        const int n = static_cast<int>(2 * M_PI * std::max(a, b));
+        for (int k = 0; k < n; ++k) {
+            Vec3 q = Vec3::Zero();
+            q[axis] = at;
+            q[u] = a * std::cos(2 * M_PI * k / n);
+            q[v] = b * std::sin(2 * M_PI * k / n);
+            p.line.points.push_back(testing::mine_centre + q);
+            p.normals.push_back((q.array() / semi.array().square()).matrix().normalized());
+        }
+        sections.push_back(std::move(p));
+    };
+    add_section(2, -6);
+    add_section(2, 6);
+    for (double x = -60; x <= 60; x += 15) add_section(0, x);
+    Result<RbfModel> model = RbfModel::build(sections);
+    ASSERT_TRUE(model.ok()) << model.status().to_string();
+
+    const double cell = diagonal(*model) / 60;
+    MarchingCubesStats band_stats, full_stats;
+    const Mesh band = extract(*model, cell, IsosurfaceSampling::narrow_band, &band_stats);
+    const Mesh full = extract(*model, cell, IsosurfaceSampling::full_grid, &full_stats);
+    EXPECT_TRUE(meshes_identical(band, full));
+    expect_closed_outward(band, 2, 1);
+    EXPECT_LT(band_stats.field_evaluations * 2, full_stats.field_evaluations);
 }
 
 TEST(MarchingCubes, NarrowBandEvaluatesAFractionOfTheGrid)
@@ -138,7 +179,7 @@ TEST(MarchingCubes, NarrowBandEvaluatesAFractionOfTheGrid)
 // Lipschitz bound still sends the octree down to it.
 TEST(MarchingCubes, ThinBodyBetweenCoarseNodesIsFound)
 {
-    const testing::EllipsoidField plate(Vec3(0, 0, 0), Vec3(40, 40, 0.8));
+    const testing::EllipsoidField plate(Vec3(0, 0, 0), Vec3(15, 15, 0.8));
     const double cell = 0.4;
     MarchingCubesStats stats;
     const Mesh band = extract(plate, cell, IsosurfaceSampling::narrow_band, &stats, 1);

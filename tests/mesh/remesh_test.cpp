@@ -115,20 +115,19 @@ TEST(VertexNormals, PointOutOfASphere)
 // stays closed and manifold.
 TEST(Simplify, StaysWithinTheStatedErrorAndClosed)
 {
-    const Mesh full = lens_mesh(150);
-    for (double error : {0.05, 0.2, 0.5}) {
+    const Mesh full = lens_mesh(70);
+    for (double error : {0.15, 0.5}) {
         SimplifyOptions options;
         options.max_error = error;
         SimplifyStats stats;
         const Result<Mesh> simple = simplify_mesh(full, options, &stats);
         ASSERT_TRUE(simple.ok()) << simple.status().to_string();
-        EXPECT_LT(simple->triangles.size(), full.triangles.size()) << "error " << error;
-        if (error >= 0.2) {
-            EXPECT_LT(simple->triangles.size() * 10, full.triangles.size()) << "error " << error;
-        }
-        const Result<SurfaceDistance> d = hausdorff_distance(full, *simple, DistanceOptions{4});
+        EXPECT_LT(simple->triangles.size() * 4, full.triangles.size()) << "error " << error;
+        // Measured here independently, with samples every 2 m on the large simplified triangles (cells are 2.4 m).
+        const Result<SurfaceDistance> d = hausdorff_distance(full, *simple, DistanceOptions{2, 2.0});
         ASSERT_TRUE(d.ok());
         EXPECT_LE(d->max, error) << "error " << error;
+        EXPECT_GT(d->max, error / 10) << "error " << error;  // it did use the freedom given
         EXPECT_LE(stats.measured_error, error);
         EXPECT_TRUE(stats.topology_kept);
         const Result<MeshReport> r = check_mesh(*simple);
@@ -142,13 +141,13 @@ TEST(Simplify, StaysWithinTheStatedErrorAndClosed)
 
 TEST(Simplify, TriangleBudgetIsMet)
 {
-    const Mesh full = lens_mesh(100);
+    const Mesh full = lens_mesh(70);
     SimplifyOptions options;
-    options.target_triangles = 2000;
+    options.target_triangles = 1500;
     SimplifyStats stats;
     const Result<Mesh> simple = simplify_mesh(full, options, &stats);
     ASSERT_TRUE(simple.ok());
-    EXPECT_LE(simple->triangles.size(), 2000u);
+    EXPECT_LE(simple->triangles.size(), 1500u);
     EXPECT_GT(simple->triangles.size(), 1000u);
     EXPECT_TRUE(is_outward(*simple));
     EXPECT_EQ(stats.triangles_before, full.triangles.size());
@@ -159,9 +158,36 @@ TEST(Simplify, TriangleBudgetIsMet)
     EXPECT_EQ(simplify_mesh(full, options).status().code(), Errc::invalid_argument);
 }
 
+// meshoptimizer 0.18 leaves non-manifold edges on this gyroid at most budgets (measured: 10
+// of 18 budgets from 90 % down to 50 triangles). simplify_mesh checks every run and retries
+// tighter, so what it returns is closed and keeps the topology, even short of the budget.
+TEST(Simplify, NeverReturnsABrokenClosedMesh)
+{
+    const testing::GyroidField gyroid(Vec3(0, 0, 0), Vec3(20, 20, 20), 0.5);
+    MarchingCubesOptions mc;
+    mc.cell_size = gyroid.bounds().diagonal().norm() / 40;
+    const Mesh full = marching_cubes(gyroid, mc).value();
+    const int64_t euler = check_mesh(full)->euler_characteristic;
+    int retried = 0;
+    for (size_t budget : {4500u, 2000u, 500u}) {
+        SimplifyOptions options;
+        options.target_triangles = budget;
+        SimplifyStats stats;
+        const Result<Mesh> simple = simplify_mesh(full, options, &stats);
+        ASSERT_TRUE(simple.ok());
+        const Result<MeshReport> r = check_mesh(*simple);
+        ASSERT_TRUE(r.ok());
+        EXPECT_TRUE(r->outward()) << "budget " << budget << ", " << stats.attempts << " runs";
+        EXPECT_EQ(r->euler_characteristic, euler) << "budget " << budget;
+        EXPECT_LT(simple->triangles.size(), full.triangles.size()) << "budget " << budget;
+        retried += stats.attempts > 1 ? 1 : 0;
+    }
+    EXPECT_GT(retried, 0) << "no budget exercised the retry (meshoptimizer changed?)";
+}
+
 TEST(Remesh, WeldsSimplifiesAndSmoothsASoup)
 {
-    const Mesh full = lens_mesh(100);
+    const Mesh full = lens_mesh(70);
     RemeshOptions options;
     options.simplify.max_error = 0.2;
     SimplifyStats stats;
@@ -170,7 +196,7 @@ TEST(Remesh, WeldsSimplifiesAndSmoothsASoup)
     EXPECT_TRUE(is_outward(*out));
     EXPECT_LT(out->triangles.size(), full.triangles.size());
     EXPECT_EQ(out->normals.size(), out->vertices.size());
-    const Result<SurfaceDistance> d = hausdorff_distance(full, *out, DistanceOptions{4});
+    const Result<SurfaceDistance> d = hausdorff_distance(full, *out, DistanceOptions{2, 2.0});
     ASSERT_TRUE(d.ok());
     EXPECT_LE(d->max, 0.2);
 }

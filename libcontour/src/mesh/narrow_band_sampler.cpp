@@ -1,13 +1,12 @@
 #include "narrow_band_sampler.hpp"
 
 #include "cube_polygonizer.hpp"
+#include "node_table.hpp"
 
 #include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <string>
-#include <unordered_map>
-#include <unordered_set>
 #include <vector>
 
 namespace contour::detail {
@@ -29,8 +28,7 @@ public:
 
     void request(int64_t i, int64_t j, int64_t k)
     {
-        const uint64_t key = IsosurfaceGrid::node_key(i, j, k);
-        if (values_.try_emplace(key, 0.0).second) pending_.push_back(key);
+        if (values_.insert(i, j, k)) pending_.push_back(IsosurfaceGrid::node_key(i, j, k));
     }
     // The nodes of `cell` (corner spacing `step`).
     void request_cell(const Cell& cell, int64_t step)
@@ -45,21 +43,24 @@ public:
                                                           " node values: use a larger cell size");
         std::vector<double> out(pending_.size());
         CT_RETURN_IF_ERROR(evaluator_.evaluate(pending_, out));
-        for (size_t n = 0; n < pending_.size(); ++n) values_[pending_[n]] = out[n];
+        for (size_t n = 0; n < pending_.size(); ++n) {
+            const std::array<int64_t, 3> index = IsosurfaceGrid::node_index(pending_[n]);
+            *values_.find(index[0], index[1], index[2]) = out[n];
+        }
         pending_.clear();
         return Status::success();
     }
 
-    // Whether the node was requested; its value is valid once evaluate_pending() has run.
-    bool has(int64_t i, int64_t j, int64_t k) const { return values_.count(IsosurfaceGrid::node_key(i, j, k)) != 0; }
-    double at(int64_t i, int64_t j, int64_t k) const
+    // The value of a requested node (valid once evaluate_pending() has run), or nullptr.
+    const double* find(int64_t i, int64_t j, int64_t k) { return values_.find(i, j, k); }
+    double at(int64_t i, int64_t j, int64_t k)
     {
-        const auto found = values_.find(IsosurfaceGrid::node_key(i, j, k));
-        assert(found != values_.end() && "a node was read before it was requested");
-        return found->second;
+        const double* found = values_.find(i, j, k);
+        assert(found != nullptr && "a node was read before it was requested");
+        return *found;
     }
 
-    std::array<double, 8> corners(const Cell& cell, int64_t step) const
+    std::array<double, 8> corners(const Cell& cell, int64_t step)
     {
         return cell_corner_values(cell.i, cell.j, cell.k, step,
                                   [this](int64_t i, int64_t j, int64_t k) { return at(i, j, k); });
@@ -68,7 +69,7 @@ public:
 private:
     NodeEvaluator& evaluator_;
     int64_t max_nodes_;
-    std::unordered_map<uint64_t, double> values_;
+    NodeBricks values_;
     std::vector<uint64_t> pending_;
 };
 
@@ -86,41 +87,56 @@ bool inside_grid(const IsosurfaceGrid& grid, const Cell& cell)
            cell.k < grid.cells[2];
 }
 
-// The 27 nodes of a cell two fine cells wide, at offsets (x, y, z) in {0, 1, 2}^3.
-struct Offset {
-    int x, y, z;
+// The 19 nodes inside a cell two fine cells wide that are not its corners, at offsets in
+// {0, 1, 2}^3, with their distances (in fine cells) to the 8 corners, computed once.
+struct InnerNodes {
+    std::array<std::array<int, 3>, 19> offset{};
+    std::array<std::array<double, 8>, 19> distance{};
 };
-bool is_corner(const Offset& o) { return o.x != 1 && o.y != 1 && o.z != 1; }
-int corner_index(const Offset& o) { return o.x / 2 + 2 * (o.y / 2) + 4 * (o.z / 2); }
 
-// The sign of an inner node of a double cell proven from its corners: a corner c with
-// |f(c)| > L |x - c| forces x to c's side. 0: not proven.
-int proven_sign(const Offset& x, const std::array<double, 8>& corners, double lipschitz, double cell_size)
+const InnerNodes& inner_nodes()
 {
-    for (int c = 0; c < 8; ++c) {
-        const double dx = x.x - 2 * (c & 1), dy = x.y - 2 * ((c >> 1) & 1), dz = x.z - 2 * ((c >> 2) & 1);
-        const double value = corners[static_cast<size_t>(c)];
-        if (std::abs(value) > lipschitz * std::sqrt(dx * dx + dy * dy + dz * dz) * cell_size) return is_inside(value) ? -1 : 1;
-    }
+    static const InnerNodes nodes = [] {
+        InnerNodes n;
+        size_t at = 0;
+        for (int z = 0; z <= 2; ++z)
+            for (int y = 0; y <= 2; ++y)
+                for (int x = 0; x <= 2; ++x) {
+                    if (x != 1 && y != 1 && z != 1) continue;  // a corner
+                    n.offset[at] = {x, y, z};
+                    for (int c = 0; c < 8; ++c) {
+                        const double dx = x - 2 * (c & 1), dy = y - 2 * ((c >> 1) & 1), dz = z - 2 * ((c >> 2) & 1);
+                        n.distance[at][static_cast<size_t>(c)] = std::sqrt(dx * dx + dy * dy + dz * dz);
+                    }
+                    ++at;
+                }
+        return n;
+    }();
+    return nodes;
+}
+
+// The sign of inner node `n` proven from the corners: a corner c with |f(c)| > L |x - c|
+// forces x to c's side. 0: not proven. `reach` is L times the fine cell size.
+int proven_sign(size_t n, const std::array<double, 8>& corners, double reach)
+{
+    const std::array<double, 8>& distance = inner_nodes().distance[n];
+    for (size_t c = 0; c < 8; ++c)
+        if (std::abs(corners[c]) > reach * distance[c]) return is_inside(corners[c]) ? -1 : 1;
     return 0;
 }
 
 // Is some inner node of the double cell not proven to lie on the corners' (common) side?
-bool inner_node_may_flip(const std::array<double, 8>& corners, double lipschitz, double cell_size)
+bool inner_node_may_flip(const std::array<double, 8>& corners, double reach)
 {
     const int side = is_inside(corners[0]) ? -1 : 1;
-    for (int z = 0; z <= 2; ++z)
-        for (int y = 0; y <= 2; ++y)
-            for (int x = 0; x <= 2; ++x) {
-                const Offset o{x, y, z};
-                if (!is_corner(o) && proven_sign(o, corners, lipschitz, cell_size) != side) return true;
-            }
+    for (size_t n = 0; n < 19; ++n)
+        if (proven_sign(n, corners, reach) != side) return true;
     return false;
 }
 
 // The largest difference quotient along the coarsest level's edges between nodes where the
 // field was evaluated: a lower bound of the true Lipschitz constant.
-double estimate_lipschitz(const IsosurfaceGrid& grid, const NodeStore& store, const std::array<int64_t, 3>& nodes,
+double estimate_lipschitz(const IsosurfaceGrid& grid, NodeStore& store, const std::array<int64_t, 3>& nodes,
                           int64_t step)
 {
     double largest = 0;
@@ -150,38 +166,29 @@ Result<std::vector<Cell>> crossing_cells_of_double_cells(const IsosurfaceGrid& g
                                                           double begin, double end)
 {
     const double middle = (begin + end) / 2;
+    const double reach = lipschitz * grid.cell_size;
+    const InnerNodes& inner = inner_nodes();
     progress.begin_phase(begin, middle);
-    const auto each_inner = [](auto&& visit) {
-        for (int z = 0; z <= 2; ++z)
-            for (int y = 0; y <= 2; ++y)
-                for (int x = 0; x <= 2; ++x)
-                    if (!is_corner({x, y, z})) visit(Offset{x, y, z});
-    };
     for (const Cell& d : doubles) {
         const std::array<double, 8> corners = store.corners(d, 2);
-        each_inner([&](const Offset& o) {
-            if (proven_sign(o, corners, lipschitz, grid.cell_size) == 0) store.request(d.i + o.x, d.j + o.y, d.k + o.z);
-        });
+        for (size_t n = 0; n < 19; ++n)
+            if (proven_sign(n, corners, reach) == 0)
+                store.request(d.i + inner.offset[n][0], d.j + inner.offset[n][1], d.k + inner.offset[n][2]);
     }
     CT_RETURN_IF_ERROR(store.evaluate_pending());
 
     std::vector<Cell> crossing;
     for (const Cell& d : doubles) {
         const std::array<double, 8> corners = store.corners(d, 2);
-        // Node signs: evaluated where known, else proven.
+        // Node signs on the 3 x 3 x 3 lattice: evaluated where known, else proven.
         int sign[3][3][3];
-        for (int z = 0; z <= 2; ++z)
-            for (int y = 0; y <= 2; ++y)
-                for (int x = 0; x <= 2; ++x) {
-                    const Offset o{x, y, z};
-                    if (is_corner(o)) {
-                        sign[z][y][x] = is_inside(corners[static_cast<size_t>(corner_index(o))]) ? -1 : 1;
-                    } else if (store.has(d.i + x, d.j + y, d.k + z)) {
-                        sign[z][y][x] = is_inside(store.at(d.i + x, d.j + y, d.k + z)) ? -1 : 1;
-                    } else {
-                        sign[z][y][x] = proven_sign(o, corners, lipschitz, grid.cell_size);
-                    }
-                }
+        for (int c = 0; c < 8; ++c)
+            sign[2 * ((c >> 2) & 1)][2 * ((c >> 1) & 1)][2 * (c & 1)] = is_inside(corners[static_cast<size_t>(c)]) ? -1 : 1;
+        for (size_t n = 0; n < 19; ++n) {
+            const auto& o = inner.offset[n];
+            const double* value = store.find(d.i + o[0], d.j + o[1], d.k + o[2]);
+            sign[o[2]][o[1]][o[0]] = value != nullptr ? (is_inside(*value) ? -1 : 1) : proven_sign(n, corners, reach);
+        }
         for (int c = 0; c < 8; ++c) {
             const int ox = c & 1, oy = (c >> 1) & 1, oz = (c >> 2) & 1;
             const Cell fine{d.i + ox, d.j + oy, d.k + oz};
@@ -206,9 +213,8 @@ Result<std::vector<Cell>> crossing_cells_of_double_cells(const IsosurfaceGrid& g
 // Step 3 above. Returns how many cells the walk added to `crossing`.
 Result<int64_t> follow_surface(const IsosurfaceGrid& grid, NodeStore& store, std::vector<Cell>& crossing)
 {
-    std::unordered_set<uint64_t> known;
-    known.reserve(crossing.size() * 2);
-    for (const Cell& cell : crossing) known.insert(key_of(cell));
+    NodeBricks known;  // crossing cells, by their lower corner; the values are unused
+    for (const Cell& cell : crossing) known.insert(cell.i, cell.j, cell.k);
     std::vector<Cell> frontier = crossing;
     int64_t added = 0;
     while (!frontier.empty()) {
@@ -223,7 +229,7 @@ Result<int64_t> follow_surface(const IsosurfaceGrid& grid, NodeStore& store, std
                     if (!any_inside || !any_outside) continue;
                     Cell next = cell;
                     (axis == 0 ? next.i : axis == 1 ? next.j : next.k) += side == 1 ? 1 : -1;
-                    if (!inside_grid(grid, next) || !known.insert(key_of(next)).second) continue;
+                    if (!inside_grid(grid, next) || !known.insert(next.i, next.j, next.k)) continue;
                     store.request_cell(next, 1);
                     found.push_back(next);
                 }
@@ -264,11 +270,10 @@ Result<NarrowBandResult> sample_narrow_band(const IsosurfaceGrid& grid, const Na
     // Clipping to the region takes the max with a 1-Lipschitz distance.
     result.lipschitz = std::max(1.0, settings.lipschitz > 0 ? settings.lipschitz : estimated);
     const double half_diagonal = std::sqrt(3.0) / 2 * grid.cell_size;
-    // Whether a cell of `step` fine cells whose corners are known needs refining.
-    const auto keep = [&](const Cell& cell, int64_t step) {
-        const std::array<double, 8> corners = store.corners(cell, step);
+    // Whether a cell of `step` fine cells with these corner values needs refining.
+    const auto keep = [&](const std::array<double, 8>& corners, int64_t step) {
         if (step == 1) return has_sign_change(corners);
-        if (step == 2) return has_sign_change(corners) || inner_node_may_flip(corners, result.lipschitz, grid.cell_size);
+        if (step == 2) return has_sign_change(corners) || inner_node_may_flip(corners, result.lipschitz * grid.cell_size);
         return may_contain_surface(corners, result.lipschitz * half_diagonal * static_cast<double>(step));
     };
 
@@ -277,25 +282,37 @@ Result<NarrowBandResult> sample_narrow_band(const IsosurfaceGrid& grid, const Na
         for (int64_t j = 0; j + 1 < root_nodes[1]; ++j)
             for (int64_t i = 0; i + 1 < root_nodes[0]; ++i) {
                 const Cell cell{i * root_step, j * root_step, k * root_step};
-                if ((root_step > 1 || inside_grid(grid, cell)) && keep(cell, root_step)) candidates.push_back(cell);
+                if ((root_step > 1 || inside_grid(grid, cell)) && keep(store.corners(cell, root_step), root_step))
+                    candidates.push_back(cell);
             }
 
     // Step 1: halve the cells down to double cells, one batch of field values per level.
     for (int64_t step = root_step / 2; step >= 2; step /= 2) {
         begin_phase(static_cast<double>(levels) - std::log2(static_cast<double>(step)));
-        std::vector<Cell> children;
-        children.reserve(candidates.size() * 4);
+        // The 3 x 3 x 3 nodes of each parent are its children's corners.
         for (const Cell& parent : candidates)
-            for (int c = 0; c < 8; ++c) {
-                const Cell child{parent.i + step * (c & 1), parent.j + step * ((c >> 1) & 1), parent.k + step * ((c >> 2) & 1)};
-                if (!inside_grid(grid, child)) continue;
-                store.request_cell(child, step);
-                children.push_back(child);
-            }
+            for (int z = 0; z <= 2; ++z)
+                for (int y = 0; y <= 2; ++y)
+                    for (int x = 0; x <= 2; ++x) store.request(parent.i + step * x, parent.j + step * y, parent.k + step * z);
         CT_RETURN_IF_ERROR(store.evaluate_pending());
-        candidates.clear();
-        for (const Cell& child : children)
-            if (keep(child, step)) candidates.push_back(child);
+        std::vector<Cell> kept;
+        kept.reserve(candidates.size() * 4);
+        for (const Cell& parent : candidates) {
+            double lattice[3][3][3];
+            for (int z = 0; z <= 2; ++z)
+                for (int y = 0; y <= 2; ++y)
+                    for (int x = 0; x <= 2; ++x) lattice[z][y][x] = store.at(parent.i + step * x, parent.j + step * y, parent.k + step * z);
+            for (int c = 0; c < 8; ++c) {
+                const int ox = c & 1, oy = (c >> 1) & 1, oz = (c >> 2) & 1;
+                const Cell child{parent.i + step * ox, parent.j + step * oy, parent.k + step * oz};
+                if (!inside_grid(grid, child)) continue;
+                std::array<double, 8> corners{};
+                for (int n = 0; n < 8; ++n)
+                    corners[static_cast<size_t>(n)] = lattice[oz + ((n >> 2) & 1)][oy + ((n >> 1) & 1)][ox + (n & 1)];
+                if (keep(corners, step)) kept.push_back(child);
+            }
+        }
+        candidates = std::move(kept);
     }
     // Step 2 (a grid too small for an octree starts at the fine cells).
     if (levels > 0) {

@@ -27,8 +27,9 @@ namespace contour {
 
 enum class IsosurfaceSampling : int32_t {
     // Coarse to fine: an octree over the grid refines only the cells whose corner values, with a
-    // Lipschitz bound on f, allow the surface to pass; then the surface is followed across cell
-    // faces until it closes. Finds every component whenever the bound holds.
+    // Lipschitz bound on f, allow the surface to pass; at the last level the bound proves most
+    // node signs without evaluating them; then the surface is followed across cell faces until
+    // it closes. With a true bound it finds exactly the full grid's cells (and mesh).
     narrow_band = 0,
     // Every node of the grid, slab by slab: the reference the narrow band is tested against.
     full_grid = 1,
