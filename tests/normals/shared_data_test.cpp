@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <ostream>
 
 namespace contour {
 namespace {
@@ -35,6 +36,9 @@ struct Case {
     double minimum;         // without pins: measured with this library, the floor a change must not go below
     double pinned_minimum;  // after at most three suggested pins
 };
+
+// Test names and failure messages show the file, not the struct's bytes.
+void PrintTo(const Case& c, std::ostream* out) { *out << c.file; }
 
 class SharedCurveNetworks : public ::testing::TestWithParam<Case> {};
 

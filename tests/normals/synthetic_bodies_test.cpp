@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <ostream>
 #include <string>
 
 namespace contour {
@@ -59,6 +60,8 @@ struct DenseCase {
     double within_15;
 };
 
+void PrintTo(const DenseCase& c, std::ostream* out) { *out << c.body; }
+
 class SmoothDense : public ::testing::TestWithParam<DenseCase> {};
 
 TEST_P(SmoothDense, NinetyNinePercentWithinFifteenDegreesWithoutPins)
@@ -92,6 +95,8 @@ struct Floor {
 };
 
 // Every body at a mine's usual spacing (levels 12 m, cross-cuts 15 m; 5 cm noise).
+void PrintTo(const Floor& f, std::ostream* out) { *out << f.body; }
+
 class MineSpacing : public ::testing::TestWithParam<Floor> {};
 
 TEST_P(MineSpacing, OrientationHoldsAndAccuracyDoesNotRegress)
