@@ -53,8 +53,8 @@ inline std::vector<OrientedPolyline> ellipsoid_section(const Ellipsoid& body, in
 
 // Horizontal levels every `level_spacing` metres and vertical cross-cuts (planes x = const) every
 // `crosscut_spacing` metres, as a mine would map them; planes sit half a spacing off the centre.
-inline std::vector<OrientedPolyline> mine_sections(const Ellipsoid& body, double level_spacing,
-                                                   double crosscut_spacing, int vertices, int64_t first_id = 1)
+inline std::vector<OrientedPolyline> mine_sections(const Ellipsoid& body, double level_spacing, double crosscut_spacing,
+                                                   int vertices, int64_t first_id = 1)
 {
     std::vector<OrientedPolyline> all;
     int64_t id = first_id;

@@ -3,8 +3,8 @@
 #include "../core/test_support.hpp"
 #include "analytic_ellipsoid.hpp"
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include <cmath>
 #include <limits>
@@ -92,18 +92,18 @@ TEST(Constraints, ResamplesAtTheSpacingAndOffsetsAlongTheNormals)
         EXPECT_NEAR(x, std::round(x), 1e-12);
         EXPECT_EQ(c.key.polyline_id, 7);
         switch (c.key.kind) {
-        case ConstraintKind::on_surface:
-            EXPECT_EQ(c.value, 0);
-            EXPECT_EQ(c.position.y(), 0);
-            break;
-        case ConstraintKind::outside:
-            EXPECT_EQ(c.value, 0.2);
-            EXPECT_NEAR(c.position.y(), 0.2, 1e-15);  // normals are normalised
-            break;
-        case ConstraintKind::inside:
-            EXPECT_EQ(c.value, -0.2);
-            EXPECT_NEAR(c.position.y(), -0.2, 1e-15);
-            break;
+            case ConstraintKind::on_surface:
+                EXPECT_EQ(c.value, 0);
+                EXPECT_EQ(c.position.y(), 0);
+                break;
+            case ConstraintKind::outside:
+                EXPECT_EQ(c.value, 0.2);
+                EXPECT_NEAR(c.position.y(), 0.2, 1e-15);  // normals are normalised
+                break;
+            case ConstraintKind::inside:
+                EXPECT_EQ(c.value, -0.2);
+                EXPECT_NEAR(c.position.y(), -0.2, 1e-15);
+                break;
         }
     }
 }
@@ -196,7 +196,8 @@ TEST(Constraints, BadInputIsRefusedWithItsLocation)
         const char* message;
     };
     const Case cases[] = {
-        {with([&](OrientedPolyline& l) { l.line.points[2].y() = nan; }), "polyline 5 vertex 2: coordinate is not finite"},
+        {with([&](OrientedPolyline& l) { l.line.points[2].y() = nan; }),
+         "polyline 5 vertex 2: coordinate is not finite"},
         {with([&](OrientedPolyline& l) { l.normals[1].z() = INFINITY; }), "polyline 5 vertex 1: normal is not finite"},
         {with([&](OrientedPolyline& l) { l.normals[3].setZero(); }), "polyline 5 vertex 3: normal has zero length"},
         {with([&](OrientedPolyline& l) { l.normals.pop_back(); }), "polyline 5 has 4 vertices but 3 normals"},

@@ -2,8 +2,8 @@
 
 #include "../core/test_support.hpp"
 
-#include <Eigen/LU>
 #include <gtest/gtest.h>
+#include <Eigen/LU>
 
 #include <random>
 

@@ -1,8 +1,8 @@
 #include "growing_cholesky.hpp"
 
+#include <gtest/gtest.h>
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
-#include <gtest/gtest.h>
 
 #include <random>
 
@@ -61,7 +61,8 @@ TEST(GrowingCholesky, RemovingRowsEqualsFactoringTheSubmatrix)
         if (std::find(removed.begin(), removed.end(), static_cast<size_t>(i)) == removed.end()) kept.push_back(i);
     Eigen::MatrixXd sub(115, 115);
     for (Eigen::Index i = 0; i < 115; ++i)
-        for (Eigen::Index j = 0; j < 115; ++j) sub(i, j) = b(kept[static_cast<size_t>(i)], kept[static_cast<size_t>(j)]);
+        for (Eigen::Index j = 0; j < 115; ++j)
+            sub(i, j) = b(kept[static_cast<size_t>(i)], kept[static_cast<size_t>(j)]);
     const Eigen::VectorXd rhs = Eigen::VectorXd::LinSpaced(115, 1, 3);
     const Eigen::VectorXd expected = sub.llt().solve(rhs);
     EXPECT_LT((solve(factor, rhs) - expected).norm(), 1e-12 * expected.norm());

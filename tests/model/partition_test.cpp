@@ -23,8 +23,8 @@ Sheet wavy_sheet(int n)
         for (int j = 0; j < n; ++j) {
             const double x = -1 + 2.0 * i / (n - 1), y = -1 + 2.0 * j / (n - 1);
             const Vec3 p(x, y, 0.1 * std::sin(3 * x) * std::cos(2 * y));
-            const Vec3 normal = Vec3(-0.3 * std::cos(3 * x) * std::cos(2 * y), 0.2 * std::sin(3 * x) * std::sin(2 * y), 1)
-                                    .normalized();
+            const Vec3 normal =
+                Vec3(-0.3 * std::cos(3 * x) * std::cos(2 * y), 0.2 * std::sin(3 * x) * std::sin(2 * y), 1).normalized();
             for (const double s : {0.0, 0.02, -0.02}) {
                 sheet.points.push_back(p + s * normal);
                 sheet.values.push_back(s);
@@ -34,7 +34,10 @@ Sheet wavy_sheet(int n)
     return sheet;
 }
 
-Eigen::AlignedBox3d domain() { return Eigen::AlignedBox3d(Vec3(-1.2, -1.2, -0.5), Vec3(1.2, 1.2, 0.5)); }
+Eigen::AlignedBox3d domain()
+{
+    return Eigen::AlignedBox3d(Vec3(-1.2, -1.2, -0.5), Vec3(1.2, 1.2, 0.5));
+}
 
 PartitionOptions small_cells()
 {
@@ -67,9 +70,8 @@ TEST(PartitionCells, CoverTheDomainAndHoldTheirSupportsConstraints)
     std::uniform_real_distribution<double> u(0, 1);
     for (int q = 0; q < 2000; ++q) {
         const Vec3 p = domain().min() + domain().sizes().cwiseProduct(Vec3(u(rng), u(rng), u(rng)));
-        const bool covered = std::any_of(cells.begin(), cells.end(), [&](const PartitionCell& c) {
-            return (p - c.centre).norm() < c.support;
-        });
+        const bool covered = std::any_of(cells.begin(), cells.end(),
+                                         [&](const PartitionCell& c) { return (p - c.centre).norm() < c.support; });
         ASSERT_TRUE(covered) << p.transpose();
     }
 }
@@ -117,8 +119,8 @@ TEST(PartitionOfUnity, InterpolatesAndBlendsSmoothly)
     const Sheet sheet = wavy_sheet(30);
     SolveOptions options;
     options.partition = small_cells();
-    auto pu = PartitionOfUnity::fit(sheet.points, sheet.values, sheet.ids, domain(), 1.0, options, nullptr, nullptr,
-                                    nullptr);
+    auto pu =
+        PartitionOfUnity::fit(sheet.points, sheet.values, sheet.ids, domain(), 1.0, options, nullptr, nullptr, nullptr);
     ASSERT_TRUE(pu.ok()) << pu.status().to_string();
     for (size_t i = 0; i < sheet.points.size(); ++i) EXPECT_NEAR(pu->value(sheet.points[i]), sheet.values[i], 1e-9);
 
@@ -143,17 +145,17 @@ TEST(PartitionOfUnity, ReusesUnchangedCellsExactly)
     Sheet sheet = wavy_sheet(30);
     SolveOptions options;
     options.partition = small_cells();
-    auto first = PartitionOfUnity::fit(sheet.points, sheet.values, sheet.ids, domain(), 1.0, options, nullptr, nullptr,
-                                       nullptr);
+    auto first =
+        PartitionOfUnity::fit(sheet.points, sheet.values, sheet.ids, domain(), 1.0, options, nullptr, nullptr, nullptr);
     ASSERT_TRUE(first.ok());
     // Move one corner sample: only the cells that see it are solved again.
     sheet.points[0].z() += 0.01;
     sheet.ids[0] = 100000;
     PartitionOfUnity::FitStats stats;
-    auto second = PartitionOfUnity::fit(sheet.points, sheet.values, sheet.ids, domain(), 1.0, options, &*first,
-                                        nullptr, &stats);
-    auto fresh = PartitionOfUnity::fit(sheet.points, sheet.values, sheet.ids, domain(), 1.0, options, nullptr, nullptr,
-                                       nullptr);
+    auto second =
+        PartitionOfUnity::fit(sheet.points, sheet.values, sheet.ids, domain(), 1.0, options, &*first, nullptr, &stats);
+    auto fresh =
+        PartitionOfUnity::fit(sheet.points, sheet.values, sheet.ids, domain(), 1.0, options, nullptr, nullptr, nullptr);
     ASSERT_TRUE(second.ok() && fresh.ok());
     EXPECT_GT(stats.reused, 5 * stats.solved);
     EXPECT_GT(stats.solved, 0u);

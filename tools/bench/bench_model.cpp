@@ -38,7 +38,8 @@ contour::ModelOptions options_for(RbfSolver solver)
 std::vector<OrientedPolyline> lens_sections(const contour::testing::Ellipsoid& body)
 {
     // About one vertex every 2 m of perimeter, as a traced sketch after Douglas-Peucker.
-    const double perimeter = 2 * std::numbers::pi * std::sqrt((body.axes.x() * body.axes.x() + body.axes.y() * body.axes.y()) / 2);
+    const double perimeter =
+        2 * std::numbers::pi * std::sqrt((body.axes.x() * body.axes.x() + body.axes.y() * body.axes.y()) / 2);
     return contour::testing::mine_sections(body, 12, 15, static_cast<int>(perimeter / 2));
 }
 
@@ -88,8 +89,14 @@ void solve(benchmark::State& state, RbfSolver solver)
     }
 }
 
-void BM_solve_dense(benchmark::State& state) { solve(state, RbfSolver::dense); }
-void BM_solve_partition(benchmark::State& state) { solve(state, RbfSolver::partition_of_unity); }
+void BM_solve_dense(benchmark::State& state)
+{
+    solve(state, RbfSolver::dense);
+}
+void BM_solve_partition(benchmark::State& state)
+{
+    solve(state, RbfSolver::partition_of_unity);
+}
 BENCHMARK(BM_solve_dense)->Arg(500)->Arg(2000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_solve_partition)->Arg(500)->Arg(2000)->Arg(8000)->Arg(50000)->Unit(benchmark::kMillisecond)->UseRealTime();
 
@@ -112,10 +119,22 @@ void evaluate(benchmark::State& state, RbfSolver solver)
     state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * points.size()));
 }
 
-void BM_evaluate_dense(benchmark::State& state) { evaluate(state, RbfSolver::dense); }
-void BM_evaluate_partition(benchmark::State& state) { evaluate(state, RbfSolver::partition_of_unity); }
+void BM_evaluate_dense(benchmark::State& state)
+{
+    evaluate(state, RbfSolver::dense);
+}
+void BM_evaluate_partition(benchmark::State& state)
+{
+    evaluate(state, RbfSolver::partition_of_unity);
+}
 BENCHMARK(BM_evaluate_dense)->Arg(500)->Arg(2000)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_evaluate_partition)->Arg(500)->Arg(2000)->Arg(8000)->Arg(50000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_evaluate_partition)
+    ->Arg(500)
+    ->Arg(2000)
+    ->Arg(8000)
+    ->Arg(50000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // Adding the last cross-cut to a model of the others: compare with BM_solve_* of the same N.
 void update(benchmark::State& state, RbfSolver solver)
@@ -150,10 +169,22 @@ void update(benchmark::State& state, RbfSolver solver)
     }
 }
 
-void BM_update_dense(benchmark::State& state) { update(state, RbfSolver::dense); }
-void BM_update_partition(benchmark::State& state) { update(state, RbfSolver::partition_of_unity); }
+void BM_update_dense(benchmark::State& state)
+{
+    update(state, RbfSolver::dense);
+}
+void BM_update_partition(benchmark::State& state)
+{
+    update(state, RbfSolver::partition_of_unity);
+}
 BENCHMARK(BM_update_dense)->Arg(2000)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
-BENCHMARK(BM_update_partition)->Arg(2000)->Arg(8000)->Arg(50000)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
+BENCHMARK(BM_update_partition)
+    ->Arg(2000)
+    ->Arg(8000)
+    ->Arg(50000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(5);
 
 }  // namespace
 

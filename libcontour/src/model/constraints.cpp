@@ -9,9 +9,15 @@
 namespace contour {
 namespace {
 
-std::string polyline_name(const OrientedPolyline& polyline) { return "polyline " + std::to_string(polyline.line.id); }
+std::string polyline_name(const OrientedPolyline& polyline)
+{
+    return "polyline " + std::to_string(polyline.line.id);
+}
 
-bool finite(const Vec3& v) { return v.allFinite(); }
+bool finite(const Vec3& v)
+{
+    return v.allFinite();
+}
 
 // An on-surface sample before merging, in the local frame.
 struct Sample {
@@ -119,8 +125,8 @@ Status validate_oriented_polylines(std::span<const OrientedPolyline> polylines)
                 return Status::error(Errc::invalid_argument, where + ": normal has zero length");
         }
         if (!ids.insert(polyline.line.id).second)
-            return Status::error(Errc::invalid_argument, "polyline id " + std::to_string(polyline.line.id) +
-                                                             " appears more than once");
+            return Status::error(Errc::invalid_argument,
+                                 "polyline id " + std::to_string(polyline.line.id) + " appears more than once");
     }
     return Status::success();
 }
@@ -234,8 +240,9 @@ Result<ConstraintSet> make_constraints(std::span<const OrientedPolyline> polylin
         }
     }
     if (off_surface == 0)
-        return Status::error(Errc::degenerate, "no off-surface constraint survived: every normal points into "
-                                               "another surface closer than eps/8");
+        return Status::error(Errc::degenerate,
+                             "no off-surface constraint survived: every normal points into "
+                             "another surface closer than eps/8");
     return set;
 }
 

@@ -14,7 +14,10 @@ using Index = Eigen::Index;
 using Array = Eigen::ArrayXd;
 using ConstArrayMap = Eigen::Map<const Array>;
 
-Index idx(size_t i) { return static_cast<Index>(i); }
+Index idx(size_t i)
+{
+    return static_cast<Index>(i);
+}
 
 // Relative tolerances for a degenerate polynomial part (all points on a line / in a plane).
 constexpr double kCollinear = 1e-9;
@@ -22,7 +25,10 @@ constexpr double kCoplanar = 1e-6;
 // The interpolation conditions must hold to this fraction of the largest |value| after the solve.
 constexpr double kMaxRelativeResidual = 1e-6;
 
-double distance_to_line(const Vec3& p, const Vec3& a, const Vec3& b) { return (p - a).cross(b - a).norm() / (b - a).norm(); }
+double distance_to_line(const Vec3& p, const Vec3& a, const Vec3& b)
+{
+    return (p - a).cross(b - a).norm() / (b - a).norm();
+}
 
 struct AnchorChoice {
     std::array<size_t, 4> index{};
@@ -77,8 +83,9 @@ Result<DenseRbf> DenseRbf::fit(std::span<const Vec3> points, std::span<const dou
     if (!(spread.width > kCollinear * spread.extent))
         return Status::error(Errc::numerical, "the constraints lie on one line: the surface is undetermined");
     if (!(spread.height > kCoplanar * spread.extent))
-        return Status::error(Errc::numerical, "the constraints lie in one plane: the linear polynomial is "
-                                              "undetermined across it (add data off that plane)");
+        return Status::error(Errc::numerical,
+                             "the constraints lie in one plane: the linear polynomial is "
+                             "undetermined across it (add data off that plane)");
     AnchorChoice anchors = spread;
     if (!anchor_candidates.empty()) {
         std::vector<size_t> preferred;
@@ -108,9 +115,10 @@ Result<DenseRbf> DenseRbf::fit(std::span<const Vec3> points, std::span<const dou
     rbf.barycentric_ = tetrahedron.inverse();
     for (int a = 0; a < 4; ++a)
         for (int b = 0; b < 4; ++b)
-            rbf.anchor_kernel_(a, b) = rbf.sign_ * kernel_of_squared(
-                rbf.kernel_, (points[rbf.anchors_[static_cast<size_t>(a)]] - points[rbf.anchors_[static_cast<size_t>(b)]])
-                                 .squaredNorm());
+            rbf.anchor_kernel_(a, b) =
+                rbf.sign_ * kernel_of_squared(rbf.kernel_, (points[rbf.anchors_[static_cast<size_t>(a)]] -
+                                                            points[rbf.anchors_[static_cast<size_t>(b)]])
+                                                               .squaredNorm());
 
     std::vector<Vec3> rest_points;
     std::vector<double> rest_values;
@@ -222,17 +230,18 @@ Status DenseRbf::finish(const Options& options)
     terms.kernel = kernel_;
     for (size_t i = 0; i < total; ++i) terms.push(Vec3(fx_[i], fy_[i], fz_[i]), sign_ * z[idx(i)]);
     for (int a = 0; a < 4; ++a) terms.push(points_[anchors_[static_cast<size_t>(a)]], sign_ * anchor_weights[a]);
-    terms.poly = barycentric_.transpose() *
-                 (anchor_values_ - to_anchors_.transpose() * z - anchor_kernel_ * anchor_weights);
+    terms.poly =
+        barycentric_.transpose() * (anchor_values_ - to_anchors_.transpose() * z - anchor_kernel_ * anchor_weights);
 
     double rcond = 1;
     if (total > 0) {
         const double norm = *std::max_element(column_sums_.begin(), column_sums_.end());
         rcond = 1 / (norm * cholesky_.inverse_norm1_estimate());
         if (!(rcond >= options.min_rcond))
-            return Status::error(Errc::numerical, "the RBF system is too ill-conditioned to trust (reciprocal "
-                                                  "condition number " + std::to_string(rcond) +
-                                                  "; near-duplicate constraints?)");
+            return Status::error(Errc::numerical,
+                                 "the RBF system is too ill-conditioned to trust (reciprocal "
+                                 "condition number " +
+                                     std::to_string(rcond) + "; near-duplicate constraints?)");
     }
 
     // The interpolation conditions themselves: the last word on whether the solve can be trusted.

@@ -63,10 +63,10 @@ private:
 
     std::vector<Vec3> points_;
     std::vector<double> values_;
-    std::array<size_t, 4> anchors_{};     // indices into points_
-    std::vector<int64_t> factor_index_;   // points_ index -> row of B, -1 for anchors
-    Eigen::Matrix4d barycentric_;         // lambda(x) = barycentric_ * [1; x]
-    Eigen::Matrix4d anchor_kernel_;       // sign * phi between anchors
+    std::array<size_t, 4> anchors_{};    // indices into points_
+    std::vector<int64_t> factor_index_;  // points_ index -> row of B, -1 for anchors
+    Eigen::Matrix4d barycentric_;        // lambda(x) = barycentric_ * [1; x]
+    Eigen::Matrix4d anchor_kernel_;      // sign * phi between anchors
     Eigen::Vector4d anchor_values_;
 
     // Per row of B: coordinates, value, barycentric coordinates and sign * phi to the anchors.

@@ -12,7 +12,10 @@ namespace {
 
 using Index = Eigen::Index;
 
-Index idx(size_t i) { return static_cast<Index>(i); }
+Index idx(size_t i)
+{
+    return static_cast<Index>(i);
+}
 
 // A new row whose Schur complement keeps less than this fraction of its diagonal is (numerically)
 // a combination of the rows before it: a duplicate constraint, not new information.
@@ -36,7 +39,7 @@ Status GrowingCholesky::append(Eigen::MatrixXd& column_block)
     if (column_block.rows() != n + k) return Status::error(Errc::internal, "bordered block has the wrong height");
     if (n + k > storage_.rows()) reserve(std::max<size_t>(n_ + static_cast<size_t>(k), n_ + n_ / 2));
 
-    auto border = column_block.topRows(n);   // becomes L^{-1} C, the new rows of L (transposed)
+    auto border = column_block.topRows(n);     // becomes L^{-1} C, the new rows of L (transposed)
     auto corner = column_block.bottomRows(k);  // becomes the Schur complement D - X^T X
     const Eigen::VectorXd diagonal = corner.diagonal();
     if (n > 0) {
@@ -46,15 +49,18 @@ Status GrowingCholesky::append(Eigen::MatrixXd& column_block)
     Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>, Eigen::Lower> llt(corner);
     if (llt.info() != Eigen::Success ||
         (corner.diagonal().array().square() < kMinPivotRatio * diagonal.array().abs()).any())
-        return Status::error(Errc::numerical, "kernel matrix is not positive definite at row " +
-                                                  std::to_string(n_) + " (duplicate or conflicting constraints)");
+        return Status::error(Errc::numerical, "kernel matrix is not positive definite at row " + std::to_string(n_) +
+                                                  " (duplicate or conflicting constraints)");
     storage_.block(n, 0, k, n) = border.transpose();
     storage_.block(n, n, k, k).triangularView<Eigen::Lower>() = corner.triangularView<Eigen::Lower>();
     n_ += static_cast<size_t>(k);
     return Status::success();
 }
 
-void GrowingCholesky::truncate(size_t n) { n_ = std::min(n, n_); }
+void GrowingCholesky::truncate(size_t n)
+{
+    n_ = std::min(n, n_);
+}
 
 void GrowingCholesky::remove(std::span<const size_t> indices)
 {
@@ -71,9 +77,10 @@ void GrowingCholesky::remove(std::span<const size_t> indices)
     Eigen::MatrixXd updates(m, idx(indices.size()));
     std::vector<Index> first_row(indices.size());
     for (size_t r = 0; r < indices.size(); ++r) {
-        for (Index i = 0; i < m; ++i) updates(i, idx(r)) = keep[static_cast<size_t>(i)] > indices[r]
-                                                               ? storage_(idx(keep[static_cast<size_t>(i)]), idx(indices[r]))
-                                                               : 0.0;
+        for (Index i = 0; i < m; ++i)
+            updates(i, idx(r)) = keep[static_cast<size_t>(i)] > indices[r]
+                                     ? storage_(idx(keep[static_cast<size_t>(i)]), idx(indices[r]))
+                                     : 0.0;
         first_row[r] = std::lower_bound(keep.begin(), keep.end(), indices[r]) - keep.begin();
     }
 
@@ -135,7 +142,13 @@ double GrowingCholesky::inverse_norm1_estimate() const
     return estimate;
 }
 
-double GrowingCholesky::min_pivot() const { return n_ == 0 ? 0 : factor().diagonal().minCoeff(); }
-double GrowingCholesky::max_pivot() const { return n_ == 0 ? 0 : factor().diagonal().maxCoeff(); }
+double GrowingCholesky::min_pivot() const
+{
+    return n_ == 0 ? 0 : factor().diagonal().minCoeff();
+}
+double GrowingCholesky::max_pivot() const
+{
+    return n_ == 0 ? 0 : factor().diagonal().maxCoeff();
+}
 
 }  // namespace contour::model_detail

@@ -28,8 +28,8 @@ public:
 private:
     struct Node {
         Eigen::AlignedBox3d box;
-        uint32_t begin = 0, end = 0;     // range in points_ / index_
-        uint32_t left = 0, right = 0;    // children; 0 for a leaf (the root is never a child)
+        uint32_t begin = 0, end = 0;   // range in points_ / index_
+        uint32_t left = 0, right = 0;  // children; 0 for a leaf (the root is never a child)
     };
 
     uint32_t build(uint32_t begin, uint32_t end);

@@ -31,9 +31,9 @@ struct Builder {
     Status visit(const CellKey& key)
     {
         const double s = side(key.level);
-        const Vec3 centre = s * (Vec3(static_cast<double>(key.i), static_cast<double>(key.j),
-                                      static_cast<double>(key.k)) +
-                                 Vec3::Constant(0.5));
+        const Vec3 centre =
+            s * (Vec3(static_cast<double>(key.i), static_cast<double>(key.j), static_cast<double>(key.k)) +
+                 Vec3::Constant(0.5));
         const double radius = options.overlap * s * std::sqrt(3.0) / 2;
         if (key.level < kMaxLevel && split(key, centre, radius)) {
             result.splits.push_back(key);
@@ -106,12 +106,11 @@ struct Builder {
                 members.assign(base.begin(), base.end());
                 if (shape.thickness >= required) break;
                 // Off the plane by enough that a quarter as many points give the required spread.
-                const auto off_plane = std::partition(scratch.begin() + static_cast<std::ptrdiff_t>(wanted),
-                                                      scratch.end(), [&](uint32_t i) {
-                                                          return std::abs((points[i] - shape.mean).dot(shape.normal)) >=
-                                                                 2.5 * required;
-                                                      });
-                const auto available = static_cast<size_t>(off_plane - (scratch.begin() + static_cast<std::ptrdiff_t>(wanted)));
+                const auto off_plane = std::partition(
+                    scratch.begin() + static_cast<std::ptrdiff_t>(wanted), scratch.end(),
+                    [&](uint32_t i) { return std::abs((points[i] - shape.mean).dot(shape.normal)) >= 2.5 * required; });
+                const auto available =
+                    static_cast<size_t>(off_plane - (scratch.begin() + static_cast<std::ptrdiff_t>(wanted)));
                 if (available >= extra_wanted || everything) {
                     const size_t extra = std::min(available, extra_wanted);
                     nearest_first(centre, scratch.begin() + static_cast<std::ptrdiff_t>(wanted), off_plane, extra);
@@ -168,8 +167,9 @@ Status validate_partition_options(const PartitionOptions& options)
 {
     if (!(options.overlap > 1 && options.overlap <= 4) || options.max_points < 8 || options.min_points < 8 ||
         options.min_points > options.max_points || !(options.min_thickness >= 0 && options.min_thickness < 1))
-        return Status::error(Errc::invalid_argument, "partition options out of range (1 < overlap <= 4, "
-                                                     "8 <= min_points <= max_points, 0 <= min_thickness < 1)");
+        return Status::error(Errc::invalid_argument,
+                             "partition options out of range (1 < overlap <= 4, "
+                             "8 <= min_points <= max_points, 0 <= min_thickness < 1)");
     return Status::success();
 }
 
@@ -184,8 +184,9 @@ Result<Partition> partition_cells(std::span<const Vec3> points, const KdTree& tr
     const Flatness whole = flatness(points, all);
     // The same judgement as the dense solver's, made once here instead of in every grown cell.
     if (!(whole.thickness > 1e-6 * whole.extent))
-        return Status::error(Errc::numerical, "the constraints lie in one plane: the linear polynomial is "
-                                              "undetermined across it (add data off that plane)");
+        return Status::error(Errc::numerical,
+                             "the constraints lie in one plane: the linear polynomial is "
+                             "undetermined across it (add data off that plane)");
     Builder builder{points, tree, coarsest, options, domain.diagonal().norm(), history, {}, {}};
     const Eigen::Array3d low = (domain.min().array() / coarsest).floor();
     const Eigen::Array3d high = (domain.max().array() / coarsest).floor();

@@ -20,7 +20,10 @@ double wendland(double t)
     return u2 * u2 * (4 * t + 1);
 }
 
-Vec3 to_leaf(const PartitionOfUnity::Leaf& leaf, const Vec3& local) { return (local - leaf.centre) / leaf.radius; }
+Vec3 to_leaf(const PartitionOfUnity::Leaf& leaf, const Vec3& local)
+{
+    return (local - leaf.centre) / leaf.radius;
+}
 
 std::string describe(const PartitionCell& cell)
 {

@@ -42,9 +42,8 @@ public:
     // reused instead of solved again.
     static Result<PartitionOfUnity> fit(std::span<const Vec3> points, std::span<const double> values,
                                         std::span<const uint64_t> ids, const Eigen::AlignedBox3d& domain,
-                                        double coarsest, const SolveOptions& options,
-                                        const PartitionOfUnity* previous, const ProgressFn* progress,
-                                        FitStats* stats);
+                                        double coarsest, const SolveOptions& options, const PartitionOfUnity* previous,
+                                        const ProgressFn* progress, FitStats* stats);
 
     double value(const Vec3& local) const;
     void values(std::span<const Vec3> local, std::span<double> out) const;

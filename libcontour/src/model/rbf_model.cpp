@@ -112,9 +112,8 @@ Status RbfModel::solve(std::vector<OrientedPolyline> polylines, bool incremental
     CT_ASSIGN_OR_RETURN(ConstraintSet set, make_constraints(polylines, state.frame));
     const std::vector<Constraint>& constraints = set.constraints;
     uint64_t next_id = state.next_id;
-    std::vector<uint64_t> ids =
-        incremental ? assign_ids(constraints, state.constraints.constraints, state.ids, next_id)
-                    : assign_ids(constraints, {}, {}, next_id);
+    std::vector<uint64_t> ids = incremental ? assign_ids(constraints, state.constraints.constraints, state.ids, next_id)
+                                            : assign_ids(constraints, {}, {}, next_id);
     const Eigen::AlignedBox3d local_bounds = padded_box(constraints, state.options.bounds_padding);
     const SolveOptions& solve = state.options.solve;
     const RbfSolver solver = choose_solver(solve, constraints.size());
@@ -122,7 +121,8 @@ Status RbfModel::solve(std::vector<OrientedPolyline> polylines, bool incremental
     UpdateStats update;
     std::vector<Vec3> points(constraints.size());
     std::vector<double> values(constraints.size());
-    for (size_t i = 0; i < constraints.size(); ++i) points[i] = constraints[i].position, values[i] = constraints[i].value;
+    for (size_t i = 0; i < constraints.size(); ++i)
+        points[i] = constraints[i].position, values[i] = constraints[i].value;
 
     std::optional<DenseRbf> dense;
     std::vector<uint64_t> dense_order;
@@ -139,8 +139,9 @@ Status RbfModel::solve(std::vector<OrientedPolyline> polylines, bool incremental
             for (size_t i = 0; i < ids.size(); ++i)
                 if (!before.count(ids[i])) added.push_back(i);
             // Past half the system a fresh factorisation is cheaper than rank updates and bordering.
-            bordered = 2 * (removed.size() + added.size()) <= constraints.size() &&
-                       std::none_of(removed.begin(), removed.end(), [&](size_t i) { return state.dense->is_anchor(i); });
+            bordered =
+                2 * (removed.size() + added.size()) <= constraints.size() &&
+                std::none_of(removed.begin(), removed.end(), [&](size_t i) { return state.dense->is_anchor(i); });
         }
         if (bordered) {
             std::vector<Vec3> new_points;
@@ -177,9 +178,10 @@ Status RbfModel::solve(std::vector<OrientedPolyline> polylines, bool incremental
     } else {
         const PartitionOfUnity* previous = incremental && state.partition ? &*state.partition : nullptr;
         PartitionOfUnity::FitStats fit_stats;
-        CT_ASSIGN_OR_RETURN(PartitionOfUnity fitted,
-                            PartitionOfUnity::fit(points, values, ids, local_bounds, state.frame.coarsest_cell *
-                                                  state.frame.scale, solve, previous, progress, &fit_stats));
+        CT_ASSIGN_OR_RETURN(
+            PartitionOfUnity fitted,
+            PartitionOfUnity::fit(points, values, ids, local_bounds, state.frame.coarsest_cell * state.frame.scale,
+                                  solve, previous, progress, &fit_stats));
         partition = std::move(fitted);
         update.incremental = fit_stats.reused > 0;
         update.cells_solved = fit_stats.solved;
@@ -195,9 +197,10 @@ Status RbfModel::solve(std::vector<OrientedPolyline> polylines, bool incremental
     stats.solver = solver;
     stats.polylines = polylines.size();
     stats.constraints = constraints.size();
-    stats.on_surface = static_cast<size_t>(std::count_if(constraints.begin(), constraints.end(), [](const Constraint& c) {
-        return c.key.kind == ConstraintKind::on_surface;
-    }));
+    stats.on_surface =
+        static_cast<size_t>(std::count_if(constraints.begin(), constraints.end(), [](const Constraint& c) {
+            return c.key.kind == ConstraintKind::on_surface;
+        }));
     stats.constraint_stats = set.stats;
     if (dense) {
         stats.rcond = dense->rcond();
@@ -221,8 +224,8 @@ Status RbfModel::solve(std::vector<OrientedPolyline> polylines, bool incremental
     state.ids = std::move(ids);
     state.next_id = next_id;
     state.local_bounds = local_bounds;
-    state.world_bounds = Eigen::AlignedBox3d(state.frame.to_world(local_bounds.min()),
-                                             state.frame.to_world(local_bounds.max()));
+    state.world_bounds =
+        Eigen::AlignedBox3d(state.frame.to_world(local_bounds.min()), state.frame.to_world(local_bounds.max()));
     state.dense = std::move(dense);
     state.dense_order = std::move(dense_order);
     state.partition = std::move(partition);
@@ -268,8 +271,8 @@ Status RbfModel::add_polylines(std::span<const OrientedPolyline> polylines, cons
 Status RbfModel::set_normals(int64_t polyline_id, std::span<const Vec3> normals, const ProgressFn& progress)
 {
     std::vector<OrientedPolyline> next = state_->polylines;
-    const auto it = std::find_if(next.begin(), next.end(),
-                                 [&](const OrientedPolyline& p) { return p.line.id == polyline_id; });
+    const auto it =
+        std::find_if(next.begin(), next.end(), [&](const OrientedPolyline& p) { return p.line.id == polyline_id; });
     if (it == next.end())
         return Status::error(Errc::not_found, "polyline " + std::to_string(polyline_id) + " is not in the model");
     if (normals.size() != it->line.points.size())
@@ -283,8 +286,8 @@ Status RbfModel::set_normals(int64_t polyline_id, std::span<const Vec3> normals,
 Status RbfModel::remove_polyline(int64_t polyline_id, const ProgressFn& progress)
 {
     std::vector<OrientedPolyline> next = state_->polylines;
-    const auto it = std::find_if(next.begin(), next.end(),
-                                 [&](const OrientedPolyline& p) { return p.line.id == polyline_id; });
+    const auto it =
+        std::find_if(next.begin(), next.end(), [&](const OrientedPolyline& p) { return p.line.id == polyline_id; });
     if (it == next.end())
         return Status::error(Errc::not_found, "polyline " + std::to_string(polyline_id) + " is not in the model");
     next.erase(it);
@@ -321,10 +324,25 @@ void RbfModel::values(std::span<const Vec3> points, std::span<double> out) const
     }
 }
 
-Eigen::AlignedBox3d RbfModel::bounds() const { return state_->world_bounds; }
-const ModelFrame& RbfModel::frame() const { return state_->frame; }
-std::span<const OrientedPolyline> RbfModel::polylines() const { return state_->polylines; }
-std::span<const Constraint> RbfModel::constraints() const { return state_->constraints.constraints; }
-const ModelStats& RbfModel::stats() const { return state_->stats; }
+Eigen::AlignedBox3d RbfModel::bounds() const
+{
+    return state_->world_bounds;
+}
+const ModelFrame& RbfModel::frame() const
+{
+    return state_->frame;
+}
+std::span<const OrientedPolyline> RbfModel::polylines() const
+{
+    return state_->polylines;
+}
+std::span<const Constraint> RbfModel::constraints() const
+{
+    return state_->constraints.constraints;
+}
+const ModelStats& RbfModel::stats() const
+{
+    return state_->stats;
+}
 
 }  // namespace contour

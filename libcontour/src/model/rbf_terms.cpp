@@ -31,8 +31,7 @@ BlockArray evaluate_block(const RbfTerms& terms, const BlockArray& bx, const Blo
 }
 
 template <RbfKernel kernel>
-void evaluate_all(const RbfTerms& terms, const double* x, const double* y, const double* z, size_t count,
-                  double* out)
+void evaluate_all(const RbfTerms& terms, const double* x, const double* y, const double* z, size_t count, double* out)
 {
     BlockArray bx, by, bz;
     for (size_t start = 0; start < count; start += kBlock) {
@@ -51,8 +50,7 @@ void evaluate_all(const RbfTerms& terms, const double* x, const double* y, const
 
 }  // namespace
 
-void evaluate_terms(const RbfTerms& terms, const double* x, const double* y, const double* z, size_t count,
-                    double* out)
+void evaluate_terms(const RbfTerms& terms, const double* x, const double* y, const double* z, size_t count, double* out)
 {
     if (terms.kernel == RbfKernel::cubic)
         evaluate_all<RbfKernel::cubic>(terms, x, y, z, count, out);

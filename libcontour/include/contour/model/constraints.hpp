@@ -71,10 +71,10 @@ struct Constraint {
 };
 
 struct ConstraintStats {
-    size_t samples = 0;             // on-surface samples before merging
-    size_t merged = 0;              // near-duplicates dropped
-    size_t offsets_shortened = 0;   // off-surface samples moved closer because another surface was nearer than eps
-    size_t offsets_dropped = 0;     // ... and dropped when even eps/8 was too far
+    size_t samples = 0;            // on-surface samples before merging
+    size_t merged = 0;             // near-duplicates dropped
+    size_t offsets_shortened = 0;  // off-surface samples moved closer because another surface was nearer than eps
+    size_t offsets_dropped = 0;    // ... and dropped when even eps/8 was too far
 };
 
 struct ConstraintSet {

@@ -45,11 +45,11 @@ struct ModelStats {
     size_t constraints = 0;
     size_t on_surface = 0;
     ConstraintStats constraint_stats;
-    size_t cells = 0;          // partition of unity: leaf spheres
-    size_t largest_cell = 0;   // constraints in the largest local system
+    size_t cells = 0;         // partition of unity: leaf spheres
+    size_t largest_cell = 0;  // constraints in the largest local system
     double mean_cell = 0;
-    double rcond = 0;          // estimated reciprocal condition number (the smallest over cells)
-    UpdateStats last_update;   // of build() or the latest update
+    double rcond = 0;         // estimated reciprocal condition number (the smallest over cells)
+    UpdateStats last_update;  // of build() or the latest update
 };
 
 class RbfModel final : public ScalarField {
