@@ -92,8 +92,9 @@ test)
     # Sanitizers: the same tests under ASan + UBSan, no recovery, optimised (-O2 -g)
     # so that the geometry-heavy tests stay within the CI budget. The package
     # test is left out: it installs and links a consumer without the sanitizer runtime.
-    build "$root/build-asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCONTOUR_SANITIZE=ON -DCONTOUR_WARNINGS_AS_ERRORS=ON \
-        -DCONTOUR_BUILD_BENCH=OFF
+    # Warnings are errors in the build above; here GCC 12's sanitizer
+    # instrumentation gives false maybe-uninitialized warnings inside libstdc++.
+    build "$root/build-asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCONTOUR_SANITIZE=ON -DCONTOUR_BUILD_BENCH=OFF
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
         run_tests "$root/build-asan" --exclude-regex '^package\.'
     say "all tests passed (plain and ASan+UBSan builds)"
