@@ -150,7 +150,7 @@ TEST(MarchingCubes, RbfModelNarrowBandEqualsFullGrid)
     };
     add_section(2, -6);
     add_section(2, 6);
-    for (double x = -60; x <= 60; x += 15) add_section(0, x);
+    for (int cut = -4; cut <= 4; ++cut) add_section(0, 15.0 * cut);
     Result<RbfModel> model = RbfModel::build(sections);
     ASSERT_TRUE(model.ok()) << model.status().to_string();
 

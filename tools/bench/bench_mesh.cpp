@@ -90,8 +90,8 @@ std::vector<contour::OrientedPolyline> lens_sections()
         }
         sections.push_back(std::move(p));
     };
-    for (double z = -12 + 6; z < 12; z += 12) add_ellipse(2, z);
-    for (double x = -75 + 7.5; x < 75; x += 15) add_ellipse(0, x);
+    for (int level = 0; level < 2; ++level) add_ellipse(2, -6 + 12.0 * level);         // every 12 m
+    for (int cut = 0; cut < 10; ++cut) add_ellipse(0, -67.5 + 15.0 * cut);           // every 15 m
     return sections;
 }
 

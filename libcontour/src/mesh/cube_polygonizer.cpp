@@ -65,16 +65,16 @@ Face make_face(int axis, int side)
 // Directs the segment a-b so that the surface's outward side (toward positive corners, given
 // by `toward_outside` in the face plane) lies on its right seen from outside the cube: then
 // loops chained from all faces run counter-clockwise around the outward normal.
-void add_segment(std::array<int8_t, 12>& next, int a, int b, const IVec& toward_outside, const IVec& face_outward)
+void add_segment(std::array<int, 12>& next, int a, int b, const IVec& toward_outside, const IVec& face_outward)
 {
     const IVec tangent = cross(toward_outside, face_outward);
     if (dot(sub(edge_midpoint2(b), edge_midpoint2(a)), tangent) < 0) std::swap(a, b);
     assert(next[static_cast<size_t>(a)] < 0);
-    next[static_cast<size_t>(a)] = static_cast<int8_t>(b);
+    next[static_cast<size_t>(a)] = b;
 }
 
 // The segment that cuts corner `k` (index in the face's cyclic order) off the face.
-void cut_corner(std::array<int8_t, 12>& next, const Face& face, int k, bool corner_inside)
+void cut_corner(std::array<int, 12>& next, const Face& face, int k, bool corner_inside)
 {
     const int corner = face.corners[static_cast<size_t>(k)];
     const int before = face.corners[static_cast<size_t>((k + 3) % 4)];
@@ -84,7 +84,7 @@ void cut_corner(std::array<int8_t, 12>& next, const Face& face, int k, bool corn
     add_segment(next, edge_between(before, corner), edge_between(corner, after), toward_outside, face.outward);
 }
 
-void face_segments(std::array<int8_t, 12>& next, const Face& face, const std::array<double, 8>& values)
+void face_segments(std::array<int, 12>& next, const Face& face, const std::array<double, 8>& values)
 {
     std::array<double, 4> v{};
     std::array<bool, 4> inside{};
@@ -193,7 +193,7 @@ bool triangulate_loop(const uint8_t* loop, size_t n, CellPolygons& out)
 
 CellPolygons polygonize_cell(const std::array<double, 8>& corner_values)
 {
-    std::array<int8_t, 12> next{};
+    std::array<int, 12> next{};
     next.fill(-1);
     for (int axis = 0; axis < 3; ++axis)
         for (int side = 0; side < 2; ++side) face_segments(next, make_face(axis, side), corner_values);

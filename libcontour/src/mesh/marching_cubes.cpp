@@ -15,6 +15,7 @@ namespace {
 // Node values the narrow band may hold, and nodes the full grid may visit: beyond these the
 // cell size is too small for the region (memory, or hours of evaluation).
 constexpr int64_t max_stored_nodes = int64_t{1} << 25;
+constexpr size_t max_stored_bytes = size_t{1} << 30;
 constexpr double max_full_grid_nodes = 4.0e9;
 
 Status invalid(const std::string& message) { return Status::error(Errc::invalid_argument, message); }
@@ -75,6 +76,7 @@ Result<Mesh> marching_cubes(const ScalarField& field, const MarchingCubesOptions
         settings.lipschitz = options.lipschitz;
         settings.lipschitz_safety = options.lipschitz_safety;
         settings.max_nodes = max_stored_nodes;
+        settings.max_bytes = max_stored_bytes;
         CT_ASSIGN_OR_RETURN(const detail::NarrowBandResult band,
                             detail::sample_narrow_band(grid, settings, evaluator, progress, builder));
         local.crossing_cells = band.crossing_cells;

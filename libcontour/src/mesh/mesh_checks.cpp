@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <cstddef>
 #include <limits>
 #include <numeric>
 #include <string>
@@ -146,7 +147,8 @@ Result<MeshReport> check_mesh(const Mesh& mesh)
     std::vector<std::array<uint32_t, 2>> links;
     std::vector<uint32_t> heads;
     for (size_t v = 0; v < vertex_count; ++v) {
-        links.assign(around.begin() + offsets[v], around.begin() + offsets[v + 1]);
+        links.assign(around.begin() + static_cast<std::ptrdiff_t>(offsets[v]),
+                     around.begin() + static_cast<std::ptrdiff_t>(offsets[v + 1]));
         if (links.empty()) continue;
         ++report.vertices;
         if (find_root(parent, static_cast<uint32_t>(v)) == v) ++report.components;

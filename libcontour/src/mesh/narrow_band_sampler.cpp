@@ -21,14 +21,22 @@ struct Cell {
 
 uint64_t key_of(const Cell& c) { return IsosurfaceGrid::node_key(c.i, c.j, c.k); }
 
-// Node values by key, evaluated on demand in batches.
+// Node values by grid index, evaluated on demand in batches. Nodes on the lattice of every
+// fourth node (all the octree's coarse levels use) sit in a flat table, the others in bricks:
+// a brick for one coarse node would be mostly empty.
 class NodeStore {
 public:
-    NodeStore(NodeEvaluator& evaluator, int64_t max_nodes) : evaluator_(evaluator), max_nodes_(max_nodes) {}
+    NodeStore(NodeEvaluator& evaluator, int64_t max_nodes, size_t max_bytes)
+        : evaluator_(evaluator), max_nodes_(max_nodes), max_bytes_(max_bytes)
+    {
+    }
 
     void request(int64_t i, int64_t j, int64_t k)
     {
-        if (values_.insert(i, j, k)) pending_.push_back(IsosurfaceGrid::node_key(i, j, k));
+        if (bytes() > max_bytes_) return;  // evaluate_pending() reports it
+        const bool inserted = coarse(i, j, k) ? coarse_.insert(IsosurfaceGrid::node_key(i, j, k), 0.0).second
+                                              : fine_.insert(i, j, k);
+        if (inserted) pending_.push_back(IsosurfaceGrid::node_key(i, j, k));
     }
     // The nodes of `cell` (corner spacing `step`).
     void request_cell(const Cell& cell, int64_t step)
@@ -38,24 +46,28 @@ public:
 
     Status evaluate_pending()
     {
-        if (static_cast<int64_t>(values_.size()) > max_nodes_)
+        if (static_cast<int64_t>(coarse_.size() + fine_.size()) > max_nodes_ || bytes() > max_bytes_)
             return Status::error(Errc::out_of_memory, "marching cubes needs more than " + std::to_string(max_nodes_) +
-                                                          " node values: use a larger cell size");
+                                                          " node values or " + std::to_string(max_bytes_ >> 20) +
+                                                          " MiB: use a larger cell size");
         std::vector<double> out(pending_.size());
         CT_RETURN_IF_ERROR(evaluator_.evaluate(pending_, out));
         for (size_t n = 0; n < pending_.size(); ++n) {
             const std::array<int64_t, 3> index = IsosurfaceGrid::node_index(pending_[n]);
-            *values_.find(index[0], index[1], index[2]) = out[n];
+            *find(index[0], index[1], index[2]) = out[n];
         }
         pending_.clear();
         return Status::success();
     }
 
     // The value of a requested node (valid once evaluate_pending() has run), or nullptr.
-    const double* find(int64_t i, int64_t j, int64_t k) { return values_.find(i, j, k); }
+    double* find(int64_t i, int64_t j, int64_t k)
+    {
+        return coarse(i, j, k) ? coarse_.find(IsosurfaceGrid::node_key(i, j, k)) : fine_.find(i, j, k);
+    }
     double at(int64_t i, int64_t j, int64_t k)
     {
-        const double* found = values_.find(i, j, k);
+        const double* found = find(i, j, k);
         assert(found != nullptr && "a node was read before it was requested");
         return *found;
     }
@@ -67,9 +79,14 @@ public:
     }
 
 private:
+    static bool coarse(int64_t i, int64_t j, int64_t k) { return ((i | j | k) & 3) == 0; }
+    size_t bytes() const { return coarse_.bytes() + fine_.bytes() + pending_.capacity() * sizeof(uint64_t); }
+
     NodeEvaluator& evaluator_;
     int64_t max_nodes_;
-    NodeBricks values_;
+    size_t max_bytes_;
+    FlatTable<double> coarse_;
+    NodeBricks fine_;
     std::vector<uint64_t> pending_;
 };
 
@@ -182,8 +199,8 @@ Result<std::vector<Cell>> crossing_cells_of_double_cells(const IsosurfaceGrid& g
         const std::array<double, 8> corners = store.corners(d, 2);
         // Node signs on the 3 x 3 x 3 lattice: evaluated where known, else proven.
         int sign[3][3][3];
-        for (int c = 0; c < 8; ++c)
-            sign[2 * ((c >> 2) & 1)][2 * ((c >> 1) & 1)][2 * (c & 1)] = is_inside(corners[static_cast<size_t>(c)]) ? -1 : 1;
+        for (size_t c = 0; c < 8; ++c)
+            sign[2 * ((c >> 2) & 1)][2 * ((c >> 1) & 1)][2 * (c & 1)] = is_inside(corners[c]) ? -1 : 1;
         for (size_t n = 0; n < 19; ++n) {
             const auto& o = inner.offset[n];
             const double* value = store.find(d.i + o[0], d.j + o[1], d.k + o[2]);
@@ -248,7 +265,7 @@ Result<NarrowBandResult> sample_narrow_band(const IsosurfaceGrid& grid, const Na
                                             NodeEvaluator& evaluator, ProgressReporter& progress,
                                             IsosurfaceBuilder& builder)
 {
-    NodeStore store(evaluator, settings.max_nodes);
+    NodeStore store(evaluator, settings.max_nodes, settings.max_bytes);
     const int64_t longest = std::max({grid.cells[0], grid.cells[1], grid.cells[2]});
     int levels = 0;
     while ((longest >> (levels + 1)) >= min_root_cells) ++levels;

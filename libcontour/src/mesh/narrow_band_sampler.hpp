@@ -23,6 +23,7 @@ struct NarrowBandSettings {
     double lipschitz = 0;  // <= 0: estimate from the coarsest level
     double lipschitz_safety = 2.0;
     int64_t max_nodes = 0;  // stored node values allowed before Errc::out_of_memory
+    size_t max_bytes = 0;   // and the memory they may take
 };
 
 struct NarrowBandResult {

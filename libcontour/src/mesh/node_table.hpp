@@ -1,5 +1,5 @@
 // Storage for the narrow band's node values, built for lookups of neighbouring nodes:
-// 8 x 8 x 8 bricks of nodes found through an open-addressing table, with the last brick
+// 4 x 4 x 4 bricks of nodes found through an open-addressing table, with the last brick
 // remembered. A hash table per node (std::unordered_map, or even a flat one) spent more time
 // in cache misses than an analytic field spends being evaluated.
 #pragma once
@@ -29,13 +29,14 @@ public:
         ++size_;
         return {&slot.value, true};
     }
-    const Value* find(uint64_t key) const
+    Value* find(uint64_t key)
     {
         if (slots_.empty()) return nullptr;
-        const Slot& slot = slots_[find_slot(key)];
+        Slot& slot = slots_[find_slot(key)];
         return slot.key == key ? &slot.value : nullptr;
     }
     size_t size() const { return size_; }
+    size_t bytes() const { return slots_.size() * sizeof(Slot); }
 
 private:
     struct Slot {
@@ -88,9 +89,10 @@ public:
         return (brick->present[n >> 6] >> (n & 63)) & 1 ? &brick->values[n] : nullptr;
     }
     size_t size() const { return size_; }
+    size_t bytes() const { return bricks_.size() * (sizeof(Brick) + sizeof(void*)) + directory_.bytes(); }
 
 private:
-    static constexpr int shift = 3;  // 8 nodes a side
+    static constexpr int shift = 2;  // 4 nodes a side
     static constexpr int64_t side = int64_t{1} << shift;
 
     struct Brick {

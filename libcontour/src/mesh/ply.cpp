@@ -271,7 +271,8 @@ Result<Mesh> decode_ply(std::string_view bytes, const std::string& name)
                 const double count = scalar_value(property.count_type, data + at);
                 at += count_size;
                 const size_t item_size = static_cast<size_t>(scalar_size(property.type));
-                if (count < 0 || count > static_cast<double>((bytes.size() - at) / item_size))
+                const size_t room = (bytes.size() - at) / item_size;  // whole items left
+                if (count < 0 || count > static_cast<double>(room))
                     return body_error(name, at, "list of " + std::to_string(static_cast<int64_t>(count)) + " items runs past the end");
                 const size_t items = static_cast<size_t>(count);
                 if (is_face && static_cast<int>(p) == indices) {

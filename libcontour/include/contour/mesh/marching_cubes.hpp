@@ -65,7 +65,7 @@ struct MarchingCubesStats {
 
 // Errors: invalid_argument (cell size, region, more than max_cells_per_axis cells on an axis,
 // a full grid of more than 4e9 nodes), out_of_memory (the narrow band would hold more than
-// 2^25 node values), numerical (the field returned NaN or infinity), cancelled.
+// 2^25 node values or 1 GiB), numerical (the field returned NaN or infinity), cancelled.
 Result<Mesh> marching_cubes(const ScalarField& field, const MarchingCubesOptions& options,
                             MarchingCubesStats* stats = nullptr);
 
