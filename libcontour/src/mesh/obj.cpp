@@ -50,7 +50,7 @@ Result<std::string> encode_obj(const Mesh& mesh)
         out += "vn";
         for (int a = 0; a < 3; ++a) {
             out += ' ';
-            detail::append_number(out, static_cast<double>(n[a]));
+            detail::append_number(out, n[a]);
         }
         out += '\n';
     }

@@ -77,6 +77,13 @@ void append_number(std::string& out, double value)
     out.append(buffer, result.ptr);
 }
 
+void append_number(std::string& out, float value)
+{
+    char buffer[32];
+    const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+    out.append(buffer, result.ptr);
+}
+
 std::string quoted(std::string_view token)
 {
     std::string out = "'";

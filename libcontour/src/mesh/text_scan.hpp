@@ -31,8 +31,9 @@ bool parse_int64(std::string_view token, int64_t& out);
 void split(std::string_view text, char separator, std::vector<std::string_view>& out);
 void split_whitespace(std::string_view text, std::vector<std::string_view>& out);
 
-// The shortest decimal text that reads back as the same double.
+// The shortest decimal text that reads back as the same double (or float).
 void append_number(std::string& out, double value);
+void append_number(std::string& out, float value);
 
 // 'token', at most 24 characters, anything unprintable as '?': safe inside a one-line message.
 std::string quoted(std::string_view token);
