@@ -37,6 +37,14 @@ struct Case {
     double pinned_minimum;  // after at most three suggested pins
 };
 
+// A .csl (OReX) or .contour (Multitopo) file of ../shared/data.
+Result<testdata::ReferenceSet> load_reference(const std::string& file)
+{
+    const std::string path = (testing::shared_data_dir() / file).string();
+    const bool csl = path.size() > 4 && path.substr(path.size() - 4) == ".csl";
+    return csl ? testdata::load_csl(path) : testdata::load_multitopo(path);
+}
+
 // Test names and failure messages show the file, not the struct's bytes.
 void PrintTo(const Case& c, std::ostream* out) { *out << c.file; }
 
@@ -44,11 +52,8 @@ class SharedCurveNetworks : public ::testing::TestWithParam<Case> {};
 
 TEST_P(SharedCurveNetworks, MostOfTheNetworkPointsOutWithoutPins)
 {
-    const auto dir = testing::shared_data_dir();
-    if (dir.empty()) GTEST_SKIP() << "../shared/data is absent";
-    const std::string path = (dir / GetParam().file).string();
-    const bool csl = path.size() > 4 && path.substr(path.size() - 4) == ".csl";
-    Result<testdata::ReferenceSet> set = csl ? testdata::load_csl(path) : testdata::load_multitopo(path);
+    if (testing::shared_data_dir().empty()) GTEST_SKIP() << "../shared/data is absent";
+    Result<testdata::ReferenceSet> set = load_reference(GetParam().file);
     ASSERT_TRUE(set.ok()) << set.status().to_string();
     Result<NormalResult> result = estimate_normals(set->polylines, {});
     ASSERT_TRUE(result.ok()) << result.status().to_string();
@@ -62,11 +67,8 @@ TEST_P(SharedCurveNetworks, MostOfTheNetworkPointsOutWithoutPins)
 // opposite (the geologist knows which side is ore), at most three times.
 TEST_P(SharedCurveNetworks, ThreeSuggestedPinsSettleTheRest)
 {
-    const auto dir = testing::shared_data_dir();
-    if (dir.empty()) GTEST_SKIP() << "../shared/data is absent";
-    const std::string path = (dir / GetParam().file).string();
-    const bool csl = path.size() > 4 && path.substr(path.size() - 4) == ".csl";
-    Result<testdata::ReferenceSet> set = csl ? testdata::load_csl(path) : testdata::load_multitopo(path);
+    if (testing::shared_data_dir().empty()) GTEST_SKIP() << "../shared/data is absent";
+    Result<testdata::ReferenceSet> set = load_reference(GetParam().file);
     ASSERT_TRUE(set.ok()) << set.status().to_string();
     Result<NormalEstimator> estimator = NormalEstimator::create(set->polylines);
     ASSERT_TRUE(estimator.ok()) << estimator.status().to_string();
