@@ -60,7 +60,7 @@ def to_ns(value, unit):
 def main():
     results_dir, root = sys.argv[1], sys.argv[2]
     rows = []
-    for name in sorted(os.listdir(results_dir)):
+    for name in sorted(n for n in os.listdir(results_dir) if n.endswith(".json")):
         with open(os.path.join(results_dir, name)) as f:
             data = json.load(f)
         for b in data["benchmarks"]:
