@@ -29,11 +29,7 @@ Result<WorkingPolyline> clean_polyline(const Polyline3& line, double duplicate_d
     if (line.points.size() < 2)
         return Status::error(Errc::invalid_argument, where(line) + " has " + std::to_string(line.points.size()) +
                                                          " vertex; at least two are needed");
-    for (size_t i = 0; i < line.points.size(); ++i) {
-        if (!line.points[i].allFinite())
-            return Status::error(Errc::invalid_argument,
-                                 where(line) + " vertex " + std::to_string(i) + " has a non-finite coordinate");
-    }
+    // Finiteness is checked once for all polylines by build_network.
     w.vertex_of_input.resize(line.points.size());
     w.points.reserve(line.points.size());
     w.segment_original.reserve(line.points.size());
