@@ -2,7 +2,8 @@
 # OpenCV only; knows nothing of cameras, SDL or ImGui.
 
 # The only translation units that may include OpenCV (see src/opencv_bridge.hpp).
-# They alone are compiled with exceptions; tests/lint checks the rule.
+# They alone are compiled with exceptions; tests/lint checks the rule. A module
+# whose files need OpenCV appends them here in its sources.cmake.
 set(CONTOUR_OPENCV_SOURCES
     src/image_io.cpp
 )
@@ -16,7 +17,6 @@ add_library(contour_core STATIC
     src/polyline.cpp
     src/status.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/version.cpp
-    ${CONTOUR_OPENCV_SOURCES}
 )
 add_library(contour::core ALIAS contour_core)
 # Each module lists its own sources (one owner per file list).
@@ -25,6 +25,7 @@ include(src/normals/sources.cmake)
 include(src/model/sources.cmake)
 include(src/mesh/sources.cmake)
 include(src/pipeline/sources.cmake)
+target_sources(contour_core PRIVATE ${CONTOUR_OPENCV_SOURCES})
 set_target_properties(contour_core PROPERTIES EXPORT_NAME core)
 target_include_directories(contour_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
