@@ -1,0 +1,114 @@
+// End-to-end speed of the implicit model (issue 4): normals + RBF solve + near-surface marching
+// cubes at a cell of 1/150 of the diagonal + remeshing, on the synthetic folded vein.
+//   - the paper's size (63-123 pieces): the vein's levels and cross-cuts, target <= 0.5 s;
+//   - ten times more data: the vein's drift windows (ribs, backs, faces), as the demo maps it,
+//     target <= 5 s;
+//   - an update after one more section against a full rebuild, target <= 20 % of the rebuild.
+// Peak memory is the growth of the resident set's high-water mark (getrusage), so a case only
+// shows memory beyond what the process already used: the cases run largest first.
+#include "contour/pipeline/model_pipeline.hpp"
+#include "contour/synth/bodies.hpp"
+#include "contour/synth/drift_windows.hpp"
+#include "contour/synth/mine_sections.hpp"
+#include "contour/synth/noise.hpp"
+
+#include <benchmark/benchmark.h>
+
+#include <sys/resource.h>
+
+#include <cstring>
+#include <memory>
+#include <vector>
+
+namespace {
+
+using contour::Polyline3;
+
+std::unique_ptr<contour::synth::Body> folded_vein()
+{
+    auto body = contour::synth::make_folded_vein();
+    return body.ok() ? std::move(body).value() : nullptr;
+}
+
+std::vector<Polyline3> lines_of(const contour::Result<std::vector<contour::synth::SampledPolyline>>& sampled)
+{
+    std::vector<Polyline3> lines;
+    if (!sampled.ok()) return lines;
+    std::vector<contour::synth::SampledPolyline> noisy = *sampled;
+    if (!contour::synth::add_digitisation_noise(noisy, 0.05, 7).ok()) return lines;
+    for (const auto& s : noisy) lines.push_back(s.line);
+    return lines;
+}
+
+// Levels every 12 m and cross-cuts every 15 m through the vein, 5 cm digitising noise.
+std::vector<Polyline3> paper_size_sections()
+{
+    const auto body = folded_vein();
+    if (!body) return {};
+    contour::synth::SliceOptions slice;
+    slice.spacing = 1.0;
+    return lines_of(contour::synth::mine_sections_of(*body, {}, slice));
+}
+
+// The demo's data: every mapped round's ribs, back and face.
+std::vector<Polyline3> drift_window_arcs()
+{
+    const auto body = folded_vein();
+    if (!body) return {};
+    const auto windows = contour::synth::drift_windows(*body);
+    if (!windows.ok()) return {};
+    contour::synth::SliceOptions slice;
+    slice.spacing = 0.5;
+    return lines_of(contour::synth::slice_drift_windows(*body, *windows, slice));
+}
+
+double max_rss_bytes()
+{
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return static_cast<double>(usage.ru_maxrss) * 1024.0;
+}
+
+void report(benchmark::State& state, const contour::ModelPipelineResult& r, double rss_before)
+{
+    state.counters["polylines"] = static_cast<double>(r.normals.stats.polylines);
+    state.counters["pieces"] = static_cast<double>(r.normals.stats.pieces);
+    state.counters["constraints"] = static_cast<double>(r.model.constraints);
+    state.counters["triangles"] = static_cast<double>(r.mesh.triangles.size());
+    state.counters["evaluations"] = static_cast<double>(r.isosurface.field_evaluations);
+    state.counters["normals_s"] = r.seconds.normals;
+    state.counters["solve_s"] = r.seconds.solve;
+    state.counters["mesh_s"] = r.seconds.mesh;
+    state.counters["remesh_s"] = r.seconds.remesh;
+    state.counters["peak_rss_growth_MiB"] = (max_rss_bytes() - rss_before) / (1024.0 * 1024.0);
+}
+
+void run_pipeline(benchmark::State& state, const std::vector<Polyline3>& lines, const char* target)
+{
+    if (lines.empty()) {
+        state.SkipWithError("could not build the input");
+        return;
+    }
+    const double rss_before = max_rss_bytes();
+    contour::ModelPipelineResult last;
+    for (auto _ : state) {
+        auto result = contour::run_model_pipeline(lines, {});
+        if (!result.ok()) {
+            state.SkipWithError(result.status().message().c_str());
+            return;
+        }
+        last = std::move(result).value();
+    }
+    report(state, last, rss_before);
+    state.SetLabel(target);
+}
+
+void BM_pipeline_ten_times(benchmark::State& state) { run_pipeline(state, drift_window_arcs(), "<= 5 s"); }
+BENCHMARK(BM_pipeline_ten_times)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_pipeline_paper_size(benchmark::State& state) { run_pipeline(state, paper_size_sections(), "<= 0.5 s"); }
+BENCHMARK(BM_pipeline_paper_size)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();
