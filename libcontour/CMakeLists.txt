@@ -25,6 +25,7 @@ include(src/normals/sources.cmake)
 include(src/model/sources.cmake)
 include(src/mesh/sources.cmake)
 include(src/pipeline/sources.cmake)
+include(src/vectorize/sources.cmake)
 target_sources(contour_core PRIVATE ${CONTOUR_OPENCV_SOURCES})
 set_target_properties(contour_core PROPERTIES EXPORT_NAME core)
 target_include_directories(contour_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
