@@ -1,0 +1,122 @@
+#include "contour/georef/georeference.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace contour::georef {
+namespace {
+
+std::string point_label(const SurveyedPoint& p, size_t index)
+{
+    return "control point " + std::to_string(index + 1) + (p.name.empty() ? "" : " '" + p.name + "'");
+}
+
+Status check_on_plane(const SketchFrame& frame, const Vec3& grid, double max_off_plane, const std::string& label)
+{
+    if (!grid.allFinite()) return Status::error(Errc::invalid_argument, label + " is not finite");
+    const double off = frame.off_plane(grid);
+    if (std::abs(off) > max_off_plane)
+        return Status::error(Errc::invalid_argument, label + " lies " + std::to_string(off) +
+                                                         " m off the sketch plane (limit " +
+                                                         std::to_string(max_off_plane) + " m): a typo, or the wrong plane?");
+    return Status::success();
+}
+
+struct Placement {
+    ImageToSketch transform;
+    std::vector<PointResidual> residuals;
+    double rms = 0.0;
+    int redundancy = 0;
+};
+
+Result<Placement> place(const SketchDescription& sketch, const SketchFrame& frame)
+{
+    Placement out;
+    if (sketch.scale) {
+        const ScalePlacement& scale = *sketch.scale;
+        Vec2 st = scale.reference_st;
+        if (scale.reference_grid) {
+            CT_RETURN_IF_ERROR(check_on_plane(frame, *scale.reference_grid, sketch.max_off_plane, "the scale's reference point"));
+            st = frame.to_sketch(*scale.reference_grid);
+            out.residuals.push_back({"reference", 0.0, frame.off_plane(*scale.reference_grid)});
+        }
+        CT_ASSIGN_OR_RETURN(out.transform, scale_transform(scale.metres_per_pixel, scale.reference_pixel, st));
+        return out;
+    }
+    std::vector<ControlPoint> points;
+    for (size_t i = 0; i < sketch.control_points.size(); ++i) {
+        const SurveyedPoint& p = sketch.control_points[i];
+        CT_RETURN_IF_ERROR(check_on_plane(frame, p.grid, sketch.max_off_plane, point_label(p, i)));
+        points.push_back({p.pixel, frame.to_sketch(p.grid)});
+    }
+    CT_ASSIGN_OR_RETURN(ImageFit fit, fit_image_to_sketch(points, sketch.fit));
+    for (size_t i = 0; i < points.size(); ++i)
+        out.residuals.push_back({sketch.control_points[i].name, fit.residuals[i], frame.off_plane(sketch.control_points[i].grid)});
+    out.transform = fit.transform;
+    out.rms = fit.rms;
+    out.redundancy = fit.redundancy;
+    return out;
+}
+
+}  // namespace
+
+Result<SketchFrame> sketch_frame(const SketchDescription& sketch)
+{
+    if (sketch.kind == SketchKind::plane)
+        return plane_sketch_frame(sketch.plane_points[0], sketch.plane_points[1], sketch.plane_points[2]);
+    return drift_sketch_frame(sketch.drift, sketch.kind, sketch.view);
+}
+
+Result<GeorefResult> georeference(const SketchDescription& sketch, std::span<const Polyline2> lines)
+{
+    if (sketch.scale.has_value() == !sketch.control_points.empty())
+        return Status::error(Errc::invalid_argument, "a sketch is placed by either a scale or control points, not " +
+                                                         std::string(sketch.scale ? "both" : "neither"));
+    if (!std::isfinite(sketch.max_off_plane) || sketch.max_off_plane < 0.0)
+        return Status::error(Errc::invalid_argument, "max_off_plane must be a non-negative number of metres");
+    CT_ASSIGN_OR_RETURN(const SketchFrame frame, sketch_frame(sketch));
+    CT_ASSIGN_OR_RETURN(Placement placement, place(sketch, frame));
+
+    GeorefResult result;
+    result.frame = frame;
+    result.transform = placement.transform;
+    result.residuals = std::move(placement.residuals);
+    result.rms = placement.rms;
+    result.redundancy = placement.redundancy;
+    result.polylines.reserve(lines.size());
+    for (const Polyline2& line : lines) {
+        Polyline3 out;
+        const int64_t offset = sketch.polyline_id_offset;
+        if ((offset > 0 && line.id > std::numeric_limits<int64_t>::max() - offset) ||
+            (offset < 0 && line.id < std::numeric_limits<int64_t>::min() - offset))
+            return Status::error(Errc::invalid_argument, "polyline " + std::to_string(line.id) +
+                                                             ": the id overflows with polyline_id_offset " +
+                                                             std::to_string(offset));
+        out.id = line.id + offset;
+        out.closed = line.closed;
+        out.kind = line.kind;
+        out.provenance = {sketch.sketch_id, static_cast<int32_t>(sketch.kind), sketch.station};
+        out.points.reserve(line.points.size());
+        for (size_t i = 0; i < line.points.size(); ++i) {
+            const Vec2& pixel = line.points[i];
+            const std::string where = "polyline " + std::to_string(line.id) + " vertex " + std::to_string(i);
+            if (!pixel.allFinite()) return Status::error(Errc::invalid_argument, where + " is not finite");
+            Result<Vec2> st = placement.transform.apply(pixel);
+            if (!st.ok()) return st.status().with_context(where);
+            out.points.push_back(frame.to_grid(*st));
+        }
+        result.polylines.push_back(std::move(out));
+    }
+    return result;
+}
+
+size_t replace_sketch_lines(std::vector<Polyline3>& lines, int64_t sketch_id, std::span<const Polyline3> replacement)
+{
+    const auto removed = std::erase_if(lines, [&](const Polyline3& l) { return l.provenance.sketch_id == sketch_id; });
+    lines.insert(lines.end(), replacement.begin(), replacement.end());
+    return removed;
+}
+
+}  // namespace contour::georef
