@@ -16,10 +16,11 @@ Status flatten_illumination(Image& gray, int32_t cell)
         const cv::Size coarse(std::max(1, gray.width() / cell), std::max(1, gray.height() / cell));
         cv::Mat background;
         cv::resize(image, background, coarse, 0, 0, cv::INTER_AREA);
-        // A cell's average still darkens under dense ink; the maximum over
-        // the neighbouring cells is the paper beside it.
-        cv::dilate(background, background, cv::getStructuringElement(cv::MORPH_RECT, {3, 3}));
-        cv::blur(background, background, {3, 3});
+        // A cell's average still darkens under dense ink: a closing (maximum,
+        // then minimum, over the neighbouring cells) lifts such dips to the
+        // paper beside them but keeps the step at a shadow's edge.
+        cv::morphologyEx(background, background, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, {3, 3}),
+                         {-1, -1}, 1, cv::BORDER_REPLICATE);
         cv::resize(background, background, image.size(), 0, 0, cv::INTER_LINEAR);
         cv::max(background, 1, background);
         cv::divide(image, background, image, 255.0);

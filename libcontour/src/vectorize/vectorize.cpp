@@ -16,6 +16,7 @@
 
 #include "contour/vectorize/thinning.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -55,13 +56,22 @@ Status check_options(const VectorizeOptions& o)
     return ok ? Status::success() : Status::error(Errc::invalid_argument, "vectorize options out of range");
 }
 
-// The outermost ring is left as it was by thinning (as OpenCV does); clear it
-// so that every skeleton pixel has a full neighbourhood.
-void clear_outer_ring(Image& image)
+// Thinning leaves the outermost ring as it was (as OpenCV does), and the edge
+// of a cropped or rectified page is often dark (the table, the page's own
+// edge): the skeleton within `band` pixels of the border is cleared.
+void clear_border_band(Image& image, int32_t band)
 {
     const int32_t w = image.width(), h = image.height();
-    for (int32_t x = 0; x < w; ++x) image.row(0)[x] = image.row(h - 1)[x] = 0;
-    for (int32_t y = 0; y < h; ++y) image.row(y)[0] = image.row(y)[w - 1] = 0;
+    band = std::clamp(band, 1, std::min(w, h) / 4);
+    for (int32_t y = 0; y < h; ++y) {
+        uint8_t* row = image.row(y);
+        if (y < band || y >= h - band) {
+            std::fill(row, row + w, uint8_t{0});
+            continue;
+        }
+        std::fill(row, row + band, uint8_t{0});
+        std::fill(row + w - band, row + w, uint8_t{0});
+    }
 }
 
 // Only the pixels of line components are traced.
@@ -106,7 +116,7 @@ Result<VectorizeResult> vectorize_image(const ImageView& image, const CropRegion
 
     Image skeleton = std::move(binary.ink);
     CT_RETURN_IF_ERROR(zhang_suen_thin(skeleton));
-    clear_outer_ring(skeleton);
+    clear_border_band(skeleton, static_cast<int32_t>(std::ceil(o.border_margin)));
     CT_RETURN_IF_ERROR(remove_staircase_pixels(skeleton));
 
     const std::vector<detail::SkeletonCounts> counts = detail::count_skeleton(skeleton, components);
@@ -135,8 +145,9 @@ Result<VectorizeResult> vectorize_image(const ImageView& image, const CropRegion
             Polyline2 line;
             line.id = static_cast<int64_t>(result.polylines.size());
             line.closed = piece.closed;
-            line.touches_border = !piece.closed && (near_border(piece.points.front(), w, h, o.border_margin) ||
-                                                    near_border(piece.points.back(), w, h, o.border_margin));
+            const double margin = std::ceil(o.border_margin) + 2.0;  // the cleared band and a step
+            line.touches_border = !piece.closed && (near_border(piece.points.front(), w, h, margin) ||
+                                                    near_border(piece.points.back(), w, h, margin));
             line.points.reserve(piece.points.size());
             for (const Vec2& p : piece.points) line.points.push_back(detail::to_input_pixels(drawing.to_input, p));
             result.polylines.push_back(std::move(line));

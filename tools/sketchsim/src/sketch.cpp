@@ -333,7 +333,9 @@ SimulatedSketch generate_sketch(const SketchOptions& o)
     cv::randn(table_noise, cv::Scalar::all(0), cv::Scalar::all(10));
     table += table_noise;
     table.copyTo(photo);
-    cv::warpPerspective(drawn, photo, h, photo.size(), cv::INTER_LINEAR, cv::BORDER_TRANSPARENT);
+    // A page that fills the frame has no table at its edges.
+    cv::warpPerspective(drawn, photo, h, photo.size(), cv::INTER_LINEAR,
+                        o.perspective > 0 ? cv::BORDER_TRANSPARENT : cv::BORDER_REPLICATE);
 
     // Cap-lamp light: bright where the lamp points, falling off around; a shadow.
     cv::Mat light(o.height, o.width, CV_32F);

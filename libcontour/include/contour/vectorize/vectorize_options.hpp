@@ -34,7 +34,9 @@ struct VectorizeOptions {
     // A polyline is split where it turns by more than this (degrees): lines
     // that meet at such an angle were drawn as two.
     double split_angle_degrees = 110.0;
-    // An end within this many pixels of the crop border touches it.
+    // Ink within this many pixels of the crop border is not traced (the edge
+    // of a photographed page is dark); a line ending within two pixels of that
+    // band touches the border.
     double border_margin = 3.0;
 };
 
