@@ -22,6 +22,17 @@ bool glyph_sized(const ComponentBox& box, const VectorizeOptions& options)
 // A glyph of more than one stroke ("K", "4", "Q"): a line has two ends.
 bool complex_shape(const SkeletonCounts& counts) { return counts.ends + counts.junctions > 2; }
 
+// Letters of a word that touch make one piece, line-sized along the text but
+// glyph-sized across it, with ends and junctions every few pixels; a drawn
+// line (even a scale bar with its ticks) has far fewer per length.
+bool word_shaped(const ComponentBox& box, const SkeletonCounts& counts, const VectorizeOptions& options)
+{
+    const double across = std::min(box.width, box.height), along = std::max(box.width, box.height);
+    const int32_t features = counts.ends + counts.junctions;
+    return across <= options.text_max_size && along <= 5.0 * options.text_max_size && features >= 4 &&
+           features * options.text_max_size >= 2.0 * static_cast<double>(counts.pixels);
+}
+
 // Median stroke width, each component weighted by its skeleton length, over
 // the components too large to be glyphs (or all, on a page of lettering only).
 double median_stroke_width(const InkComponents& c, const std::vector<SkeletonCounts>& s, const VectorizeOptions& o)
@@ -108,7 +119,7 @@ Classification classify_components(const InkComponents& c, const std::vector<Ske
         const bool blob = width > options.smudge_width_ratio * w && box.area > 9.0 * w * w;
         if (blob)
             result.classes[i] = InkClass::smudge;
-        else if (!glyph_sized(box, options))
+        else if (!glyph_sized(box, options) && !word_shaped(box, s[i], options))
             result.classes[i] = InkClass::line;
         else if (s[i].pixels >= 2)
             glyphs.push_back(i);  // decided with its neighbours below
