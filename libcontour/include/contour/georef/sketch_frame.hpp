@@ -19,6 +19,8 @@
 #include "contour/polyline.hpp"
 #include "contour/status.hpp"
 
+#include <Eigen/Geometry>  // cross()
+
 #include <cstdint>
 #include <optional>
 #include <string_view>
