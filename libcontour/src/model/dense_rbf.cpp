@@ -130,8 +130,8 @@ Result<DenseRbf> DenseRbf::fit(std::span<const Vec3> points, std::span<const dou
         rest_values.push_back(values[i]);
     }
     rbf.add_factor_points(rest_points, rest_values);
-    rbf.cholesky_.reserve(rest_points.size());
-    CT_RETURN_IF_ERROR(rbf.factor_from(0, options));
+    rbf.cholesky_.reserve(std::max(rest_points.size(), options.factor_capacity));
+    CT_RETURN_IF_ERROR(rbf.factor_from(0, kColumnBlock, options));
     CT_RETURN_IF_ERROR(rbf.finish(options));
     return rbf;
 }
@@ -181,14 +181,14 @@ void DenseRbf::kernel_block(size_t rows, size_t first, size_t count, Eigen::Matr
     out.noalias() -= lambda_.topRows(idx(rows)) * mixed;
 }
 
-Status DenseRbf::factor_from(size_t first, const Options& options)
+Status DenseRbf::factor_from(size_t first, size_t block_columns, const Options& options)
 {
     const size_t total = fx_.size();
     const double begin_work = std::pow(static_cast<double>(first), 3);
     const double all_work = std::pow(static_cast<double>(total), 3) - begin_work;
     Eigen::MatrixXd block;
-    for (size_t start = first; start < total; start += kColumnBlock) {
-        const size_t count = std::min(kColumnBlock, total - start);
+    for (size_t start = first; start < total; start += block_columns) {
+        const size_t count = std::min(block_columns, total - start);
         kernel_block(start + count, start, count, block);
         // Column sums of |B| while the block is still B: each entry above the diagonal block also
         // belongs to the transposed row.
@@ -276,7 +276,8 @@ Status DenseRbf::append(std::span<const Vec3> points, std::span<const double> va
     for (size_t i = 0; i < points.size(); ++i) factor_index_.push_back(static_cast<int64_t>(old_rows + i));
     add_factor_points(points, values);
 
-    Status status = factor_from(old_rows, options);
+    // One block for all new rows: one triangular solve against the old factor runs faster than several.
+    Status status = factor_from(old_rows, std::max<size_t>(1, points.size()), options);
     if (status.ok()) status = finish(options);
     if (!status.ok()) {
         points_.resize(old_points);

@@ -29,6 +29,9 @@ public:
         size_t max_points = 4000;
         double min_rcond = 1e-14;
         const ProgressFn* progress = nullptr;
+        // Rows to reserve in the factor at fit (at least the fitted ones): appends up to it border the
+        // factor in place instead of first copying it into a larger one.
+        size_t factor_capacity = 0;
     };
 
     // Interpolates values at points (local coordinates, ideally centred and of size ~1). Anchors are
@@ -54,7 +57,8 @@ private:
     void add_factor_points(std::span<const Vec3> points, std::span<const double> values);
     // B for factor rows [0, rows) and factor columns [first, first + count) into out (rows x count).
     void kernel_block(size_t rows, size_t first, size_t count, Eigen::MatrixXd& out) const;
-    Status factor_from(size_t first, const Options& options);
+    // Borders the factor with rows [first, end) of B in blocks of `block` columns.
+    Status factor_from(size_t first, size_t block, const Options& options);
     Status finish(const Options& options);
     void recompute_column_sums();
 
