@@ -19,8 +19,12 @@ bool glyph_sized(const ComponentBox& box, const VectorizeOptions& options)
     return std::max(box.width, box.height) <= options.text_max_size;
 }
 
-// A glyph of more than one stroke ("K", "4", "Q"): a line has two ends.
-bool complex_shape(const SkeletonCounts& counts) { return counts.ends + counts.junctions > 2; }
+// A glyph of more than one stroke ("K", "4", "Q") or a ring ("O", "0"): a
+// line has two ends.
+bool complex_shape(const SkeletonCounts& counts)
+{
+    return counts.ends + counts.junctions > 2 || (counts.ends == 0 && counts.pixels > 0);
+}
 
 // Letters of a word that touch make one piece, line-sized along the text but
 // glyph-sized across it, with ends and junctions every few pixels; a drawn
@@ -136,7 +140,8 @@ Classification classify_components(const InkComponents& c, const std::vector<Ske
     for (size_t k = 0; k < glyphs.size(); ++k) {
         const auto g = static_cast<size_t>(group[k]);
         const size_t i = glyphs[k];
-        const bool text = (members[g] >= 2 && (complex_members[g] >= 1 || members[g] >= 3)) || complex_shape(s[i]);
+        // Short parallel strokes without a glyph among them are hatching.
+        const bool text = (members[g] >= 2 && complex_members[g] >= 1) || complex_shape(s[i]);
         if (!text) {
             // A lone simple stroke: a short line if long enough, else a speck.
             result.classes[i] = static_cast<double>(s[i].pixels) >= options.min_line_length ? InkClass::line

@@ -17,5 +17,5 @@ target_sources(contour_core PRIVATE
     src/vectorize/staircase_removal.cpp
     src/vectorize/vectorize.cpp
     src/vectorize/vectorize_options.cpp
-    src/vectorize/zhang_suen_thinning.cpp
+    src/vectorize/thinning.cpp
 )

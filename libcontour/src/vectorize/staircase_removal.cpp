@@ -1,4 +1,4 @@
-// Rosenfeld-style post-processing of a Zhang-Suen skeleton (see thinning.hpp).
+// Rosenfeld-style post-processing of a thinned skeleton (see thinning.hpp).
 #include "contour/vectorize/thinning.hpp"
 
 #include "neighbourhood.hpp"

@@ -115,7 +115,7 @@ Result<VectorizeResult> vectorize_image(const ImageView& image, const CropRegion
     CT_ASSIGN_OR_RETURN(const detail::InkComponents components, detail::label_ink_components(binary.ink));
 
     Image skeleton = std::move(binary.ink);
-    CT_RETURN_IF_ERROR(zhang_suen_thin(skeleton));
+    CT_RETURN_IF_ERROR(thin(skeleton, ThinningRule::guo_hall));
     clear_border_band(skeleton, static_cast<int32_t>(std::ceil(o.border_margin)));
     CT_RETURN_IF_ERROR(remove_staircase_pixels(skeleton));
 

@@ -4,7 +4,7 @@
 //
 // Steps, one file each in src/vectorize/: crop (rectangle or four corners with
 // perspective rectification), grayscale, illumination flattening, bilateral
-// filter, Otsu threshold, one erosion + one dilation, Zhang-Suen thinning with
+// filter, Otsu threshold, one erosion + one dilation, lookup-table thinning with
 // Rosenfeld post-processing, classification of connected components (text,
 // specks and smudges are not lines), tracing with junctions as shared end
 // points, spur removal, Douglas-Peucker, splitting at sharp turns.
