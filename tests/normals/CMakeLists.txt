@@ -1,6 +1,7 @@
 # tests/normals: the cross-contour normal estimation (issue 3).
 contour_add_gtest(normals_tests PREFIX normals.
   SOURCES
+    ball_sums_test.cpp
     ellipsoid_sections.cpp
     estimator_test.cpp
     network_test.cpp

@@ -144,7 +144,7 @@ void analyse_component(const EstimatorState& s, int32_t component, std::vector<i
         PinSuggestion suggestion;
         suggestion.polyline_id = s.net.polylines[static_cast<size_t>(p.polyline)].id;
         suggestion.segment = input_segment_of(s, piece, ws);
-        suggestion.current_normal = s.piece_normals[static_cast<size_t>(piece)][static_cast<size_t>(k_in_piece)];
+        suggestion.current_normal = s.piece_normal(piece, k_in_piece);
         suggestion.settled_length = cluster.length;
         suggestion.score = score;
         suggestions.push_back(suggestion);

@@ -5,6 +5,7 @@
 // no node.
 #pragma once
 
+#include "ball_sums.hpp"
 #include "contour/normals/normal_estimator.hpp"
 #include "network.hpp"
 #include "node_pca.hpp"
@@ -20,8 +21,10 @@ struct ComponentState {
     std::vector<int32_t> nodes;
     std::vector<int32_t> pieces;
     std::vector<int32_t> polylines;
+    std::vector<int32_t> variables;    // nodes, anchor, free pieces: the unknown signs, ascending
     std::vector<Relation> sorted;      // the component's relations, strongest first
     std::vector<Relation> frustrated;  // relations the final orientation contradicts
+    bool frustrated_stale = true;      // orientation changed since `frustrated` was found
     bool anchored = false;             // oriented by pins
     double margin = 0.0;               // |global sign score| when not anchored
 };
@@ -43,17 +46,25 @@ struct EstimatorState {
     std::vector<PieceFrame> frames;
     std::vector<std::vector<Control>> controls;
     std::vector<std::vector<Relation>> piece_relations;
-    std::vector<std::vector<Vec3>> piece_normals;  // oriented, per segment of the piece
-    // The control signs piece_normals were interpolated with: when only the
-    // overall sign changes, the normals are negated instead of recomputed
-    // (interpolation is odd in the signs, so the result is the same to the bit).
+    // Per segment of a piece, as interpolated with the control signs in
+    // piece_signs; the oriented normal is that times piece_flip. When only a
+    // piece's overall sign changes, the flip is toggled instead of
+    // interpolating again (interpolation is odd in the signs, so the result
+    // is the same to the bit) and without touching every normal.
+    std::vector<std::vector<Vec3>> piece_normals;
     std::vector<std::vector<int8_t>> piece_signs;
+    std::vector<int8_t> piece_flip;
     std::vector<ComponentState> components;
 
     std::vector<int32_t> parent;
     std::vector<int8_t> parity;
     std::vector<int32_t> cluster_parent;  // scratch of settle_weak_clusters
     std::vector<double> cluster_link;
+    std::vector<char> cluster_flip;
+    std::vector<int32_t> cluster_slot;
+    std::vector<char> piece_changed;  // scratch of resort_component
+    BallSums ball_sums;  // for the local centre of the global sign rule
+    BallMeans local_centres;
     OrientationOutcome outcome;
 
     NormalResult result;
@@ -69,6 +80,11 @@ struct EstimatorState {
     int32_t variable_of(const Control& c, int32_t component) const
     {
         return c.kind == ControlKind::pin ? anchor_of(component) : c.variable;
+    }
+    Vec3 piece_normal(int32_t piece, int32_t k) const
+    {
+        const Vec3& n = piece_normals[static_cast<size_t>(piece)][static_cast<size_t>(k)];
+        return piece_flip[static_cast<size_t>(piece)] > 0 ? n : Vec3(-n);
     }
     const Vec3* pin_of(int32_t polyline, int32_t working_segment) const;
     PinLookup pin_lookup() const;

@@ -41,6 +41,9 @@ namespace {
 // data's diagonal: about one drift-to-drift distance on a 150 m body.
 constexpr double kLocalCentreReach = 0.05;
 constexpr double kConfidentLink = 0.5;  // relations at least this sure bind a cluster (as in doubts.cpp)
+// Relations through a pin rank from here up; estimates (|dot| times a
+// reliability, both at most 1) stay below.
+constexpr double kPinConfidence = 2.0;
 
 void build_piece(EstimatorState& s, int32_t piece)
 {
@@ -62,7 +65,7 @@ void build_piece(EstimatorState& s, int32_t piece)
         const bool pinned = x.kind == ControlKind::pin || y.kind == ControlKind::pin;
         // Pins outrank every estimate; estimates weigh how well the tangent
         // carries over (|dot|) and how sure the nodes are.
-        r.confidence = pinned ? 2.0 + std::abs(dot) : std::abs(dot) * std::sqrt(std::min(x.reliability, y.reliability));
+        r.confidence = pinned ? kPinConfidence + std::abs(dot) : std::abs(dot) * std::sqrt(std::min(x.reliability, y.reliability));
         r.piece = piece;
         r.order = order;
         relations.push_back(r);
@@ -79,7 +82,7 @@ void build_piece(EstimatorState& s, int32_t piece)
 // all data within a reach of the component. For a convex body that is near
 // the body's centre; for a folded or bent one it stays inside the fold that
 // the component belongs to, where the global centroid may lie outside the ore.
-Vec3 local_centre(const EstimatorState& s, std::span<const int32_t> pieces)
+Vec3 local_centre(EstimatorState& s, std::span<const int32_t> pieces)
 {
     const double reach = kLocalCentreReach * s.net.diagonal;
     Eigen::AlignedBox3d box;
@@ -88,17 +91,7 @@ Vec3 local_centre(const EstimatorState& s, std::span<const int32_t> pieces)
         const WorkingPolyline& w = s.net.polylines[static_cast<size_t>(p.polyline)];
         for (int32_t k = 0; k < p.segment_count; ++k) box.extend(w.segment_start(p.segment(k, w.segment_count())));
     }
-    const Vec3 centre = box.center();
-    const double radius = 0.5 * box.diagonal().norm() + reach;
-    Vec3 sum = Vec3::Zero();
-    double count = 0.0;
-    for (const WorkingPolyline& w : s.net.polylines)
-        for (const Vec3& q : w.points)
-            if ((q - centre).squaredNorm() <= radius * radius) {
-                sum += q;
-                count += 1.0;
-            }
-    return count > 0.0 ? Vec3(sum / count) : s.net.centroid;
+    return s.local_centres.mean_within(s.ball_sums, box.center(), 0.5 * box.diagonal().norm() + reach, s.net.centroid);
 }
 
 // (x - c) . n summed over a component, against its spread: for a closed
@@ -113,20 +106,22 @@ double flux_score(const EstimatorState& s, std::span<const int32_t> pieces, cons
         const WorkingPolyline& w = s.net.polylines[static_cast<size_t>(p.polyline)];
         const int32_t segments = w.segment_count();
         const auto& normals = s.piece_normals[static_cast<size_t>(piece)];
+        double piece_flux = 0.0;
         for (int32_t k = 0; k < p.segment_count; ++k) {
             const int32_t seg = p.segment(k, segments);
             const Vec3 arm = 0.5 * (w.segment_start(seg) + w.segment_end(seg)) - centre;
             const double length = (w.segment_end(seg) - w.segment_start(seg)).norm();
-            flux += arm.dot(normals[static_cast<size_t>(k)]) * length;
+            piece_flux += arm.dot(normals[static_cast<size_t>(k)]) * length;
             flux_norm += arm.norm() * length;
         }
+        flux += s.piece_flip[static_cast<size_t>(piece)] * piece_flux;
     }
     return flux_norm > 0.0 ? flux / flux_norm : 0.0;
 }
 
 // The flux against all the data's centroid plus, where the data falls apart
 // into parts, against the data near these pieces; each in -1..1.
-double closed_body_score(const EstimatorState& s, std::span<const int32_t> pieces, bool local)
+double closed_body_score(EstimatorState& s, std::span<const int32_t> pieces, bool local)
 {
     double score = flux_score(s, pieces, s.net.centroid);
     if (local) score += flux_score(s, pieces, local_centre(s, pieces));
@@ -140,11 +135,10 @@ double up_score(const EstimatorState& s, const ComponentState& c)
     for (int32_t piece : c.pieces) {
         const Piece& p = s.net.pieces[static_cast<size_t>(piece)];
         const WorkingPolyline& w = s.net.polylines[static_cast<size_t>(p.polyline)];
-        const auto& normals = s.piece_normals[static_cast<size_t>(piece)];
         for (int32_t k = 0; k < p.segment_count; ++k) {
             const int32_t seg = p.segment(k, w.segment_count());
             const double length = (w.segment_end(seg) - w.segment_start(seg)).norm();
-            up += normals[static_cast<size_t>(k)].z() * length;
+            up += s.piece_normal(piece, k).z() * length;
             length_sum += length;
         }
     }
@@ -155,7 +149,7 @@ double up_score(const EstimatorState& s, const ComponentState& c)
 // Closed bodies: the flux rule, measured against the whole data's centroid
 // and against the data near the component, added (each in -1..1). Open
 // surfaces: up, unless nearly vertical.
-double global_sign_score(const EstimatorState& s, const ComponentState& c)
+double global_sign_score(EstimatorState& s, const ComponentState& c)
 {
     if (s.options.surface == SurfaceKind::open_surface) {
         const double up = up_score(s, c);
@@ -178,26 +172,52 @@ void interpolate_component(EstimatorState& s, int32_t component)
     const ComponentState& c = s.components[static_cast<size_t>(component)];
     const PinLookup pins = s.pin_lookup();
     std::vector<Control> oriented;
-    std::vector<int8_t> signs;
     for (int32_t piece : c.pieces) {
         const auto& controls = s.controls[static_cast<size_t>(piece)];
-        signs.resize(controls.size());
-        for (size_t k = 0; k < controls.size(); ++k)
-            signs[k] = s.outcome.sign[static_cast<size_t>(s.variable_of(controls[k], component))];
         std::vector<int8_t>& before = s.piece_signs[static_cast<size_t>(piece)];
         std::vector<Vec3>& normals = s.piece_normals[static_cast<size_t>(piece)];
-        if (before == signs && !normals.empty()) continue;
-        bool negated = before.size() == signs.size() && !normals.empty() && !signs.empty();
-        for (size_t k = 0; negated && k < signs.size(); ++k) negated = before[k] == -signs[k];
-        if (negated && !has_pin_control(controls)) {
-            for (Vec3& n : normals) n = -n;
-        } else {
-            oriented = controls;
-            for (size_t k = 0; k < oriented.size(); ++k) oriented[k].code *= signs[k];
-            interpolate_piece(s.net, piece, oriented, s.frames[static_cast<size_t>(piece)], pins, normals);
+        int8_t& flip = s.piece_flip[static_cast<size_t>(piece)];
+        // Compare with the signs the normals stand for now (before times flip).
+        bool same = before.size() == controls.size() && !normals.empty();
+        bool negated = same && !controls.empty() && !has_pin_control(controls);
+        for (size_t k = 0; (same || negated) && k < controls.size(); ++k) {
+            const int8_t sign = s.outcome.sign[static_cast<size_t>(s.variable_of(controls[k], component))];
+            same = same && before[k] * flip == sign;
+            negated = negated && before[k] * flip == -sign;
         }
-        before = signs;
+        if (same) continue;
+        if (negated) {
+            flip = static_cast<int8_t>(-flip);
+            continue;
+        }
+        oriented = controls;
+        before.resize(controls.size());
+        for (size_t k = 0; k < oriented.size(); ++k) {
+            before[k] = s.outcome.sign[static_cast<size_t>(s.variable_of(controls[k], component))];
+            oriented[k].code *= before[k];
+        }
+        interpolate_piece(s.net, piece, oriented, s.frames[static_cast<size_t>(piece)], pins, normals);
+        flip = 1;
     }
+}
+
+// Orders (root, piece) pairs by root, pieces ascending within a root: what
+// std::sort gives, in linear time. Both the pieces (as they come) and the
+// variables of a component are ascending.
+void sort_by_root(std::vector<std::pair<int32_t, int32_t>>& pairs, const std::vector<int32_t>& variables,
+                  std::vector<int32_t>& slot)
+{
+    for (int32_t v : variables) slot[static_cast<size_t>(v)] = 0;
+    for (const auto& pair : pairs) ++slot[static_cast<size_t>(pair.first)];
+    int32_t running = 0;
+    for (int32_t v : variables) {
+        const int32_t count = slot[static_cast<size_t>(v)];
+        slot[static_cast<size_t>(v)] = running;
+        running += count;
+    }
+    std::vector<std::pair<int32_t, int32_t>> sorted(pairs.size());
+    for (const auto& pair : pairs) sorted[static_cast<size_t>(slot[static_cast<size_t>(pair.first)]++)] = pair;
+    pairs.swap(sorted);
 }
 
 // Beyond a single tree: a confident cluster that hangs on the rest of its
@@ -233,7 +253,7 @@ bool settle_weak_clusters(EstimatorState& s, int32_t component, const std::vecto
         if (controls.empty()) continue;
         piece_roots.emplace_back(find(s.variable_of(controls.front(), component)), piece);
     }
-    std::sort(piece_roots.begin(), piece_roots.end());
+    sort_by_root(piece_roots, variables, s.cluster_slot);
     std::vector<double>& link = s.cluster_link;
     for (int32_t v : variables) link[static_cast<size_t>(v)] = 0.0;
     for (const Relation& r : c.sorted) {
@@ -261,6 +281,8 @@ bool settle_weak_clusters(EstimatorState& s, int32_t component, const std::vecto
         }
     }
     bool flipped = false;
+    std::vector<char>& flip = s.cluster_flip;
+    for (int32_t v : variables) flip[static_cast<size_t>(v)] = 0;
     std::vector<int32_t> pieces;
     for (size_t i = 0; i < piece_roots.size();) {
         const int32_t root = piece_roots[i].first;
@@ -269,22 +291,19 @@ bool settle_weak_clusters(EstimatorState& s, int32_t component, const std::vecto
         if (root == main_root) continue;
         const double score = closed_body_score(s, pieces, true);
         if (score >= 0.0 || -score <= link[static_cast<size_t>(root)]) continue;
-        for (int32_t v : variables)
-            if (find(v) == root) s.outcome.sign[static_cast<size_t>(v)] = static_cast<int8_t>(-s.outcome.sign[static_cast<size_t>(v)]);
+        flip[static_cast<size_t>(root)] = 1;
         flipped = true;
     }
-    return flipped;
+    if (!flipped) return false;
+    for (int32_t v : variables)
+        if (flip[static_cast<size_t>(find(v))]) s.outcome.sign[static_cast<size_t>(v)] = static_cast<int8_t>(-s.outcome.sign[static_cast<size_t>(v)]);
+    return true;
 }
 
 void orient_component(EstimatorState& s, int32_t component)
 {
     ComponentState& c = s.components[static_cast<size_t>(component)];
-    std::vector<int32_t> variables = c.nodes;
-    variables.push_back(s.anchor_of(component));
-    for (int32_t piece : c.pieces) {
-        const Piece& p = s.net.pieces[static_cast<size_t>(piece)];
-        if (p.node_begin < 0 && p.node_end < 0) variables.push_back(s.piece_variable(piece));
-    }
+    const std::vector<int32_t>& variables = c.variables;
     s.outcome.frustrated.clear();
     s.outcome.tree.clear();
     if (s.improved) {
@@ -300,8 +319,10 @@ void orient_component(EstimatorState& s, int32_t component)
     // Anchored: make the anchor +1, so pins keep the sign the user gave.
     const int32_t anchor = s.anchor_of(component);
     c.anchored = false;
-    for (const Relation& r : c.sorted)
+    for (const Relation& r : c.sorted) {
+        if (r.confidence < kPinConfidence) break;  // only pins reach the anchor, and they sort first
         if (r.a == anchor || r.b == anchor) c.anchored = true;
+    }
     if (c.anchored && s.outcome.sign[static_cast<size_t>(anchor)] < 0)
         for (int32_t v : variables) s.outcome.sign[static_cast<size_t>(v)] = static_cast<int8_t>(-s.outcome.sign[static_cast<size_t>(v)]);
 
@@ -311,17 +332,20 @@ void orient_component(EstimatorState& s, int32_t component)
         c.margin = std::abs(score);
         if (score < 0.0) {
             for (int32_t v : variables) s.outcome.sign[static_cast<size_t>(v)] = static_cast<int8_t>(-s.outcome.sign[static_cast<size_t>(v)]);
-            for (int32_t piece : c.pieces) {
-                for (Vec3& n : s.piece_normals[static_cast<size_t>(piece)]) n = -n;
-                for (int8_t& sign : s.piece_signs[static_cast<size_t>(piece)]) sign = static_cast<int8_t>(-sign);
-            }
+            for (int32_t piece : c.pieces) s.piece_flip[static_cast<size_t>(piece)] = static_cast<int8_t>(-s.piece_flip[static_cast<size_t>(piece)]);
         }
     }
     if (s.improved && settle_weak_clusters(s, component, variables)) interpolate_component(s, component);
-    // Every relation the final orientation contradicts.
+    c.frustrated_stale = true;  // found when the reports are read
+}
+
+// Every relation the final orientation of a component contradicts.
+void find_frustrated(EstimatorState& s, ComponentState& c)
+{
     c.frustrated.clear();
     for (const Relation& r : c.sorted)
         if (s.outcome.sign[static_cast<size_t>(r.a)] * s.outcome.sign[static_cast<size_t>(r.b)] != r.sign) c.frustrated.push_back(r);
+    c.frustrated_stale = false;
 }
 
 // Rebuilds the sorted relation list of a component from its pieces' lists,
@@ -334,12 +358,15 @@ void resort_component(EstimatorState& s, int32_t component, const std::vector<in
         fresh.insert(fresh.end(), s.piece_relations[static_cast<size_t>(piece)].begin(),
                      s.piece_relations[static_cast<size_t>(piece)].end());
     std::sort(fresh.begin(), fresh.end(), stronger);
+    std::vector<char>& is_changed = s.piece_changed;
+    for (int32_t piece : changed) is_changed[static_cast<size_t>(piece)] = 1;
     std::vector<Relation> kept;
     kept.reserve(c.sorted.size());
     for (const Relation& r : c.sorted)
-        if (!std::binary_search(changed.begin(), changed.end(), r.piece)) kept.push_back(r);
-    c.sorted.clear();
-    std::merge(kept.begin(), kept.end(), fresh.begin(), fresh.end(), std::back_inserter(c.sorted), stronger);
+        if (!is_changed[static_cast<size_t>(r.piece)]) kept.push_back(r);
+    for (int32_t piece : changed) is_changed[static_cast<size_t>(piece)] = 0;
+    c.sorted.resize(kept.size() + fresh.size());
+    std::merge(kept.begin(), kept.end(), fresh.begin(), fresh.end(), c.sorted.begin(), stronger);
 }
 
 void mark_component_dirty(EstimatorState& s, int32_t component)
@@ -411,7 +438,7 @@ void materialise_polyline(EstimatorState& s, int32_t l)
         const int32_t piece = w.piece_of_segment[static_cast<size_t>(ws)];
         const Piece& p = s.net.pieces[static_cast<size_t>(piece)];
         const int32_t k = (ws - p.first_segment + segments) % segments;
-        working[static_cast<size_t>(ws)] = s.piece_normals[static_cast<size_t>(piece)][static_cast<size_t>(k)];
+        working[static_cast<size_t>(ws)] = s.piece_normal(piece, k);
     }
     const auto input_segments = static_cast<size_t>(w.input_segment_count());
     std::vector<Vec3>& seg_out = s.result.segment_normals[static_cast<size_t>(l)];
@@ -446,6 +473,8 @@ void materialise(EstimatorState& s)
         s.polyline_dirty[static_cast<size_t>(l)] = 0;
     }
     if (!s.reports_dirty) return;
+    for (ComponentState& c : s.components)
+        if (c.frustrated_stale) find_frustrated(s, c);
     s.result.nodes.resize(s.net.nodes.size());
     for (size_t n = 0; n < s.net.nodes.size(); ++n) {
         NodeReport& r = s.result.nodes[n];
@@ -516,6 +545,7 @@ Result<NormalEstimator> NormalEstimator::create(std::vector<Polyline3> polylines
     s.piece_relations.assign(s.net.pieces.size(), {});
     s.piece_normals.assign(s.net.pieces.size(), {});
     s.piece_signs.assign(s.net.pieces.size(), {});
+    s.piece_flip.assign(s.net.pieces.size(), 1);
     s.components.assign(static_cast<size_t>(s.net.component_count), {});
     for (int32_t p = 0; p < static_cast<int32_t>(s.net.pieces.size()); ++p) {
         ComponentState& c = s.components[static_cast<size_t>(s.net.component_of_piece[static_cast<size_t>(p)])];
@@ -532,14 +562,27 @@ Result<NormalEstimator> NormalEstimator::create(std::vector<Polyline3> polylines
         if (ends.empty()) continue;  // a node all of whose splits were absorbed: no variable needed
         s.components[static_cast<size_t>(s.net.component_of_piece[static_cast<size_t>(ends.front().piece)])].nodes.push_back(n);
     }
+    for (int32_t c = 0; c < static_cast<int32_t>(s.components.size()); ++c) {
+        ComponentState& comp = s.components[static_cast<size_t>(c)];
+        comp.variables = comp.nodes;  // ascending: nodes, then the anchor, then free pieces
+        comp.variables.push_back(s.anchor_of(c));
+        for (int32_t piece : comp.pieces) {
+            const Piece& p = s.net.pieces[static_cast<size_t>(piece)];
+            if (p.node_begin < 0 && p.node_end < 0) comp.variables.push_back(s.piece_variable(piece));
+        }
+    }
     const size_t variables = s.net.nodes.size() + s.components.size() + s.net.pieces.size();
     s.parent.assign(variables, 0);
     s.cluster_parent.assign(variables, 0);
     s.cluster_link.assign(variables, 0.0);
+    s.cluster_flip.assign(variables, 0);
+    s.cluster_slot.assign(variables, 0);
+    s.piece_changed.assign(s.net.pieces.size(), 0);
     s.parity.assign(variables, 1);
     s.outcome.sign.assign(variables, 1);
     s.outcome.set_of.assign(variables, 0);
     s.polyline_dirty.assign(lines, 1);
+    s.ball_sums = BallSums(s.net.polylines);
     s.result.vertex_normals.resize(lines);
     s.result.segment_normals.resize(lines);
     s.result.stats.polylines = static_cast<int32_t>(lines);

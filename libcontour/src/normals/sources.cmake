@@ -1,5 +1,6 @@
 # Sources of the normals module (paths relative to libcontour/).
 target_sources(contour_core PRIVATE
+    src/normals/ball_sums.cpp
     src/normals/doubts.cpp
     src/normals/network.cpp
     src/normals/node_pca.cpp
