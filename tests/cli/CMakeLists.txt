@@ -6,3 +6,11 @@ contour_add_gtest(cli_tests PREFIX cli.
   LIBS contour_core)
 target_compile_definitions(cli_tests PRIVATE CONTOUR_CLI="$<TARGET_FILE:contour>")
 add_dependencies(cli_tests contour)
+# `contour georef` (issue 6): ctest names start with georef. like the rest of that layer.
+contour_add_gtest(georef_cli_tests PREFIX georef.
+  SOURCES
+    georef_command_test.cpp
+    ../normals/ellipsoid_sections.cpp
+  LIBS contour_core)
+target_compile_definitions(georef_cli_tests PRIVATE CONTOUR_CLI="$<TARGET_FILE:contour>")
+add_dependencies(georef_cli_tests contour)

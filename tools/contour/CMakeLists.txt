@@ -1,5 +1,6 @@
 add_executable(contour
     command_line.cpp
+    georef_command.cpp
     main.cpp
     model_command.cpp
 )

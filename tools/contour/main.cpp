@@ -2,6 +2,7 @@
 //
 // Each subcommand is a public contract documented by its --help; keep the
 // options and file formats exactly as the issues define them.
+#include "georef_command.hpp"
 #include "model_command.hpp"
 
 #include "contour/version.hpp"
@@ -17,6 +18,7 @@ const char kUsage[] =
     "usage: contour <command> [options]\n"
     "\n"
     "commands:\n"
+    "  georef       a sketch's pixel polylines to mine-grid 3D (LINES.csv + SKETCH.json -> P.csv)\n"
     "  model        polylines (and pins) to an oriented orebody mesh\n"
     "  version      print the library version\n"
     "\n"
@@ -37,6 +39,7 @@ int main(int argc, char** argv)
         std::printf("contour %s\n", contour::version_string());
         return 0;
     }
+    if (command == "georef") return contour::cli::run_georef_command(args);
     if (command == "model") return contour::cli::run_model_command(args);
     std::fprintf(stderr, "contour: unknown command '%s'\n%s", command.c_str(), kUsage);
     return 2;

@@ -69,7 +69,7 @@ Result<SketchFrame> sketch_frame(const SketchDescription& sketch)
     return drift_sketch_frame(sketch.drift, sketch.kind, sketch.view);
 }
 
-Result<GeorefResult> georeference(const SketchDescription& sketch, std::span<const Polyline2> lines)
+Result<GeorefResult> place_sketch(const SketchDescription& sketch)
 {
     if (sketch.scale.has_value() == !sketch.control_points.empty())
         return Status::error(Errc::invalid_argument, "a sketch is placed by either a scale or control points, not " +
@@ -78,22 +78,28 @@ Result<GeorefResult> georeference(const SketchDescription& sketch, std::span<con
         return Status::error(Errc::invalid_argument, "max_off_plane must be a non-negative number of metres");
     CT_ASSIGN_OR_RETURN(const SketchFrame frame, sketch_frame(sketch));
     CT_ASSIGN_OR_RETURN(Placement placement, place(sketch, frame));
-
     GeorefResult result;
     result.frame = frame;
     result.transform = placement.transform;
     result.residuals = std::move(placement.residuals);
     result.rms = placement.rms;
     result.redundancy = placement.redundancy;
-    result.polylines.reserve(lines.size());
+    return result;
+}
+
+Result<std::vector<Polyline3>> map_lines(const SketchDescription& sketch, const GeorefResult& placement,
+                                         std::span<const Polyline2> lines)
+{
+    std::vector<Polyline3> result;
+    result.reserve(lines.size());
+    const int64_t offset = sketch.polyline_id_offset;
     for (const Polyline2& line : lines) {
-        Polyline3 out;
-        const int64_t offset = sketch.polyline_id_offset;
         if ((offset > 0 && line.id > std::numeric_limits<int64_t>::max() - offset) ||
             (offset < 0 && line.id < std::numeric_limits<int64_t>::min() - offset))
             return Status::error(Errc::invalid_argument, "polyline " + std::to_string(line.id) +
                                                              ": the id overflows with polyline_id_offset " +
                                                              std::to_string(offset));
+        Polyline3 out;
         out.id = line.id + offset;
         out.closed = line.closed;
         out.kind = line.kind;
@@ -105,10 +111,17 @@ Result<GeorefResult> georeference(const SketchDescription& sketch, std::span<con
             if (!pixel.allFinite()) return Status::error(Errc::invalid_argument, where + " is not finite");
             Result<Vec2> st = placement.transform.apply(pixel);
             if (!st.ok()) return st.status().with_context(where);
-            out.points.push_back(frame.to_grid(*st));
+            out.points.push_back(placement.frame.to_grid(*st));
         }
-        result.polylines.push_back(std::move(out));
+        result.push_back(std::move(out));
     }
+    return result;
+}
+
+Result<GeorefResult> georeference(const SketchDescription& sketch, std::span<const Polyline2> lines)
+{
+    CT_ASSIGN_OR_RETURN(GeorefResult result, place_sketch(sketch));
+    CT_ASSIGN_OR_RETURN(result.polylines, map_lines(sketch, result, lines));
     return result;
 }
 

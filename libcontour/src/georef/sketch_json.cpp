@@ -49,20 +49,30 @@ public:
         return Status::success();
     }
 
-    Status finish() const
+    // Before anything else is read, so that a misspelt key is reported as such
+    // and not as the missing key it was meant to be.
+    Status check_known() const
     {
-        for (size_t i = 0; i < used_.size(); ++i) {
-            if (used_[i]) continue;
-            const json::Member& m = object_.members[i];
+        for (const json::Member& m : object_.members) {
             bool is_known = false;
             std::string list;
             for (const std::string& k : known_) {
                 is_known = is_known || m.key == k;
-                list += (list.empty() ? "" : ", ") + k;
+                if (!list.empty()) list += ", ";
+                list += k;
             }
-            if (is_known) return error_at(m.position, "key '" + m.key + "' does not belong in " + context_ + " here");
-            return error_at(m.position, "unknown key '" + m.key + "' in " + context_ + " (known: " + list + ")");
+            if (!is_known) return error_at(m.position, "unknown key '" + m.key + "' in " + context_ + " (known: " + list + ")");
         }
+        return Status::success();
+    }
+
+    // A known key that nothing asked for: it has no meaning in this combination.
+    Status finish() const
+    {
+        for (size_t i = 0; i < used_.size(); ++i)
+            if (!used_[i])
+                return error_at(object_.members[i].position,
+                                "key '" + object_.members[i].key + "' has no meaning in " + context_ + " here");
         return Status::success();
     }
 
@@ -141,15 +151,17 @@ public:
         return out;
     }
 
-    Fields fields(const Value& object, const std::string& context, std::vector<std::string> known) const
+    Result<Fields> fields(const Value& object, const std::string& context, std::vector<std::string> known) const
     {
-        return Fields(object, context, file_, std::move(known));
+        Fields f(object, context, file_, std::move(known));
+        CT_RETURN_IF_ERROR(f.check_known());
+        return f;
     }
 
     Status drift(const Value& v, SketchDescription& out) const
     {
         CT_RETURN_IF_ERROR(expect(v, Type::object, "drift"));
-        Fields f = fields(v, "drift", {"station_point", "azimuth_deg", "plunge_deg", "face_distance", "width", "height"});
+        CT_ASSIGN_OR_RETURN(Fields f, fields(v, "drift", {"station_point", "azimuth_deg", "plunge_deg", "face_distance", "width", "height"}));
         CT_ASSIGN_OR_RETURN(const Value* station, f.require("station_point"));
         CT_ASSIGN_OR_RETURN(out.drift.station, vector<3>(*station, "drift station_point"));
         CT_ASSIGN_OR_RETURN(const Value* azimuth, f.require("azimuth_deg"));
@@ -195,7 +207,7 @@ public:
     Status scale(const Value& v, SketchDescription& out) const
     {
         CT_RETURN_IF_ERROR(expect(v, Type::object, "scale"));
-        Fields f = fields(v, "scale", {"metres_per_pixel", "bar", "reference"});
+        CT_ASSIGN_OR_RETURN(Fields f, fields(v, "scale", {"metres_per_pixel", "bar", "reference"}));
         ScalePlacement placement;
         const Value* per_pixel = f.find("metres_per_pixel");
         const Value* bar = f.find("bar");
@@ -206,7 +218,7 @@ public:
             if (!(placement.metres_per_pixel > 0.0)) return error_at(*per_pixel, "metres_per_pixel must be positive");
         } else {
             CT_RETURN_IF_ERROR(expect(*bar, Type::object, "bar"));
-            Fields b = fields(*bar, "bar", {"from", "to", "metres"});
+            CT_ASSIGN_OR_RETURN(Fields b, fields(*bar, "bar", {"from", "to", "metres"}));
             CT_ASSIGN_OR_RETURN(const Value* from, b.require("from"));
             CT_ASSIGN_OR_RETURN(const Value* to, b.require("to"));
             CT_ASSIGN_OR_RETURN(const Value* metres, b.require("metres"));
@@ -220,7 +232,7 @@ public:
         }
         CT_ASSIGN_OR_RETURN(const Value* reference, f.require("reference"));
         CT_RETURN_IF_ERROR(expect(*reference, Type::object, "reference"));
-        Fields r = fields(*reference, "reference", {"pixel", "point", "sketch"});
+        CT_ASSIGN_OR_RETURN(Fields r, fields(*reference, "reference", {"pixel", "point", "sketch"}));
         CT_ASSIGN_OR_RETURN(const Value* pixel, r.require("pixel"));
         CT_ASSIGN_OR_RETURN(placement.reference_pixel, vector<2>(*pixel, "reference pixel"));
         const Value* point = r.find("point");
@@ -246,7 +258,7 @@ public:
             const Value& item = v.items[i];
             const std::string label = "control point " + std::to_string(i + 1);
             CT_RETURN_IF_ERROR(expect(item, Type::object, label));
-            Fields f = fields(item, label, {"name", "pixel", "point"});
+            CT_ASSIGN_OR_RETURN(Fields f, fields(item, label, {"name", "pixel", "point"}));
             SurveyedPoint p;
             if (const Value* name = f.find("name")) {
                 CT_ASSIGN_OR_RETURN(p.name, string(*name, label + " name"));
@@ -264,8 +276,8 @@ public:
     Result<SketchDescription> document(const Value& root) const
     {
         CT_RETURN_IF_ERROR(expect(root, Type::object, "the document"));
-        Fields f = fields(root, "the sketch", {"sketch_id", "station", "kind", "view", "drift", "plane", "scale",
-                                               "control_points", "fit", "max_off_plane", "polyline_id_offset"});
+        CT_ASSIGN_OR_RETURN(Fields f, fields(root, "the sketch", {"sketch_id", "station", "kind", "view", "drift", "plane", "scale",
+                                               "control_points", "fit", "max_off_plane", "polyline_id_offset"}));
         SketchDescription out;
         CT_ASSIGN_OR_RETURN(const Value* id, f.require("sketch_id"));
         CT_ASSIGN_OR_RETURN(out.sketch_id, integer(*id, "sketch_id"));

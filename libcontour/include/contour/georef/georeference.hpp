@@ -71,10 +71,20 @@ struct GeorefResult {
 // The frame of the description's kind: drift_sketch_frame or plane_sketch_frame.
 Result<SketchFrame> sketch_frame(const SketchDescription& sketch);
 
+// The two halves of georeference(), for callers that report placement errors
+// against SKETCH.json and line errors against LINES.csv.
+// place_sketch: the frame, the pixel map and its residuals (no polylines).
 // Errors: as sketch_frame and fit_image_to_sketch; Errc::invalid_argument for
 // both or neither placement, a surveyed point farther than max_off_plane from
-// the plane (naming it), an id that overflows with the offset, non-finite
-// pixels; Errc::degenerate for a vertex beyond a projective fit's horizon.
+// the plane (naming it).
+Result<GeorefResult> place_sketch(const SketchDescription& sketch);
+// map_lines: Errc::invalid_argument for an id that overflows with the offset or
+// a non-finite pixel, Errc::degenerate for a vertex beyond a projective fit's
+// horizon, each naming the polyline and vertex.
+Result<std::vector<Polyline3>> map_lines(const SketchDescription& sketch, const GeorefResult& placement,
+                                         std::span<const Polyline2> lines);
+
+// place_sketch, then map_lines.
 Result<GeorefResult> georeference(const SketchDescription& sketch, std::span<const Polyline2> lines);
 
 // A corrected sketch replaces its lines: every line whose provenance names
