@@ -111,6 +111,21 @@ TEST(JsonParser, DeepNestingIsRefusedWithoutRecursingFurther)
     EXPECT_NE(error_of(std::string(40, '[') + "{\"a\":" + std::string(40, '{')).find("nested deeper"), std::string::npos);
 }
 
+TEST(JsonParser, ManyKeysAndLongArraysStayLinear)
+{
+    // Near the SKETCH.json size limit: 10^5 keys, then one duplicated at the end.
+    std::string text = "{";
+    for (int i = 0; i < 100000; ++i) text += "\"k" + std::to_string(i) + "\":0,";
+    text += "\"k7\":1}";
+    EXPECT_NE(error_of(text).find("duplicate key 'k7' (first on line 1)"), std::string::npos);
+    std::string array = "[";
+    for (int i = 0; i < 200000; ++i) array += "0,";
+    array += "0]";
+    Result<Value> v = parse(array, "S.json");
+    ASSERT_TRUE(v.ok());
+    EXPECT_EQ(v->items.size(), 200001u);
+}
+
 TEST(JsonParser, AByteOrderMarkIsSkippedAndCrLfCountsAsOneLine)
 {
     Result<Value> v = parse("\xEF\xBB\xBF{\r\n\"a\": 1\r\n}", "S.json");

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 #include <system_error>
+#include <unordered_map>
 
 namespace contour::georef::json {
 namespace {
@@ -106,6 +107,8 @@ private:
             advance();
             return Status::success();
         }
+        // Keys seen so far, hashed: a hostile object of 10^5 keys must not cost 10^10 comparisons.
+        std::unordered_map<std::string, int64_t> first_line;
         while (true) {
             skip_space();
             if (peek() != '"') return at_end() ? error("unexpected end of the document inside an object")
@@ -113,10 +116,9 @@ private:
             Member member;
             member.position = where_;
             CT_RETURN_IF_ERROR(string(member.key));
-            for (const Member& other : out.members)
-                if (other.key == member.key)
-                    return error_at(member.position, "duplicate key '" + member.key + "' (first on line " +
-                                                         std::to_string(other.position.line) + ")");
+            if (const auto [at, inserted] = first_line.emplace(member.key, member.position.line); !inserted)
+                return error_at(member.position, "duplicate key '" + member.key + "' (first on line " +
+                                                     std::to_string(at->second) + ")");
             skip_space();
             if (peek() != ':') return error("expected ':' after the key '" + member.key + "'");
             advance();
