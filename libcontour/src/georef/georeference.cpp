@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 
@@ -17,10 +18,12 @@ Status check_on_plane(const SketchFrame& frame, const Vec3& grid, double max_off
 {
     if (!grid.allFinite()) return Status::error(Errc::invalid_argument, label + " is not finite");
     const double off = frame.off_plane(grid);
-    if (std::abs(off) > max_off_plane)
-        return Status::error(Errc::invalid_argument, label + " lies " + std::to_string(off) +
-                                                         " m off the sketch plane (limit " +
-                                                         std::to_string(max_off_plane) + " m): a typo, or the wrong plane?");
+    if (std::abs(off) > max_off_plane) {
+        char text[160];
+        std::snprintf(text, sizeof text, " lies %.3f m off the sketch plane (limit %.3f m): a typo, or the wrong plane?",
+                      off, max_off_plane);
+        return Status::error(Errc::invalid_argument, label + text);
+    }
     return Status::success();
 }
 
