@@ -120,7 +120,10 @@ Classification classify_components(const InkComponents& c, const std::vector<Ske
     for (size_t i = 1; i < c.boxes.size(); ++i) {
         const ComponentBox& box = c.boxes[i];
         const double width = stroke_width_of(box, s[i]);
-        const bool blob = width > options.smudge_width_ratio * w && box.area > 9.0 * w * w;
+        // Thick pieces are smudges, unless glyph-sized with several strokes:
+        // small handwriting whose letters ran together.
+        const bool blob = width > options.smudge_width_ratio * w && box.area > 9.0 * w * w &&
+                          !(glyph_sized(box, options) && complex_shape(s[i]));
         if (blob)
             result.classes[i] = InkClass::smudge;
         else if (!glyph_sized(box, options) && !word_shaped(box, s[i], options))

@@ -142,7 +142,8 @@ bool place_label(Rng& rng, Page& page, const std::string& text, double height, c
     static const int kFonts[] = {cv::FONT_HERSHEY_SIMPLEX, cv::FONT_HERSHEY_DUPLEX, cv::FONT_HERSHEY_PLAIN,
                                  cv::FONT_HERSHEY_SCRIPT_SIMPLEX, cv::FONT_HERSHEY_COMPLEX};
     const int font = kFonts[uniform_int(rng, 0, 4)];
-    const int thickness = std::max(2, page.thickness - 1);  // legible: a geologist writes labels to be read
+    // Legible: a geologist writes labels to be read, not as blots.
+    const int thickness = std::clamp(static_cast<int>(std::lround(height / 8.0)), 1, page.thickness);
     const double scale = cv::getFontScaleFromHeight(font, static_cast<int>(height), thickness);
     int baseline = 0;
     const cv::Size size = cv::getTextSize(text, font, scale, thickness, &baseline);
