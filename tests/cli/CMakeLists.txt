@@ -14,3 +14,10 @@ contour_add_gtest(georef_cli_tests PREFIX georef.
   LIBS contour_core)
 target_compile_definitions(georef_cli_tests PRIVATE CONTOUR_CLI="$<TARGET_FILE:contour>")
 add_dependencies(georef_cli_tests contour)
+# `contour vectorize` (issue 5): ctest names start with vectorize. like the rest of that layer.
+contour_add_gtest(vectorize_cli_tests PREFIX vectorize.
+  SOURCES
+    vectorize_command_test.cpp
+  LIBS contour_core contour_sketchsim)
+target_compile_definitions(vectorize_cli_tests PRIVATE CONTOUR_CLI="$<TARGET_FILE:contour>")
+add_dependencies(vectorize_cli_tests contour)

@@ -3,6 +3,7 @@ add_executable(contour
     georef_command.cpp
     main.cpp
     model_command.cpp
+    vectorize_command.cpp
 )
 target_link_libraries(contour PRIVATE contour_core)
 target_compile_options(contour PRIVATE -fno-exceptions)

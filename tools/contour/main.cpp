@@ -4,6 +4,7 @@
 // options and file formats exactly as the issues define them.
 #include "georef_command.hpp"
 #include "model_command.hpp"
+#include "vectorize_command.hpp"
 
 #include "contour/version.hpp"
 
@@ -20,6 +21,7 @@ const char kUsage[] =
     "commands:\n"
     "  georef       a sketch's pixel polylines to mine-grid 3D (LINES.csv + SKETCH.json -> P.csv)\n"
     "  model        polylines (and pins) to an oriented orebody mesh\n"
+    "  vectorize    a photographed sketch to pixel polylines (IMG -> LINES.csv)\n"
     "  version      print the library version\n"
     "\n"
     "Run 'contour <command> --help' for a command's options.\n";
@@ -41,6 +43,7 @@ int main(int argc, char** argv)
     }
     if (command == "georef") return contour::cli::run_georef_command(args);
     if (command == "model") return contour::cli::run_model_command(args);
+    if (command == "vectorize") return contour::cli::run_vectorize_command(args);
     std::fprintf(stderr, "contour: unknown command '%s'\n%s", command.c_str(), kUsage);
     return 2;
 }
