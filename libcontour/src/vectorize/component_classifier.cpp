@@ -93,15 +93,19 @@ std::vector<SkeletonCounts> count_skeleton(const Image& skeleton, const InkCompo
 {
     std::vector<SkeletonCounts> counts(components.boxes.size());
     const ptrdiff_t stride = skeleton.stride();
+    // The skeleton lies inside the ink: only the runs need looking at.
     for (int32_t y = 1; y < skeleton.height() - 1; ++y) {
         const uint8_t* row = skeleton.data() + y * stride;
-        for (int32_t x = 1; x < skeleton.width() - 1; ++x) {
-            if (!(row[x] & 1u)) continue;
-            SkeletonCounts& c = counts[static_cast<size_t>(components.labels[static_cast<size_t>(y * stride + x)])];
-            ++c.pixels;
-            const int degree = std::popcount(neighbour_code(row + x, stride));
-            c.ends += degree <= 1;
-            c.junctions += degree >= 3;
+        for (size_t r = components.row_start[static_cast<size_t>(y)]; r < components.row_start[static_cast<size_t>(y) + 1]; ++r) {
+            const InkRun& run = components.runs[r];
+            SkeletonCounts& c = counts[static_cast<size_t>(run.component)];
+            for (int32_t x = std::max(run.begin, 1); x < std::min(run.end, skeleton.width() - 1); ++x) {
+                if (!(row[x] & 1u)) continue;
+                ++c.pixels;
+                const int degree = std::popcount(neighbour_code(row + x, stride));
+                c.ends += degree <= 1;
+                c.junctions += degree >= 3;
+            }
         }
     }
     return counts;

@@ -4,13 +4,13 @@ list(APPEND CONTOUR_OPENCV_SOURCES
     src/vectorize/bilateral_filter.cpp
     src/vectorize/crop.cpp
     src/vectorize/illumination.cpp
-    src/vectorize/ink_components.cpp
     src/vectorize/morphology.cpp
     src/vectorize/otsu_threshold.cpp
 )
 target_sources(contour_core PRIVATE
     src/vectorize/component_classifier.cpp
     src/vectorize/douglas_peucker.cpp
+    src/vectorize/ink_components.cpp
     src/vectorize/sharp_turn_split.cpp
     src/vectorize/skeleton_graph.cpp
     src/vectorize/spur_removal.cpp

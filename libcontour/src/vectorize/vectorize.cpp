@@ -77,10 +77,14 @@ void clear_border_band(Image& image, int32_t band)
 // Only the pixels of line components are traced.
 void keep_lines_only(Image& skeleton, const detail::InkComponents& c, const std::vector<detail::InkClass>& classes)
 {
-    uint8_t* px = skeleton.data();
-    const size_t n = static_cast<size_t>(skeleton.width()) * static_cast<size_t>(skeleton.height());
-    for (size_t i = 0; i < n; ++i)
-        if (px[i] && classes[static_cast<size_t>(c.labels[i])] != detail::InkClass::line) px[i] = 0;
+    for (int32_t y = 0; y < skeleton.height(); ++y) {
+        uint8_t* row = skeleton.row(y);
+        for (size_t r = c.row_start[static_cast<size_t>(y)]; r < c.row_start[static_cast<size_t>(y) + 1]; ++r) {
+            const detail::InkRun& run = c.runs[r];
+            if (classes[static_cast<size_t>(run.component)] != detail::InkClass::line)
+                std::fill(row + run.begin, row + run.end, uint8_t{0});
+        }
+    }
 }
 
 bool near_border(const Vec2& p, int32_t w, int32_t h, double margin)
