@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 
 namespace contour::detail {
 
@@ -20,6 +21,26 @@ inline uint32_t neighbour_code(const uint8_t* p, ptrdiff_t stride)
 {
     return (p[-stride] & 1u) | (p[-stride + 1] & 1u) << 1 | (p[1] & 1u) << 2 | (p[stride + 1] & 1u) << 3 |
            (p[stride] & 1u) << 4 | (p[stride - 1] & 1u) << 5 | (p[-1] & 1u) << 6 | (p[-stride - 1] & 1u) << 7;
+}
+
+// Calls visit(x) for each non-zero byte of row[begin, end), skipping zeros
+// eight at a time: a skeleton covers well under one per cent of a page.
+template <class Visit>
+inline void for_each_nonzero(const uint8_t* row, int32_t begin, int32_t end, Visit&& visit)
+{
+    int32_t x = begin;
+    while (x < end) {
+        if (x + 8 <= end) {
+            uint64_t word;
+            std::memcpy(&word, row + x, 8);
+            if (word == 0) {
+                x += 8;
+                continue;
+            }
+        }
+        if (row[x]) visit(x);
+        ++x;
+    }
 }
 
 }  // namespace contour::detail

@@ -16,10 +16,11 @@ Result<Binarized> otsu_threshold(const Image& gray, double max_threshold)
     CT_RETURN_IF_ERROR(guard_opencv("Otsu threshold", [&] {
         const cv::Mat src = mat_view(gray.view());
         cv::Mat dst(gray.height(), gray.width(), CV_8UC1, result.ink.data());
-        cv::Mat scratch;
-        result.threshold = std::min(cv::threshold(src, scratch, 0, 1, cv::THRESH_BINARY_INV | cv::THRESH_OTSU),
-                                    max_threshold);
-        cv::threshold(src, dst, result.threshold, 1, cv::THRESH_BINARY_INV);
+        result.threshold = cv::threshold(src, dst, 0, 1, cv::THRESH_BINARY_INV | cv::THRESH_OTSU);
+        if (result.threshold > max_threshold) {
+            result.threshold = max_threshold;
+            cv::threshold(src, dst, result.threshold, 1, cv::THRESH_BINARY_INV);
+        }
         return Status::success();
     }));
     return result;

@@ -34,8 +34,10 @@ public:
                 }
             }
         trace_loops();
-        for (int32_t y = 0; y < h_; ++y)
-            for (int32_t x = 0; x < w_; ++x) px_[y * stride_ + x] &= kInk;
+        for (int32_t y = 0; y < h_; ++y) {
+            uint8_t* row = px_ + y * stride_;
+            for_each_nonzero(row, 0, w_, [&](int32_t x) { row[x] &= kInk; });
+        }
         return std::move(graph_);
     }
 
@@ -54,9 +56,8 @@ private:
     {
         std::vector<int32_t> junctions;
         for (int32_t y = 1; y < h_ - 1; ++y)
-            for (int32_t x = 1; x < w_ - 1; ++x) {
+            for_each_nonzero(px_ + y * stride_, 1, w_ - 1, [&](int32_t x) {
                 const int32_t i = y * static_cast<int32_t>(stride_) + x;
-                if (!(px_[i] & kInk)) continue;
                 const int d = degree(i);
                 if (d == 0) px_[i] = 0;  // a lone pixel is no line
                 else if (d == 1) {
@@ -66,7 +67,7 @@ private:
                 } else if (d >= 3) {
                     junctions.push_back(i);
                 }
-            }
+            });
         std::unordered_map<int32_t, int32_t> index;
         for (size_t k = 0; k < junctions.size(); ++k) index[junctions[k]] = static_cast<int32_t>(k);
         std::vector<int32_t> parent(junctions.size());
@@ -135,9 +136,9 @@ private:
     void trace_loops()
     {
         for (int32_t y = 1; y < h_ - 1; ++y)
-            for (int32_t x = 1; x < w_ - 1; ++x) {
+            for_each_nonzero(px_ + y * stride_, 1, w_ - 1, [&](int32_t x) {
                 const int32_t start = y * static_cast<int32_t>(stride_) + x;
-                if (px_[start] != kInk) continue;
+                if (px_[start] != kInk) return;
                 SkeletonGraph::Edge loop;
                 int32_t prev = -1, cur = start;
                 while (cur >= 0) {
@@ -152,7 +153,7 @@ private:
                     cur = next;
                 }
                 if (loop.points.size() >= 3) graph_.edges.push_back(std::move(loop));
-            }
+            });
     }
 
     uint8_t* px_;

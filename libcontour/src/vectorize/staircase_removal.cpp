@@ -64,8 +64,9 @@ Status remove_staircase_pixels(Image& image)
     // it, so two pixels of one step are never both removed.
     for (int32_t y = 1; y < h - 1; ++y) {
         uint8_t* p = image.row(y);
-        for (int32_t x = 1; x < w - 1; ++x)
-            if (p[x] && kRedundant[neighbour_code(p + x, stride)]) p[x] = 0;
+        for_each_nonzero(p, 1, w - 1, [&](int32_t x) {
+            if (kRedundant[neighbour_code(p + x, stride)]) p[x] = 0;
+        });
     }
     return Status::success();
 }

@@ -83,13 +83,13 @@ Status thin(Image& image, ThinningRule rule)
     // the outline and add the neighbours of each deleted pixel as they appear.
     std::vector<int32_t> outline;
     for (int32_t y = 1; y < h - 1; ++y)
-        for (int32_t x = 1; x < w - 1; ++x) {
+        detail::for_each_nonzero(px + y * stride, 1, w - 1, [&](int32_t x) {
             uint8_t* p = px + y * stride + x;
-            if ((*p & kInk) && detail::neighbour_code(p, stride) != 0xFFu) {
+            if (detail::neighbour_code(p, stride) != 0xFFu) {
                 *p |= kListed;
                 outline.push_back(static_cast<int32_t>(y * stride + x));
             }
-        }
+        });
 
     std::vector<int32_t> marked;
     bool changed = true;
@@ -124,7 +124,7 @@ Status thin(Image& image, ThinningRule rule)
     }
     for (int32_t y = 0; y < h; ++y) {
         uint8_t* row = image.row(y);
-        for (int32_t x = 0; x < w; ++x) row[x] &= kInk;
+        detail::for_each_nonzero(row, 0, w, [&](int32_t x) { row[x] &= kInk; });
     }
     return Status::success();
 }
