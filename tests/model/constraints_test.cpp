@@ -54,7 +54,7 @@ TEST(Constraints, FrameIsCentredAndScaledFromTheData)
     const double diagonal = box.diagonal().norm();
     EXPECT_NEAR(frame->scale, 2 / diagonal, 1e-12);
     EXPECT_NEAR(frame->spacing, diagonal / 100, 1e-9);
-    EXPECT_NEAR(frame->offset, diagonal / 400, 1e-9);
+    EXPECT_NEAR(frame->offset, diagonal / 600, 1e-9);
     EXPECT_NEAR(frame->merge_radius, 0.5 * frame->spacing, 1e-12);
     // Local coordinates of mine-grid points are small and exact to well below a millimetre.
     const Vec3 p = sections.front().line.points.front();

@@ -28,7 +28,8 @@ struct ConstraintOptions {
     double spacing_fraction = 1.0 / 100;
     // eps, the distance of the off-surface samples from the surface, metres; 0: offset_fraction of the diagonal.
     double offset = 0;
-    double offset_fraction = 1.0 / 400;
+    // 1/600 (a tenth of the default spacing) fits mine-spaced bodies best (docs/MODEL_QUALITY.md).
+    double offset_fraction = 1.0 / 600;
     // A sample closer than merge_fraction * spacing to an earlier kept sample is a near-duplicate and dropped.
     double merge_fraction = 0.5;
     // Scale local coordinates so that the data's diagonal is 2: better conditioned kernel matrices.

@@ -23,8 +23,10 @@ enum class RbfSolver : int32_t {
 using ProgressFn = std::function<bool(double fraction)>;
 
 struct PartitionOptions {
-    // A cell whose support sphere holds more constraints than this is split into eight.
-    size_t max_points = 300;
+    // A cell whose support sphere holds more constraints than this is split into eight. Larger cells
+    // reach across the gaps between sections (levels 12 m apart) and blend less: 600 brings the
+    // partition of unity within a few tenths of a percent of the dense interpolant (docs/MODEL_QUALITY.md).
+    size_t max_points = 600;
     // A leaf's local interpolant uses every constraint in its support and, where that is fewer than
     // min_points or flat, the nearest ones beyond until it is neither. Flat: the spread across the
     // best-fit plane is below min_thickness times the smaller of the support radius and the data's
