@@ -64,6 +64,37 @@ TEST(SurfaceDistance, OffsetCubesAreTheirOffsetApart)
     EXPECT_EQ(hausdorff_distance(small, Mesh{}).status().code(), Errc::invalid_argument);
 }
 
+// The early-break maximum is the exhaustive one, bit for bit, both ways between a dense mesh and
+// a coarse one, and between meshes with different origins.
+TEST(SurfaceDistance, MaxOnlyEqualsTheExhaustiveMaximum)
+{
+    const Mesh full = lens_mesh(70);
+    SimplifyOptions options;
+    options.target_triangles = 800;
+    const Result<Mesh> coarse = simplify_mesh(full, options);
+    ASSERT_TRUE(coarse.ok());
+    Mesh shifted = *coarse;
+    shifted.origin += Vec3(0.3, -0.2, 0.1);
+    for (const DistanceOptions sampling : {DistanceOptions{1, 0}, DistanceOptions{2, 0}, DistanceOptions{2, 1.0}}) {
+        for (const auto& [from, to] : {std::pair<const Mesh*, const Mesh*>{&full, &*coarse}, {&*coarse, &full},
+                                       {&shifted, &full}, {&full, &shifted}}) {
+            const Result<SurfaceDistance> exhaustive = surface_distance(*from, *to, sampling);
+            const Result<double> fast = max_surface_distance(*from, *to, sampling);
+            ASSERT_TRUE(exhaustive.ok() && fast.ok());
+            EXPECT_EQ(*fast, exhaustive->max) << "subdivisions " << sampling.subdivisions << ", spacing " << sampling.spacing;
+            // Asked to stop above half the maximum, it returns a distance above that, at most the maximum.
+            const Result<double> stopped = max_surface_distance(*from, *to, sampling, exhaustive->max / 2);
+            ASSERT_TRUE(stopped.ok());
+            if (exhaustive->max > 0) {
+                EXPECT_GT(*stopped, exhaustive->max / 2);
+            }
+            EXPECT_LE(*stopped, exhaustive->max);
+        }
+    }
+    EXPECT_GT(*max_surface_distance(full, *coarse, DistanceOptions{2, 0}), 0.01);
+    EXPECT_EQ(max_surface_distance(full, Mesh{}).status().code(), Errc::invalid_argument);
+}
+
 TEST(Weld, SoupBecomesAClosedMeshAgain)
 {
     const Mesh cube = testing::cube_mesh(Vec3(520000, 6700000, 1000));

@@ -40,14 +40,20 @@ std::vector<Polyline3> lines_of(const contour::Result<std::vector<contour::synth
     return lines;
 }
 
-// Levels every 12 m and cross-cuts every 15 m through the vein, 5 cm digitising noise.
+// Levels every 18 m and cross-cuts every 22 m through the vein, 5 cm digitising noise: 49
+// intersection nodes and 98 pieces, the middle of the paper's Table 1 (38-76 and 63-123).
 std::vector<Polyline3> paper_size_sections()
 {
     const auto body = folded_vein();
     if (!body) return {};
+    contour::synth::MineSectionOptions sections;
+    sections.level_spacing = 18.0;
+    sections.cross_cut_spacing = 22.0;
+    sections.longitudinal = false;
+    sections.raise = false;
     contour::synth::SliceOptions slice;
     slice.spacing = 1.0;
-    return lines_of(contour::synth::mine_sections_of(*body, {}, slice));
+    return lines_of(contour::synth::mine_sections_of(*body, sections, slice));
 }
 
 // The demo's data: every mapped round's ribs, back and face.

@@ -64,8 +64,14 @@ public:
         }
     }
 
-    // Distance from p (in the mesh's frame) to the nearest triangle.
-    double nearest(const Vec3& p) const
+    struct Nearest {
+        double distance = std::numeric_limits<double>::infinity();
+        uint32_t triangle = 0;
+    };
+
+    // The nearest triangle to p (in the mesh's frame). With `enough`, the search may stop at
+    // the first triangle within that distance (the caller only needs to know one exists).
+    Nearest nearest(const Vec3& p, double enough = -1) const
     {
         // Rings of cells around the clamped point, until the best distance found is below the
         // distance to any cell not yet visited (measured from the clamped point: a point of the
@@ -73,7 +79,7 @@ public:
         const Vec3 clamped = p.cwiseMax(box_.min()).cwiseMin(box_.max());
         const auto centre = cell_of(clamped);
         const int64_t max_ring = std::max({dims_[0], dims_[1], dims_[2]});
-        double best = std::numeric_limits<double>::infinity();
+        Nearest best;
         for (int64_t ring = 0; ring <= max_ring; ++ring) {
             for (int64_t k = centre[2] - ring; k <= centre[2] + ring; ++k)
                 for (int64_t j = centre[1] - ring; j <= centre[1] + ring; ++j)
@@ -82,9 +88,9 @@ public:
                         if (!on_ring || i < 0 || j < 0 || k < 0 || i >= dims_[0] || j >= dims_[1] || k >= dims_[2]) continue;
                         const size_t c = linear(i, j, k);
                         for (size_t n = cells_[c]; n < cells_[c + 1]; ++n) {
-                            const auto& tri = mesh_.triangles[ids_[n]];
-                            best = std::min(best, point_triangle_distance(p, mesh_.vertices[tri[0]], mesh_.vertices[tri[1]],
-                                                                          mesh_.vertices[tri[2]]));
+                            const double d = distance_to(p, ids_[n]);
+                            if (d < best.distance) best = {d, ids_[n]};
+                            if (best.distance <= enough) return best;
                         }
                     }
             // Cells beyond this ring lie outside the block of cells visited so far.
@@ -96,9 +102,15 @@ public:
                 if (centre[axis] - ring > 0) beyond = std::min(beyond, clamped[a] - low);
                 if (centre[axis] + ring + 1 < dims_[axis]) beyond = std::min(beyond, high - clamped[a]);
             }
-            if (best <= beyond) break;
+            if (best.distance <= beyond) break;
         }
         return best;
+    }
+
+    double distance_to(const Vec3& p, uint32_t triangle) const
+    {
+        const auto& tri = mesh_.triangles[triangle];
+        return point_triangle_distance(p, mesh_.vertices[tri[0]], mesh_.vertices[tri[1]], mesh_.vertices[tri[2]]);
     }
 
 private:
@@ -141,15 +153,17 @@ Status check_input(const Mesh& mesh, const char* which)
     return Status::success();
 }
 
-Status one_sided(const Mesh& from, const Mesh& to, const DistanceOptions& options, Accumulator& acc)
+// Calls visit(p) for every sample of `from`'s surface, in `to`'s frame: the used vertices, then
+// a barycentric grid on each triangle (neighbouring samples follow each other).
+template <class Visit>
+void for_each_sample(const Mesh& from, const Mesh& to, const DistanceOptions& options, Visit&& visit)
 {
-    const TriangleGrid grid(to);
     const Vec3 shift = from.origin - to.origin;
     std::vector<bool> used(from.vertices.size(), false);
     for (const auto& t : from.triangles)
         for (uint32_t v : t) used[v] = true;
     for (size_t v = 0; v < from.vertices.size(); ++v)
-        if (used[v]) acc.add(grid.nearest(from.vertices[v] + shift));
+        if (used[v]) visit(from.vertices[v] + shift);
     for (const auto& t : from.triangles) {
         const Vec3 a = from.vertices[t[0]] + shift;
         const Vec3 b = from.vertices[t[1]] + shift;
@@ -164,10 +178,15 @@ Status one_sided(const Mesh& from, const Mesh& to, const DistanceOptions& option
                 if ((i == n && j == 0) || (i == 0 && j == n) || (i == 0 && j == 0)) continue;  // the vertices
                 const double u = static_cast<double>(i) / n;
                 const double w = static_cast<double>(j) / n;
-                acc.add(grid.nearest(a + u * (b - a) + w * (c - a)));
+                visit(a + u * (b - a) + w * (c - a));
             }
     }
-    return Status::success();
+}
+
+void one_sided(const Mesh& from, const Mesh& to, const DistanceOptions& options, Accumulator& acc)
+{
+    const TriangleGrid grid(to);
+    for_each_sample(from, to, options, [&](const Vec3& p) { acc.add(grid.nearest(p).distance); });
 }
 
 Status check_options(const DistanceOptions& options)
@@ -232,8 +251,26 @@ Result<SurfaceDistance> surface_distance(const Mesh& from, const Mesh& to, const
     CT_RETURN_IF_ERROR(check_input(to, "to"));
     CT_RETURN_IF_ERROR(check_options(options));
     Accumulator acc;
-    CT_RETURN_IF_ERROR(one_sided(from, to, options, acc));
+    one_sided(from, to, options, acc);
     return summary(acc);
+}
+
+Result<double> max_surface_distance(const Mesh& from, const Mesh& to, const DistanceOptions& options, double stop_above)
+{
+    CT_RETURN_IF_ERROR(check_input(from, "from"));
+    CT_RETURN_IF_ERROR(check_input(to, "to"));
+    CT_RETURN_IF_ERROR(check_options(options));
+    if (std::isnan(stop_above)) return Status::error(Errc::invalid_argument, "distance: stop_above is NaN");
+    const TriangleGrid grid(to);
+    double largest = 0;
+    uint32_t previous = 0;  // the triangle that bounded the previous sample, usually near this one
+    for_each_sample(from, to, options, [&](const Vec3& p) {
+        if (largest > stop_above || grid.distance_to(p, previous) <= largest) return;
+        const TriangleGrid::Nearest found = grid.nearest(p, largest);
+        previous = found.triangle;
+        largest = std::max(largest, found.distance);
+    });
+    return largest;
 }
 
 Result<SurfaceDistance> hausdorff_distance(const Mesh& a, const Mesh& b, const DistanceOptions& options)
@@ -242,8 +279,8 @@ Result<SurfaceDistance> hausdorff_distance(const Mesh& a, const Mesh& b, const D
     CT_RETURN_IF_ERROR(check_input(b, "b"));
     CT_RETURN_IF_ERROR(check_options(options));
     Accumulator acc;
-    CT_RETURN_IF_ERROR(one_sided(a, b, options, acc));
-    CT_RETURN_IF_ERROR(one_sided(b, a, options, acc));
+    one_sided(a, b, options, acc);
+    one_sided(b, a, options, acc);
     return summary(acc);
 }
 

@@ -44,13 +44,16 @@ Mesh compact(const Mesh& mesh, const std::vector<unsigned int>& indices)
 
 // The symmetric distance between the input and a simplification of it. The input is dense, so
 // its vertices and edge midpoints sample it; the simplified triangles are large, so they are
-// sampled as densely as the input's edges.
-Result<double> measured_distance(const Mesh& original, const Mesh& simplified, double original_edge)
+// sampled as densely as the input's edges. Beyond `limit` (0: none) the first distance found
+// above it is returned: that run is rejected whatever its maximum.
+Result<double> measured_distance(const Mesh& original, const Mesh& simplified, double original_edge, double limit)
 {
-    CT_ASSIGN_OR_RETURN(const SurfaceDistance forward, surface_distance(original, simplified, DistanceOptions{2, 0}));
-    CT_ASSIGN_OR_RETURN(const SurfaceDistance backward,
-                        surface_distance(simplified, original, DistanceOptions{2, original_edge}));
-    return std::max(forward.max, backward.max);
+    const double stop = limit > 0 ? limit : std::numeric_limits<double>::infinity();
+    CT_ASSIGN_OR_RETURN(const double forward, max_surface_distance(original, simplified, DistanceOptions{2, 0}, stop));
+    if (forward > stop) return forward;
+    CT_ASSIGN_OR_RETURN(const double backward,
+                        max_surface_distance(simplified, original, DistanceOptions{2, original_edge}, stop));
+    return std::max(forward, backward);
 }
 
 double mean_edge_length(const Mesh& mesh)
@@ -122,11 +125,13 @@ Result<Mesh> simplify_mesh(const Mesh& mesh, const SimplifyOptions& options, Sim
             local.topology_kept = acceptable;
         }
         if (acceptable) {
-            CT_ASSIGN_OR_RETURN(local.measured_error, measured_distance(mesh, out, edge));
+            CT_ASSIGN_OR_RETURN(local.measured_error, measured_distance(mesh, out, edge, options.max_error));
             acceptable = options.max_error == 0 || local.measured_error <= options.max_error;
         }
         if (acceptable) return finish(std::move(out));
-        relative_error = std::min(relative_error, achieved) / 2;
+        // A run that strayed too far usually strays by a little: aim a bit lower. One that broke
+        // the topology: halve.
+        relative_error = std::min(relative_error, achieved) * (local.topology_kept ? 0.7f : 0.5f);
     }
     // Nothing acceptable: the input itself is within any error of itself.
     local.estimated_error = 0;

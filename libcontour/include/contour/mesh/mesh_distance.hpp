@@ -8,6 +8,8 @@
 #include "contour/polyline.hpp"
 #include "contour/status.hpp"
 
+#include <limits>
+
 namespace contour {
 
 struct SurfaceDistance {
@@ -28,6 +30,13 @@ struct DistanceOptions {
 // One-sided: from the surface of `from` to the surface of `to`. Errors: invalid_argument
 // (an invalid or empty mesh).
 Result<SurfaceDistance> surface_distance(const Mesh& from, const Mesh& to, const DistanceOptions& options = {});
+
+// surface_distance(from, to, options).max, computed faster: a sample that some triangle brings
+// within the largest distance found so far cannot raise it, so its search stops there (the
+// "early break" of Taha and Hanbury 2015). What checking a distance bound needs: with
+// stop_above, the first distance found above it is returned instead of the maximum.
+Result<double> max_surface_distance(const Mesh& from, const Mesh& to, const DistanceOptions& options = {},
+                                    double stop_above = std::numeric_limits<double>::infinity());
 
 // Symmetric Hausdorff distance: the larger of both one-sided maxima (mean and rms over both
 // sample sets).
