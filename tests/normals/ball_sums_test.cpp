@@ -3,13 +3,15 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <tuple>
 
 namespace contour::normals {
 namespace {
 
 // Points along random curves (the tree must be exact where curves cross a
-// ball's surface) plus a clump of duplicates, as digitised data has.
-std::vector<WorkingPolyline> random_curves(uint32_t seed, const Vec3& offset)
+// ball's surface) plus a clump of duplicates, as digitised data has. 400 a
+// curve are more than BallSums scans; 100 a curve are few enough to scan.
+std::vector<WorkingPolyline> random_curves(uint32_t seed, const Vec3& offset, int per_curve = 400)
 {
     std::mt19937 random(seed);
     std::uniform_real_distribution<double> unit(-1.0, 1.0);
@@ -17,7 +19,7 @@ std::vector<WorkingPolyline> random_curves(uint32_t seed, const Vec3& offset)
     for (WorkingPolyline& w : lines) {
         Vec3 p = offset + 40.0 * Vec3(unit(random), unit(random), unit(random));
         const Vec3 step = Vec3(unit(random), unit(random), unit(random)).normalized();
-        for (int i = 0; i < 300; ++i) {
+        for (int i = 0; i < per_curve; ++i) {
             p += step + 0.3 * Vec3(unit(random), unit(random), unit(random));
             w.points.push_back(p);
         }
@@ -38,12 +40,12 @@ BallSum scan(const std::vector<WorkingPolyline>& lines, const Vec3& centre, doub
     return out;
 }
 
-class BallSumsTest : public ::testing::TestWithParam<Vec3> {};
+class BallSumsTest : public ::testing::TestWithParam<std::tuple<Vec3, int>> {};
 
 TEST_P(BallSumsTest, AgreesWithAScanOfEveryPoint)
 {
-    const Vec3 offset = GetParam();
-    const auto lines = random_curves(7, offset);
+    const Vec3 offset = std::get<0>(GetParam());
+    const auto lines = random_curves(7, offset, std::get<1>(GetParam()));
     const BallSums sums(lines);
     std::mt19937 random(11);
     std::uniform_real_distribution<double> unit(-1.0, 1.0);
@@ -63,7 +65,7 @@ TEST_P(BallSumsTest, AgreesWithAScanOfEveryPoint)
 
 TEST_P(BallSumsTest, ABallThroughAPointCountsIt)
 {
-    const auto lines = random_curves(3, GetParam());
+    const auto lines = random_curves(3, std::get<0>(GetParam()), std::get<1>(GetParam()));
     const BallSums sums(lines);
     const Vec3 q = lines[4].points[100];
     const Vec3 centre = q + Vec3(3.0, 4.0, 0.0);
@@ -71,9 +73,11 @@ TEST_P(BallSumsTest, ABallThroughAPointCountsIt)
     EXPECT_EQ(sums.within(q, 0.0).count, scan(lines, q, 0.0).count);
 }
 
-// Local coordinates, and a mine-grid location where the sums must not lose the metres.
+// Local coordinates, and a mine-grid location where the sums must not lose
+// the metres; with the tree and with the scan of small networks.
 INSTANTIATE_TEST_SUITE_P(Locations, BallSumsTest,
-                         ::testing::Values(Vec3(0.0, 0.0, 0.0), Vec3(520000.0, 6700000.0, 1000.0)));
+                         ::testing::Combine(::testing::Values(Vec3(0.0, 0.0, 0.0), Vec3(520000.0, 6700000.0, 1000.0)),
+                                            ::testing::Values(400, 100)));
 
 TEST(BallSums, NoPointsAndNegativeRadiiFindNothing)
 {

@@ -38,7 +38,7 @@ private:
         int32_t begin = 0, end = 0;
         int32_t left = -1, right = -1;
     };
-    int32_t build(int32_t begin, int32_t end);
+    int32_t build(int32_t begin, int32_t end, const Eigen::AlignedBox3d& bounds);
 
     Vec3 origin_ = Vec3::Zero();
     std::vector<Vec3> points_;

@@ -12,6 +12,7 @@
 #include "orientation.hpp"
 #include "piece_interpolation.hpp"
 
+#include <memory>
 #include <unordered_map>
 #include <vector>
 
@@ -63,7 +64,7 @@ struct EstimatorState {
     std::vector<char> cluster_flip;
     std::vector<int32_t> cluster_slot;
     std::vector<char> piece_changed;  // scratch of resort_component
-    BallSums ball_sums;  // for the local centre of the global sign rule
+    std::unique_ptr<BallSums> ball_sums;  // for the local centre of the global sign rule, built on first use
     BallMeans local_centres;
     OrientationOutcome outcome;
 

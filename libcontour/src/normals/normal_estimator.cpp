@@ -91,7 +91,8 @@ Vec3 local_centre(EstimatorState& s, std::span<const int32_t> pieces)
         const WorkingPolyline& w = s.net.polylines[static_cast<size_t>(p.polyline)];
         for (int32_t k = 0; k < p.segment_count; ++k) box.extend(w.segment_start(p.segment(k, w.segment_count())));
     }
-    return s.local_centres.mean_within(s.ball_sums, box.center(), 0.5 * box.diagonal().norm() + reach, s.net.centroid);
+    if (!s.ball_sums) s.ball_sums = std::make_unique<BallSums>(s.net.polylines);  // most networks never ask
+    return s.local_centres.mean_within(*s.ball_sums, box.center(), 0.5 * box.diagonal().norm() + reach, s.net.centroid);
 }
 
 // (x - c) . n summed over a component, against its spread: for a closed
@@ -582,7 +583,6 @@ Result<NormalEstimator> NormalEstimator::create(std::vector<Polyline3> polylines
     s.outcome.sign.assign(variables, 1);
     s.outcome.set_of.assign(variables, 0);
     s.polyline_dirty.assign(lines, 1);
-    s.ball_sums = BallSums(s.net.polylines);
     s.result.vertex_normals.resize(lines);
     s.result.segment_normals.resize(lines);
     s.result.stats.polylines = static_cast<int32_t>(lines);

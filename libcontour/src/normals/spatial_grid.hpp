@@ -21,15 +21,23 @@ struct CellCoord {
     friend bool operator==(const CellCoord& a, const CellCoord& b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
 };
 
+// Floor without a libm call: baseline x86-64 has no rounding instruction,
+// and cell lookups are the inner loop of network construction.
+inline int32_t floor_to_int(double v)
+{
+    const auto i = static_cast<int32_t>(v);
+    return v < static_cast<double>(i) ? i - 1 : i;
+}
+
 inline CellCoord cell_of(const Vec3& p, const Vec3& origin, double cell)
 {
     const Vec3 q = (p - origin) / cell;
-    return {static_cast<int32_t>(std::floor(q.x())), static_cast<int32_t>(std::floor(q.y())),
-            static_cast<int32_t>(std::floor(q.z()))};
+    return {floor_to_int(q.x()), floor_to_int(q.y()), floor_to_int(q.z())};
 }
 
 // Calls visit(i, j), i < j, once for every pair of boxes of different groups
-// (a polyline does not cross itself) that overlap. Each
+// (a polyline does not cross itself) that overlap. The boxes of a group must
+// be consecutive. Each
 // pair is reported from the one cell holding the low corner of its overlap.
 // Cells are packed into one 64-bit key (21 bits an axis) so that sorting the
 // (cell, box) entries is a sort of plain integers.
@@ -61,9 +69,14 @@ void for_each_overlapping_pair(const std::vector<Eigen::AlignedBox3d>& boxes, co
     for (size_t begin = 0; begin < entries.size();) {
         size_t end = begin + 1;
         while (end < entries.size() && entries[end].first == entries[begin].first) ++end;
-        for (size_t a = begin; a < end; ++a)
-            for (size_t b = a + 1; b < end; ++b) {
-                if (group[static_cast<size_t>(entries[a].second)] == group[static_cast<size_t>(entries[b].second)]) continue;
+        // Entries of a cell come in box order, and a group's boxes are
+        // consecutive, so each group is one run: pair runs, not entries.
+        size_t other_group = begin;
+        for (size_t a = begin; a < end; ++a) {
+            const int32_t ga = group[static_cast<size_t>(entries[a].second)];
+            if (other_group <= a) other_group = a + 1;
+            while (other_group < end && group[static_cast<size_t>(entries[other_group].second)] == ga) ++other_group;
+            for (size_t b = other_group; b < end; ++b) {
                 const auto& ba = boxes[static_cast<size_t>(entries[a].second)];
                 const auto& bb = boxes[static_cast<size_t>(entries[b].second)];
                 if (!ba.intersects(bb)) continue;
@@ -71,6 +84,7 @@ void for_each_overlapping_pair(const std::vector<Eigen::AlignedBox3d>& boxes, co
                 if (key_of(cell_of(low, origin, cell)) != entries[begin].first) continue;
                 visit(static_cast<size_t>(entries[a].second), static_cast<size_t>(entries[b].second));
             }
+        }
         begin = end;
     }
 }
