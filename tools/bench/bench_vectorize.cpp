@@ -20,24 +20,27 @@ namespace {
 
 using contour::sketchsim::SimulatedSketch;
 
-// One page per size, drawn once: 0: 1200 x 900 (1.1 MP), 1: 4000 x 3000 (12 MP).
-const SimulatedSketch& page(int64_t size)
+// One page per size and framing, drawn once. Size 0: 1200 x 900 (1.1 MP),
+// 1: 4000 x 3000 (12 MP). Framing 0: the page fills the photo; 1: photographed
+// at an angle on a dark table (then only the four corners make sense).
+const SimulatedSketch& page(int64_t size, int64_t framing = 0)
 {
-    static std::map<int64_t, SimulatedSketch> pages;
-    auto it = pages.find(size);
+    static std::map<std::pair<int64_t, int64_t>, SimulatedSketch> pages;
+    auto it = pages.find({size, framing});
     if (it == pages.end()) {
         const int w = size == 0 ? 1200 : 4000, h = size == 0 ? 900 : 3000;
         contour::sketchsim::SketchOptions o = contour::sketchsim::varied_sketch_options(5, w, h);
-        o.perspective = 0.04;
+        o.perspective = framing == 0 ? 0.0 : 0.04;
         o.jpeg_quality = 85;
-        it = pages.emplace(size, contour::sketchsim::generate_sketch(o)).first;
+        it = pages.emplace(std::make_pair(size, framing), contour::sketchsim::generate_sketch(o)).first;
     }
     return it->second;
 }
 
 double megapixels(const SimulatedSketch& s) { return s.photo.width() * static_cast<double>(s.photo.height()) / 1e6; }
 
-// The page thresholded as the pipeline would (Otsu, closing), ink = 255.
+// The page that fills its photo, thresholded as the pipeline would (Otsu,
+// closing), ink = 255.
 cv::Mat binary_page(int64_t size)
 {
     const SimulatedSketch& s = page(size);
@@ -52,7 +55,7 @@ cv::Mat binary_page(int64_t size)
 // Arguments: size (0: 1.1 MP, 1: 12 MP), cropping (0: whole photo, 1: four corners).
 void BM_vectorize_photo(benchmark::State& state)
 {
-    const SimulatedSketch& s = page(state.range(0));
+    const SimulatedSketch& s = page(state.range(0), state.range(1));
     const contour::CropRegion crop =
         state.range(1) == 0 ? contour::CropRegion::whole_image() : contour::CropRegion::corners_of(s.page_corners);
     size_t polylines = 0;
@@ -74,7 +77,7 @@ BENCHMARK(BM_vectorize_photo)->Args({0, 0})->Args({1, 0})->Args({1, 1})->Unit(be
 // The same from the JPEG file's bytes: what `contour vectorize` does.
 void BM_decode_and_vectorize(benchmark::State& state)
 {
-    const SimulatedSketch& s = page(state.range(0));
+    const SimulatedSketch& s = page(state.range(0), 1);
     for (auto _ : state) {
         auto image = contour::decode_image(s.encoded);
         if (!image.ok()) {
