@@ -9,6 +9,7 @@ option(CONTOUR_BUILD_CAPTURE "Build the camera layer (V4L2, libcamera, simulated
 option(CONTOUR_BUILD_APP "Build the field-tablet app (Dear ImGui + SDL2)" ON)
 option(CONTOUR_WARNINGS_AS_ERRORS "Treat compiler warnings as errors (CI turns this on)" OFF)
 option(CONTOUR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer, no recovery" OFF)
+option(CONTOUR_BUILD_FUZZERS "Build the libFuzzer harnesses in tests/fuzz (clang, needs CONTOUR_SANITIZE)" OFF)
 option(CONTOUR_CLANG_TIDY "Run clang-tidy (.clang-tidy) on every C++ file as it compiles" OFF)
 
 # The soname's number: bumped only when the C ABI changes incompatibly
@@ -35,6 +36,7 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GNUInstallDirs)
 include(ContourWarnings)
 include(ContourSanitizers)
+include(ContourFuzzers)
 
 find_program(CONTOUR_CCACHE ccache)
 if(CONTOUR_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)

@@ -43,6 +43,7 @@ add_subdirectory(georef)
 add_subdirectory(cli)
 add_subdirectory(capi)
 add_subdirectory(lint)
+add_subdirectory(fuzz)
 # package.*: install into a scratch prefix and build a consumer against it,
 # as a user of the installed package would.
 add_test(NAME package.find_package_consumer
