@@ -4,9 +4,12 @@
 #include "vectorize/spur_removal.hpp"
 
 #include "contour/vectorize/thinning.hpp"
+#include "contour/vectorize/vectorize.hpp"
 
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
+
+#include <map>
 
 namespace contour {
 namespace {
@@ -82,6 +85,29 @@ TEST(SpurRemoval, IsolatedShortPiecesAreSpecks)
     const auto chains = detail::prune_spurs_and_join(detail::trace_skeleton(skeleton), 4.0, 12.0);
     ASSERT_EQ(chains.size(), 1u);
     EXPECT_NEAR(chains[0].points.front().y(), 40, 1.0);
+}
+
+// Through the whole pipeline: a contact ending on a drift wall and crossing
+// another gives lines whose ends at the junctions are the same doubles.
+TEST(Tracing, PipelineLinesShareTheirJunctionPointsExactly)
+{
+    cv::Mat page(600, 800, CV_8UC1, cv::Scalar(235));
+    cv::line(page, {100, 100}, {100, 500}, 40, 3, cv::LINE_AA);  // the wall
+    cv::line(page, {100, 300}, {700, 250}, 40, 3, cv::LINE_AA);  // a contact ending on it
+    cv::line(page, {400, 80}, {450, 520}, 40, 3, cv::LINE_AA);   // crossing the contact
+    const ImageView view{page.data, page.cols, page.rows, static_cast<ptrdiff_t>(page.step), PixelFormat::gray8};
+    Result<VectorizeResult> result = vectorize_image(view);
+    ASSERT_TRUE(result.ok()) << result.status().to_string();
+    ASSERT_EQ(result->polylines.size(), 6u);  // the wall and the crossing line in two, the contact in two
+    std::map<std::pair<double, double>, int> ends;
+    for (const Polyline2& line : result->polylines) {
+        ++ends[{line.points.front().x(), line.points.front().y()}];
+        ++ends[{line.points.back().x(), line.points.back().y()}];
+    }
+    std::vector<int> shared;
+    for (const auto& [point, count] : ends)
+        if (count > 1) shared.push_back(count);
+    EXPECT_EQ(shared, (std::vector<int>{3, 4}));  // the T (wall left) and the X, in x order
 }
 
 }  // namespace

@@ -47,6 +47,9 @@ std::vector<Chain> prune_spurs_and_join(SkeletonGraph g, double spur_length, dou
     std::vector<double> length(g.edges.size());
     for (size_t e = 0; e < g.edges.size(); ++e) length[e] = chain_length(g.edges[e].points, g.edges[e].from < 0);
 
+    // A ring shorter than a line is a speck (or the eye of a crossing).
+    for (size_t e = 0; e < g.edges.size(); ++e)
+        if (g.edges[e].from < 0 && length[e] < min_length) alive[e] = 0;
     // Two rounds: removing a spur can leave a short stub that is now a spur.
     for (int round = 0; round < 2; ++round) {
         const Incidence inc = incidence_of(g, alive);
