@@ -1,6 +1,8 @@
 # The stable C ABI: libcontour.so.<CONTOUR_ABI_VERSION>, exporting ct_* only.
 add_library(contour_capi SHARED
     src/capi_errors.cpp
+    src/capi_mesh.cpp
+    src/capi_model.cpp
     src/capi_version.cpp
 )
 add_library(contour::contour ALIAS contour_capi)

@@ -62,6 +62,146 @@ CT_API int ct_last_error_code(void);
 /* A short constant name for a status code ("invalid argument"). Never NULL. */
 CT_API const char *ct_status_name(int status);
 
+/* ------------------------------------------------------------------------
+ * Versioned structs. Every options or report struct starts with
+ * `struct_size`: callers set it to sizeof the struct as their header knows
+ * it (the *_INIT macros and *_init() functions do), so that fields appended
+ * later never break a program built against an older header.
+ * ------------------------------------------------------------------------ */
+
+/* How normals are estimated (ct_model_options.normal_method). */
+#define CT_NORMALS_IMPROVED 0     /* pins honoured, reliability-ordered orientation */
+#define CT_NORMALS_STANDARD_PCA 1 /* the paper's baseline: pins ignored, plain BFS */
+
+/* What the polylines outline (ct_model_options.surface). */
+#define CT_SURFACE_CLOSED_BODY 0  /* normals point out of the enclosed volume */
+#define CT_SURFACE_OPEN 1         /* normals point up (positive RL) */
+
+typedef struct ct_model_options {
+    uint32_t struct_size;
+    int32_t normal_method;          /* CT_NORMALS_* */
+    int32_t surface;                /* CT_SURFACE_* */
+    double crossing_tolerance;      /* metres; 0: 0.5 % of the data's diagonal */
+    double cell_size;               /* marching-cubes cell, metres; 0: cell_fraction of the diagonal */
+    double cell_fraction;           /* default 1/150 */
+    double simplify_error_fraction; /* remeshing error as a fraction of the cell; 0: no simplification */
+} ct_model_options;
+
+#define CT_MODEL_OPTIONS_INIT \
+    { (uint32_t)sizeof(ct_model_options), CT_NORMALS_IMPROVED, CT_SURFACE_CLOSED_BODY, 0.0, 0.0, 1.0 / 150.0, 0.25 }
+
+/* Fills *options with the defaults (as CT_MODEL_OPTIONS_INIT). */
+CT_API int ct_model_options_init(ct_model_options *options);
+
+/* ------------------------------------------------------------------------
+ * The model: polylines (3D, mine-grid metres), pins, and the orebody built
+ * from them. Edit it freely, then call ct_model_update(); the query
+ * functions report the state of the last successful update.
+ * ------------------------------------------------------------------------ */
+
+typedef struct ct_model ct_model;
+typedef struct ct_mesh ct_mesh;
+
+/* options may be NULL for the defaults. *out is NULL on failure. */
+CT_API int ct_model_create(const ct_model_options *options, ct_model **out);
+/* NULL is ignored. */
+CT_API void ct_model_free(ct_model *model);
+
+/* Adds polyline `id` (unique in the model) with `count` vertices read from
+ * xyz: vertex i is at (xyz + i * stride), three doubles x, y, z (easting,
+ * northing, RL). stride is in doubles; 0 means 3 (packed). closed != 0 makes
+ * the last vertex connect to the first. Coordinates must be finite. */
+CT_API int ct_model_add_polyline(ct_model *model, int64_t id, const double *xyz, size_t count, size_t stride,
+                                 int closed);
+/* CT_ENOTFOUND if there is no such polyline. Its pins go with it. */
+CT_API int ct_model_remove_polyline(ct_model *model, int64_t id);
+CT_API int ct_model_polyline_count(const ct_model *model, size_t *count);
+/* Reads a P.csv file (header polyline_id,x,y,z) and adds its polylines. */
+CT_API int ct_model_add_polylines_csv(ct_model *model, const char *path);
+
+/* An a-priori normal for the segment of polyline `id` that starts at vertex
+ * `segment`; it never flips. Pinning a pinned segment replaces its normal. */
+CT_API int ct_model_pin(ct_model *model, int64_t id, int32_t segment, double nx, double ny, double nz);
+CT_API int ct_model_unpin(ct_model *model, int64_t id, int32_t segment);
+/* Reads a PINS.csv file (header polyline_id,vertex,nx,ny,nz) and pins each row. */
+CT_API int ct_model_add_pins_csv(ct_model *model, const char *path);
+
+/* Progress of long work: stage is "normals", "solve", "mesh" or "remesh",
+ * fraction in 0..1. Return non-zero to go on, 0 to cancel (CT_ECANCELLED). */
+typedef int (*ct_progress_fn)(void *user, const char *stage, double fraction);
+
+/* Estimates normals and rebuilds the orebody surface. progress may be NULL.
+ * On failure or cancellation the previous result is kept. */
+CT_API int ct_model_update(ct_model *model, ct_progress_fn progress, void *user);
+
+typedef struct ct_model_stats {
+    uint32_t struct_size;
+    int32_t polylines;
+    int32_t nodes;           /* intersections of the polylines */
+    int32_t pieces;          /* polyline pieces between them */
+    int32_t components;      /* connected parts of the network */
+    int32_t pinned_segments;
+    int32_t constraints;     /* interpolation constraints of the implicit model */
+    double cell_size;        /* metres */
+    double seconds_normals, seconds_solve, seconds_mesh, seconds_remesh;
+} ct_model_stats;
+
+#define CT_MODEL_STATS_INIT { (uint32_t)sizeof(ct_model_stats), 0, 0, 0, 0, 0, 0, 0.0, 0.0, 0.0, 0.0, 0.0 }
+
+/* CT_EINVAL if the model was never updated. Set stats->struct_size first. */
+CT_API int ct_model_stats_get(const ct_model *model, ct_model_stats *stats);
+
+/* The unit outward normal at every vertex of polyline `id`, as three doubles
+ * each, into normals[0 .. 3 * capacity). *count receives the vertex count
+ * also when capacity is too small (then CT_EINVAL); normals may be NULL with
+ * capacity 0 to ask for the count. */
+CT_API int ct_model_vertex_normals(const ct_model *model, int64_t id, double *normals, size_t capacity,
+                                   size_t *count);
+/* Writes an N.csv file (header polyline_id,vertex,x,y,z,nx,ny,nz), atomically. */
+CT_API int ct_model_write_normals_csv(const ct_model *model, const char *path);
+
+typedef struct ct_node {
+    double x, y, z;        /* mine-grid metres */
+    double nx, ny, nz;     /* oriented unit normal */
+    double reliability;    /* 0..1: how well the neighbourhood fits a plane */
+    int32_t degree;        /* polyline pieces meeting here */
+    int32_t has_pinned_neighbour;
+} ct_node;
+
+/* The intersection nodes and their reliability, count/capacity as above. */
+CT_API int ct_model_nodes(const ct_model *model, ct_node *nodes, size_t capacity, size_t *count);
+
+typedef struct ct_pin_suggestion {
+    int64_t polyline_id;
+    int32_t segment;
+    double nx, ny, nz;      /* the estimate now: confirm it, or pin its opposite */
+    double settled_length;  /* metres of polylines whose orientation the pin decides */
+    double score;           /* higher first */
+} ct_pin_suggestion;
+
+/* Where one pin would settle the most, best first; count/capacity as above. */
+CT_API int ct_model_suggested_pins(const ct_model *model, ct_pin_suggestion *suggestions, size_t capacity,
+                                   size_t *count);
+
+/* A copy of the current surface (outward triangles, shared vertices); the
+ * caller frees it with ct_mesh_free. CT_EINVAL if never updated. */
+CT_API int ct_model_mesh(const ct_model *model, ct_mesh **out);
+
+/* ------------------------------------------------------------------------
+ * Meshes.
+ * ------------------------------------------------------------------------ */
+
+/* NULL is ignored. */
+CT_API void ct_mesh_free(ct_mesh *mesh);
+CT_API int ct_mesh_counts(const ct_mesh *mesh, size_t *vertices, size_t *triangles);
+/* Absolute mine-grid coordinates, three doubles a vertex; capacity in vertices. */
+CT_API int ct_mesh_vertices(const ct_mesh *mesh, double *xyz, size_t capacity);
+/* Three 0-based vertex indices a triangle, counter-clockwise seen from outside; capacity in triangles. */
+CT_API int ct_mesh_triangles(const ct_mesh *mesh, uint32_t *indices, size_t capacity);
+/* The extension chooses the format: .ply .obj .stl .dxf .dtm (Surpac). Written atomically. */
+CT_API int ct_mesh_save(const ct_mesh *mesh, const char *path);
+CT_API int ct_mesh_load(const char *path, ct_mesh **out);
+
 #ifdef __cplusplus
 }
 #endif

@@ -12,3 +12,11 @@ add_executable(capi_smoke smoke.c)
 target_link_libraries(capi_smoke PRIVATE contour_capi)
 contour_enable_warnings(capi_smoke)
 add_test(NAME capi.smoke_from_c COMMAND capi_smoke)
+
+# The model and mesh entry points, called through contour.h against the
+# shared library (the core is linked too, only for test data and file helpers).
+contour_add_gtest(capi_model_tests PREFIX capi.
+  SOURCES
+    model_api_test.cpp
+    ../normals/ellipsoid_sections.cpp
+  LIBS contour_capi contour_core)
