@@ -151,6 +151,41 @@ bool inner_node_may_flip(const std::array<double, 8>& corners, double reach)
     return false;
 }
 
+// The 27 nodes of a cell's 3 x 3 x 3 lattice (its children's corners), index x + 3 y + 9 z,
+// with their distances to the cell's 8 corners in units of the lattice step.
+using LatticeDistances = std::array<std::array<double, 8>, 27>;
+
+size_t lattice_index(int x, int y, int z) { return static_cast<size_t>(x + 3 * y + 9 * z); }
+
+const LatticeDistances& lattice_distances()
+{
+    static const LatticeDistances distances = [] {
+        LatticeDistances d{};
+        for (int z = 0; z <= 2; ++z)
+            for (int y = 0; y <= 2; ++y)
+                for (int x = 0; x <= 2; ++x)
+                    for (int c = 0; c < 8; ++c) {
+                        const double dx = x - 2 * (c & 1), dy = y - 2 * ((c >> 1) & 1), dz = z - 2 * ((c >> 2) & 1);
+                        d[lattice_index(x, y, z)][static_cast<size_t>(c)] = std::sqrt(dx * dx + dy * dy + dz * dz);
+                    }
+        return d;
+    }();
+    return distances;
+}
+
+// A stand-in for f at a lattice node: the corner bound max_c |f(c)| - reach * distance, with
+// c's sign; 0 when no corner proves a sign. |stand-in| <= |f| and the signs agree, so a cell
+// the keep test rejects on stand-ins it rejects on values (with a true Lipschitz bound).
+double lattice_bound(const std::array<double, 8>& corners, const std::array<double, 8>& distance, double reach)
+{
+    double best = 0;
+    for (size_t c = 0; c < 8; ++c) {
+        const double margin = std::abs(corners[c]) - reach * distance[c];
+        if (margin > std::abs(best)) best = is_inside(corners[c]) ? -margin : margin;
+    }
+    return best;
+}
+
 // The largest difference quotient along the coarsest level's edges between nodes where the
 // field was evaluated: a lower bound of the true Lipschitz constant.
 double estimate_lipschitz(const IsosurfaceGrid& grid, NodeStore& store, const std::array<int64_t, 3>& nodes,
@@ -303,33 +338,36 @@ Result<NarrowBandResult> sample_narrow_band(const IsosurfaceGrid& grid, const Na
                     candidates.push_back(cell);
             }
 
-    // Step 1: halve the cells down to double cells, one batch of field values per level.
+    // Step 1: halve the cells down to double cells, one batch of field values per level. A child
+    // is first tested on bounds from its parent's corners (|f| >= |f(c)| - L |x - c|, with c's
+    // sign): a child those reject would be rejected on its values too, so its corners are
+    // evaluated only if the bounds keep it.
+    const LatticeDistances& lattice_distance = lattice_distances();
     for (int64_t step = root_step / 2; step >= 2; step /= 2) {
         begin_phase(static_cast<double>(levels) - std::log2(static_cast<double>(step)));
-        // The 3 x 3 x 3 nodes of each parent are its children's corners.
-        for (const Cell& parent : candidates)
-            for (int z = 0; z <= 2; ++z)
-                for (int y = 0; y <= 2; ++y)
-                    for (int x = 0; x <= 2; ++x) store.request(parent.i + step * x, parent.j + step * y, parent.k + step * z);
-        CT_RETURN_IF_ERROR(store.evaluate_pending());
-        std::vector<Cell> kept;
-        kept.reserve(candidates.size() * 4);
+        const double reach = result.lipschitz * grid.cell_size * static_cast<double>(step);
+        std::vector<Cell> tentative;
+        tentative.reserve(candidates.size() * 4);
         for (const Cell& parent : candidates) {
-            double lattice[3][3][3];
-            for (int z = 0; z <= 2; ++z)
-                for (int y = 0; y <= 2; ++y)
-                    for (int x = 0; x <= 2; ++x) lattice[z][y][x] = store.at(parent.i + step * x, parent.j + step * y, parent.k + step * z);
+            const std::array<double, 8> corners = store.corners(parent, 2 * step);
+            std::array<double, 27> bound{};
+            for (size_t n = 0; n < 27; ++n) bound[n] = lattice_bound(corners, lattice_distance[n], reach);
             for (int c = 0; c < 8; ++c) {
                 const int ox = c & 1, oy = (c >> 1) & 1, oz = (c >> 2) & 1;
                 const Cell child{parent.i + step * ox, parent.j + step * oy, parent.k + step * oz};
                 if (!inside_grid(grid, child)) continue;
-                std::array<double, 8> corners{};
+                std::array<double, 8> bounds{};
                 for (int n = 0; n < 8; ++n)
-                    corners[static_cast<size_t>(n)] = lattice[oz + ((n >> 2) & 1)][oy + ((n >> 1) & 1)][ox + (n & 1)];
-                if (keep(corners, step)) kept.push_back(child);
+                    bounds[static_cast<size_t>(n)] = bound[lattice_index(ox + (n & 1), oy + ((n >> 1) & 1), oz + ((n >> 2) & 1))];
+                if (std::any_of(bounds.begin(), bounds.end(), [](double b) { return b == 0; }) || keep(bounds, step)) {
+                    tentative.push_back(child);
+                    store.request_cell(child, step);
+                }
             }
         }
-        candidates = std::move(kept);
+        CT_RETURN_IF_ERROR(store.evaluate_pending());
+        std::erase_if(tentative, [&](const Cell& child) { return !keep(store.corners(child, step), step); });
+        candidates = std::move(tentative);
     }
     // Step 2 (a grid too small for an octree starts at the fine cells).
     if (levels > 0) {

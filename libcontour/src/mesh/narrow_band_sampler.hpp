@@ -3,7 +3,8 @@
 // 1. An octree over the grid: the coarsest level is sampled everywhere; a cell is refined only
 //    if its corners change sign or min |f(corner)| <= L * (half its diagonal), i.e. a zero may
 //    lie inside given the Lipschitz bound L (every point of a cube is within half a diagonal
-//    of a corner).
+//    of a corner). A child is tested first on bounds from its parent's corners
+//    (|f(x)| >= |f(c)| - L |x - c|): only children the bounds cannot reject are evaluated.
 // 2. The finest level, in cells two fine cells wide: marching cubes sees only the signs of
 //    nodes, and the bound |f(x) - f(c)| <= L |x - c| proves the sign of most inner nodes from
 //    the cell's corners; only the others are evaluated, then the fine cells whose node signs
