@@ -231,6 +231,18 @@ TEST(Georeference, IdsAreOffsetAndClosedLinesStayClosed)
     EXPECT_NE(overflow.message().find("overflows"), std::string::npos);
 }
 
+TEST(Georeference, APixelTooLargeToMapIsNamed)
+{
+    SketchDescription d = drift_sketch(SketchKind::floor);
+    d.scale = ScalePlacement{1.0, {0, 0}, std::nullopt, {0, 0}};
+    Polyline2 line;
+    line.id = 4;
+    line.points = {{0, 0}, {1.7e308, -1.7e308}};  // finite pixels, metres beyond a double
+    const Status s = georeference(d, std::span(&line, 1)).status();
+    EXPECT_EQ(s.code(), Errc::invalid_argument);
+    EXPECT_NE(s.message().find("polyline 4 vertex 1"), std::string::npos) << s.message();
+}
+
 TEST(Georeference, AVertexBeyondTheHorizonOfAPhotoIsNamed)
 {
     SketchDescription d = drift_sketch(SketchKind::face);

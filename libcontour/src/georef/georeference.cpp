@@ -114,7 +114,9 @@ Result<std::vector<Polyline3>> map_lines(const SketchDescription& sketch, const 
             if (!pixel.allFinite()) return Status::error(Errc::invalid_argument, where + " is not finite");
             Result<Vec2> st = placement.transform.apply(pixel);
             if (!st.ok()) return st.status().with_context(where);
-            out.points.push_back(placement.frame.to_grid(*st));
+            const Vec3 point = placement.frame.to_grid(*st);
+            if (!point.allFinite()) return Status::error(Errc::invalid_argument, where + " maps beyond the range of a double");
+            out.points.push_back(point);
         }
         result.push_back(std::move(out));
     }
