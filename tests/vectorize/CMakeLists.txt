@@ -6,8 +6,12 @@ contour_add_gtest(vectorize_tests PREFIX vectorize.
     crop_test.cpp
     polyline_steps_test.cpp
     sketch_quality_test.cpp
+    sketchsim_write_test.cpp
+    text_and_dirt_test.cpp
     thinning_test.cpp
     tracing_test.cpp
   LIBS contour_core contour_sketchsim ${CONTOUR_OPENCV_TARGETS})
 # The step tests reach the internal step headers.
 target_include_directories(vectorize_tests PRIVATE ${PROJECT_SOURCE_DIR}/libcontour/src)
+target_compile_definitions(vectorize_tests PRIVATE SKETCHSIM_WRITE="$<TARGET_FILE:sketchsim_write>")
+add_dependencies(vectorize_tests sketchsim_write)
