@@ -20,3 +20,35 @@ contour_add_gtest(capi_model_tests PREFIX capi.
     model_api_test.cpp
     ../normals/ellipsoid_sections.cpp
   LIBS contour_capi contour_core)
+
+# The C example builds a model and writes a mesh that loads back.
+add_test(NAME capi.example_model_from_sections
+         COMMAND ${CMAKE_COMMAND} -DEXAMPLE=$<TARGET_FILE:model_from_sections>
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/tmp/example_lens.ply
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/run_example.cmake)
+
+# The Python binding (capi/python, ctypes) against this build's library.
+# Debian's interpreter: the binding must work with what apt installs. Not in
+# sanitizer builds: an uninstrumented interpreter cannot load an ASan library
+# (the C++ tests above cover the same entry points there).
+if(NOT CONTOUR_SANITIZE)
+find_program(CONTOUR_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT CONTOUR_PYTHON3)
+  find_program(CONTOUR_PYTHON3 NAMES python3 REQUIRED)
+endif()
+add_test(NAME capi.python_binding
+         COMMAND ${CONTOUR_PYTHON3} -m unittest discover -v -s ${PROJECT_SOURCE_DIR}/capi/python/tests)
+set_tests_properties(capi.python_binding PROPERTIES
+  ENVIRONMENT "CONTOUR_LIBRARY=$<TARGET_FILE:contour_capi>;PYTHONPATH=${PROJECT_SOURCE_DIR}/capi/python;PYTHONDONTWRITEBYTECODE=1")
+endif()
+
+# The ABI against the checked-in baseline (abidw/abidiff from abigail-tools).
+# GCC builds only: the baseline is GCC's debug info, and another compiler
+# describes the same types differently.
+if(CMAKE_C_COMPILER_ID STREQUAL "GNU" AND NOT CONTOUR_SANITIZE)
+  add_test(NAME capi.abi_matches_baseline
+           COMMAND ${CMAKE_COMMAND} -DLIBRARY=$<TARGET_FILE:contour_capi> -DHEADERS=${PROJECT_SOURCE_DIR}/capi/include
+                   -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/tmp/current.abi
+                   -DBASELINE=${PROJECT_SOURCE_DIR}/capi/abi/libcontour.so.${CONTOUR_ABI_VERSION}.abi
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_abi.cmake)
+endif()

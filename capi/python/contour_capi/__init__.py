@@ -1,0 +1,278 @@
+"""Python binding of libcontour's C ABI (contour.h), with ctypes only.
+
+    from contour_capi import Model
+    with Model(cell_fraction=1 / 60) as model:
+        model.add_polyline(1, [(520000.0, 6700000.0, 1000.0), ...], closed=True)
+        model.pin(1, 0, (0.0, 1.0, 0.0))
+        model.update(progress=lambda stage, fraction: True)
+        mesh = model.mesh()
+        mesh.save("orebody.ply")
+
+The library is found from $CONTOUR_LIBRARY, or else as libcontour.so.0 on
+the loader's path. Every failure raises ContourError with the library's
+status code and message; nothing in the library ever aborts the interpreter.
+"""
+import ctypes
+import os
+
+ABI_VERSION = 0
+
+OK = 0
+EINVAL, ENOMEM, EIO, EPARSE, EUNSUPPORTED, ENUMERICAL, EDEGENERATE, ECANCELLED, ENOTFOUND, EINTERNAL, EDEVICE = range(-1, -12, -1)
+
+NORMALS_IMPROVED, NORMALS_STANDARD_PCA = 0, 1
+SURFACE_CLOSED_BODY, SURFACE_OPEN = 0, 1
+
+
+class ContourError(Exception):
+    """A ct_* call failed: .code is the CT_E* status, .message the library's text."""
+
+    def __init__(self, code, message):
+        super().__init__(f"{message} ({_lib().ct_status_name(code).decode()})")
+        self.code = code
+        self.message = message
+
+
+class _ModelOptions(ctypes.Structure):
+    _fields_ = [("struct_size", ctypes.c_uint32), ("normal_method", ctypes.c_int32), ("surface", ctypes.c_int32),
+                ("crossing_tolerance", ctypes.c_double), ("cell_size", ctypes.c_double),
+                ("cell_fraction", ctypes.c_double), ("simplify_error_fraction", ctypes.c_double)]
+
+
+class _ModelStats(ctypes.Structure):
+    _fields_ = [("struct_size", ctypes.c_uint32), ("polylines", ctypes.c_int32), ("nodes", ctypes.c_int32),
+                ("pieces", ctypes.c_int32), ("components", ctypes.c_int32), ("pinned_segments", ctypes.c_int32),
+                ("constraints", ctypes.c_int32), ("cell_size", ctypes.c_double), ("seconds_normals", ctypes.c_double),
+                ("seconds_solve", ctypes.c_double), ("seconds_mesh", ctypes.c_double), ("seconds_remesh", ctypes.c_double)]
+
+
+class _Node(ctypes.Structure):
+    _fields_ = [("x", ctypes.c_double), ("y", ctypes.c_double), ("z", ctypes.c_double), ("nx", ctypes.c_double),
+                ("ny", ctypes.c_double), ("nz", ctypes.c_double), ("reliability", ctypes.c_double),
+                ("degree", ctypes.c_int32), ("has_pinned_neighbour", ctypes.c_int32)]
+
+
+class _PinSuggestion(ctypes.Structure):
+    _fields_ = [("polyline_id", ctypes.c_int64), ("segment", ctypes.c_int32), ("nx", ctypes.c_double),
+                ("ny", ctypes.c_double), ("nz", ctypes.c_double), ("settled_length", ctypes.c_double),
+                ("score", ctypes.c_double)]
+
+
+_PROGRESS = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_void_p, ctypes.c_char_p, ctypes.c_double)
+_LIB = None
+
+
+def _declare(lib):
+    p, i, sz, dbl, i64, i32 = ctypes.c_void_p, ctypes.c_int, ctypes.c_size_t, ctypes.c_double, ctypes.c_int64, ctypes.c_int32
+    psz = ctypes.POINTER(sz)
+    signatures = {
+        "ct_version": (ctypes.c_char_p, []), "ct_abi_version": (i, []), "ct_last_error": (ctypes.c_char_p, []),
+        "ct_last_error_code": (i, []), "ct_status_name": (ctypes.c_char_p, [i]),
+        "ct_model_options_init": (i, [ctypes.POINTER(_ModelOptions)]),
+        "ct_model_create": (i, [ctypes.POINTER(_ModelOptions), ctypes.POINTER(p)]),
+        "ct_model_free": (None, [p]),
+        "ct_model_add_polyline": (i, [p, i64, ctypes.POINTER(dbl), sz, sz, i]),
+        "ct_model_remove_polyline": (i, [p, i64]), "ct_model_polyline_count": (i, [p, psz]),
+        "ct_model_add_polylines_csv": (i, [p, ctypes.c_char_p]),
+        "ct_model_pin": (i, [p, i64, i32, dbl, dbl, dbl]), "ct_model_unpin": (i, [p, i64, i32]),
+        "ct_model_add_pins_csv": (i, [p, ctypes.c_char_p]),
+        "ct_model_update": (i, [p, _PROGRESS, p]),
+        "ct_model_stats_get": (i, [p, ctypes.POINTER(_ModelStats)]),
+        "ct_model_vertex_normals": (i, [p, i64, ctypes.POINTER(dbl), sz, psz]),
+        "ct_model_write_normals_csv": (i, [p, ctypes.c_char_p]),
+        "ct_model_nodes": (i, [p, ctypes.POINTER(_Node), sz, psz]),
+        "ct_model_suggested_pins": (i, [p, ctypes.POINTER(_PinSuggestion), sz, psz]),
+        "ct_model_mesh": (i, [p, ctypes.POINTER(p)]),
+        "ct_mesh_free": (None, [p]), "ct_mesh_counts": (i, [p, psz, psz]),
+        "ct_mesh_vertices": (i, [p, ctypes.POINTER(dbl), sz]),
+        "ct_mesh_triangles": (i, [p, ctypes.POINTER(ctypes.c_uint32), sz]),
+        "ct_mesh_save": (i, [p, ctypes.c_char_p]), "ct_mesh_load": (i, [ctypes.c_char_p, ctypes.POINTER(p)]),
+    }
+    for name, (restype, argtypes) in signatures.items():
+        function = getattr(lib, name)
+        function.restype = restype
+        function.argtypes = argtypes
+
+
+def _lib():
+    global _LIB
+    if _LIB is None:
+        lib = ctypes.CDLL(os.environ.get("CONTOUR_LIBRARY", "libcontour.so.0"))
+        _declare(lib)
+        if lib.ct_abi_version() != ABI_VERSION:
+            raise ImportError(f"libcontour ABI {lib.ct_abi_version()}, this binding needs {ABI_VERSION}")
+        _LIB = lib
+    return _LIB
+
+
+def _check(status):
+    if status != OK:
+        raise ContourError(status, _lib().ct_last_error().decode(errors="replace"))
+
+
+def version():
+    return _lib().ct_version().decode()
+
+
+def _read_counted(call, item_type, convert):
+    """Calls call(buffer, capacity, &count) twice: once for the count, once to fill."""
+    count = ctypes.c_size_t(0)
+    _check(call(None, 0, ctypes.byref(count)))
+    buffer = (item_type * max(count.value, 1))()
+    _check(call(buffer, count.value, ctypes.byref(count)))
+    return [convert(buffer, k) for k in range(count.value)]
+
+
+class Mesh:
+    """A surface: absolute mine-grid vertices and outward triangles."""
+
+    def __init__(self, handle):
+        self._handle = handle
+
+    @classmethod
+    def load(cls, path):
+        handle = ctypes.c_void_p()
+        _check(_lib().ct_mesh_load(os.fsencode(path), ctypes.byref(handle)))
+        return cls(handle)
+
+    def close(self):
+        if self._handle:
+            _lib().ct_mesh_free(self._handle)
+            self._handle = None
+
+    __del__ = close
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+    def counts(self):
+        vertices, triangles = ctypes.c_size_t(), ctypes.c_size_t()
+        _check(_lib().ct_mesh_counts(self._handle, ctypes.byref(vertices), ctypes.byref(triangles)))
+        return vertices.value, triangles.value
+
+    def vertices(self):
+        n, _ = self.counts()
+        buffer = (ctypes.c_double * (3 * max(n, 1)))()
+        _check(_lib().ct_mesh_vertices(self._handle, buffer, n))
+        return [(buffer[3 * k], buffer[3 * k + 1], buffer[3 * k + 2]) for k in range(n)]
+
+    def triangles(self):
+        _, n = self.counts()
+        buffer = (ctypes.c_uint32 * (3 * max(n, 1)))()
+        _check(_lib().ct_mesh_triangles(self._handle, buffer, n))
+        return [(buffer[3 * k], buffer[3 * k + 1], buffer[3 * k + 2]) for k in range(n)]
+
+    def save(self, path):
+        _check(_lib().ct_mesh_save(self._handle, os.fsencode(path)))
+
+
+class Model:
+    """Polylines, pins and the orebody model built from them (ct_model)."""
+
+    def __init__(self, normal_method=NORMALS_IMPROVED, surface=SURFACE_CLOSED_BODY, crossing_tolerance=0.0,
+                 cell_size=0.0, cell_fraction=1.0 / 150.0, simplify_error_fraction=0.25):
+        options = _ModelOptions()
+        _check(_lib().ct_model_options_init(ctypes.byref(options)))
+        options.normal_method, options.surface = normal_method, surface
+        options.crossing_tolerance, options.cell_size = crossing_tolerance, cell_size
+        options.cell_fraction, options.simplify_error_fraction = cell_fraction, simplify_error_fraction
+        self._handle = ctypes.c_void_p()
+        _check(_lib().ct_model_create(ctypes.byref(options), ctypes.byref(self._handle)))
+
+    def close(self):
+        if getattr(self, "_handle", None):
+            _lib().ct_model_free(self._handle)
+            self._handle = None
+
+    __del__ = close
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+    def add_polyline(self, polyline_id, points, closed=False):
+        flat = [float(c) for p in points for c in p]
+        if len(flat) != 3 * len(points):
+            raise ValueError("every point needs three coordinates")
+        buffer = (ctypes.c_double * max(len(flat), 1))(*flat)
+        _check(_lib().ct_model_add_polyline(self._handle, polyline_id, buffer, len(points), 0, 1 if closed else 0))
+
+    def remove_polyline(self, polyline_id):
+        _check(_lib().ct_model_remove_polyline(self._handle, polyline_id))
+
+    def __len__(self):
+        count = ctypes.c_size_t()
+        _check(_lib().ct_model_polyline_count(self._handle, ctypes.byref(count)))
+        return count.value
+
+    def add_polylines_csv(self, path):
+        _check(_lib().ct_model_add_polylines_csv(self._handle, os.fsencode(path)))
+
+    def pin(self, polyline_id, segment, normal):
+        _check(_lib().ct_model_pin(self._handle, polyline_id, segment, *map(float, normal)))
+
+    def unpin(self, polyline_id, segment):
+        _check(_lib().ct_model_unpin(self._handle, polyline_id, segment))
+
+    def add_pins_csv(self, path):
+        _check(_lib().ct_model_add_pins_csv(self._handle, os.fsencode(path)))
+
+    def update(self, progress=None):
+        """Rebuilds normals and surface. progress(stage, fraction) returning False cancels
+        (ContourError with code ECANCELLED); an exception in it cancels too and is re-raised."""
+        raised = []
+
+        def trampoline(_user, stage, fraction):
+            try:
+                return 1 if progress(stage.decode(), fraction) is not False else 0
+            except BaseException as error:  # noqa: BLE001 - carried across the C call and re-raised
+                raised.append(error)
+                return 0
+
+        callback = _PROGRESS(trampoline) if progress else _PROGRESS()
+        status = _lib().ct_model_update(self._handle, callback, None)
+        if raised:
+            raise raised[0]
+        _check(status)
+
+    def stats(self):
+        stats = _ModelStats()
+        stats.struct_size = ctypes.sizeof(_ModelStats)
+        _check(_lib().ct_model_stats_get(self._handle, ctypes.byref(stats)))
+        return {name: getattr(stats, name) for name, _ in _ModelStats._fields_ if name != "struct_size"}
+
+    def vertex_normals(self, polyline_id):
+        lib = _lib()
+        count = ctypes.c_size_t(0)
+        _check(lib.ct_model_vertex_normals(self._handle, polyline_id, None, 0, ctypes.byref(count)))
+        buffer = (ctypes.c_double * (3 * max(count.value, 1)))()
+        _check(lib.ct_model_vertex_normals(self._handle, polyline_id, buffer, count.value, ctypes.byref(count)))
+        return [(buffer[3 * k], buffer[3 * k + 1], buffer[3 * k + 2]) for k in range(count.value)]
+
+    def write_normals_csv(self, path):
+        _check(_lib().ct_model_write_normals_csv(self._handle, os.fsencode(path)))
+
+    def nodes(self):
+        def convert(buffer, k):
+            n = buffer[k]
+            return {"position": (n.x, n.y, n.z), "normal": (n.nx, n.ny, n.nz), "reliability": n.reliability,
+                    "degree": n.degree, "has_pinned_neighbour": bool(n.has_pinned_neighbour)}
+        return _read_counted(lambda b, c, n: _lib().ct_model_nodes(self._handle, b, c, n), _Node, convert)
+
+    def suggested_pins(self):
+        def convert(buffer, k):
+            s = buffer[k]
+            return {"polyline_id": s.polyline_id, "segment": s.segment, "normal": (s.nx, s.ny, s.nz),
+                    "settled_length": s.settled_length, "score": s.score}
+        return _read_counted(lambda b, c, n: _lib().ct_model_suggested_pins(self._handle, b, c, n), _PinSuggestion,
+                             convert)
+
+    def mesh(self):
+        handle = ctypes.c_void_p()
+        _check(_lib().ct_model_mesh(self._handle, ctypes.byref(handle)))
+        return Mesh(handle)
