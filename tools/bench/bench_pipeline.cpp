@@ -3,9 +3,10 @@
 //   - the paper's size (63-123 pieces): the vein's levels and cross-cuts, target <= 0.5 s;
 //   - ten times more data: the vein's drift windows (ribs, backs, faces), as the demo maps it,
 //     target <= 5 s;
-//   - an update after one more section against a full rebuild, target <= 20 % of the rebuild.
-// Peak memory is the growth of the resident set's high-water mark (getrusage), so a case only
-// shows memory beyond what the process already used: the cases run largest first.
+//   - an update after one more section against a full rebuild, target <= 20 % of the rebuild
+//     (of the RBF model: the pipeline itself has no update path, see BM_model_add_section).
+// Peak memory: the pipeline's resident high-water mark, and its growth over what the process
+// already held before the case (getrusage), so the cases run largest first.
 #include "contour/pipeline/model_pipeline.hpp"
 #include "contour/synth/bodies.hpp"
 #include "contour/synth/drift_windows.hpp"
@@ -18,6 +19,7 @@
 
 #include <cstring>
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace {
@@ -87,6 +89,7 @@ void report(benchmark::State& state, const contour::ModelPipelineResult& r, doub
     state.counters["mesh_s"] = r.seconds.mesh;
     state.counters["remesh_s"] = r.seconds.remesh;
     state.counters["peak_rss_growth_MiB"] = (max_rss_bytes() - rss_before) / (1024.0 * 1024.0);
+    state.counters["peak_rss_MiB"] = r.peak_resident_bytes / (1024.0 * 1024.0);
 }
 
 void run_pipeline(benchmark::State& state, const std::vector<Polyline3>& lines, const char* target)
@@ -114,6 +117,88 @@ BENCHMARK(BM_pipeline_ten_times)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_pipeline_paper_size(benchmark::State& state) { run_pipeline(state, paper_size_sections(), "<= 0.5 s"); }
 BENCHMARK(BM_pipeline_paper_size)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The pipeline has no update path: after a new section it re-estimates the normals (a few ms)
+// and re-meshes in full. What updates in place is the RBF model, so the update is measured
+// there: adding one cross-cut near the middle of the paper-size vein against building the
+// model of every section (the same normals in both).
+struct UpdateCase {
+    std::vector<contour::OrientedPolyline> before;
+    std::vector<contour::OrientedPolyline> section;
+    std::vector<contour::OrientedPolyline> all;
+};
+
+const UpdateCase& update_case()
+{
+    static const UpdateCase c = [] {
+        UpdateCase u;
+        const std::vector<Polyline3> lines = paper_size_sections();
+        auto normals = contour::estimate_normals(lines, {});
+        if (!normals.ok()) return u;
+        u.all = contour::oriented_polylines(lines, *normals);
+        // Levels come first, then the cross-cuts along strike.
+        const size_t added = u.all.size() - (u.all.size() - 1) / 3;
+        u.before = u.all;
+        u.section = {u.before[added]};
+        u.before.erase(u.before.begin() + static_cast<std::ptrdiff_t>(added));
+        return u;
+    }();
+    return c;
+}
+
+void BM_model_add_section(benchmark::State& state)
+{
+    const UpdateCase& c = update_case();
+    if (c.all.empty()) {
+        state.SkipWithError("could not build the input");
+        return;
+    }
+    std::optional<contour::RbfModel> model;
+    for (auto _ : state) {
+        state.PauseTiming();
+        auto built = contour::RbfModel::build(c.before);
+        if (!built.ok()) {
+            state.SkipWithError(built.status().message().c_str());
+            return;
+        }
+        model.emplace(std::move(built).value());
+        state.ResumeTiming();
+        const contour::Status status = model->add_polylines(c.section);
+        if (!status.ok()) {
+            state.SkipWithError(status.message().c_str());
+            return;
+        }
+    }
+    const contour::UpdateStats& u = model->stats().last_update;
+    state.counters["constraints"] = static_cast<double>(model->stats().constraints);
+    state.counters["added"] = static_cast<double>(u.constraints_added);
+    state.counters["cells_solved"] = static_cast<double>(u.cells_solved);
+    state.counters["cells_reused"] = static_cast<double>(u.cells_reused);
+    state.counters["incremental"] = u.incremental ? 1 : 0;
+    state.SetLabel("<= 20 % of BM_model_rebuild");
+}
+BENCHMARK(BM_model_add_section)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_model_rebuild(benchmark::State& state)
+{
+    const UpdateCase& c = update_case();
+    if (c.all.empty()) {
+        state.SkipWithError("could not build the input");
+        return;
+    }
+    size_t constraints = 0;
+    for (auto _ : state) {
+        auto built = contour::RbfModel::build(c.all);
+        if (!built.ok()) {
+            state.SkipWithError(built.status().message().c_str());
+            return;
+        }
+        constraints = built->stats().constraints;
+    }
+    state.counters["constraints"] = static_cast<double>(constraints);
+    state.SetLabel("(context)");
+}
+BENCHMARK(BM_model_rebuild)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

@@ -2,6 +2,8 @@
 
 #include "contour/normals/network_bounds.hpp"
 
+#include <sys/resource.h>
+
 #include <chrono>
 
 namespace contour {
@@ -25,6 +27,13 @@ bool report(const ModelPipelineOptions& options, const char* stage, double fract
 }
 
 Status cancelled(const char* stage) { return Status::error(Errc::cancelled, std::string("cancelled during ") + stage); }
+
+double peak_resident_bytes()
+{
+    rusage usage{};
+    if (getrusage(RUSAGE_SELF, &usage) != 0) return 0.0;
+    return static_cast<double>(usage.ru_maxrss) * 1024.0;  // Linux reports kilobytes
+}
 
 }  // namespace
 
@@ -80,6 +89,7 @@ Result<ModelPipelineResult> run_model_pipeline(const std::vector<Polyline3>& pol
         out.mesh = std::move(raw);
     }
     out.seconds.remesh = seconds_since(start);
+    out.peak_resident_bytes = peak_resident_bytes();
     if (!report(options, "remesh", 1.0)) return cancelled("remesh");
     return out;
 }

@@ -45,6 +45,9 @@ struct ModelPipelineResult {
     SimplifyStats simplify;
     double cell_size = 0.0;      // the one used
     StageSeconds seconds;
+    // The process's resident-set high-water mark when the run ended (getrusage), bytes: an
+    // upper bound of the run's peak memory, 0 where the system does not report it.
+    double peak_resident_bytes = 0.0;
 };
 
 // Pins are checked against the polylines (not_found / invalid_argument name them).
