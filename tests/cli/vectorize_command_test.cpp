@@ -32,7 +32,8 @@ std::string slurp(const std::filesystem::path& path)
 CliRun run_contour(const std::string& arguments, const std::filesystem::path& dir)
 {
     const auto out_file = dir / "stdout.txt", err_file = dir / "stderr.txt";
-    const std::string command = std::string(CONTOUR_CLI) + " " + arguments + " >" + out_file.string() + " 2>" + err_file.string();
+    const std::string command =
+        std::string(CONTOUR_CLI) + " " + arguments + " >" + out_file.string() + " 2>" + err_file.string();
     const int status = std::system(command.c_str());
     CliRun run;
     run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -45,7 +46,8 @@ CliRun run_contour(const std::string& arguments, const std::filesystem::path& di
 
 void write_bytes(const std::filesystem::path& path, const std::vector<uint8_t>& bytes)
 {
-    std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+    std::ofstream(path, std::ios::binary)
+        .write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
 }
 
 sketchsim::SimulatedSketch photographed_page()
@@ -59,21 +61,25 @@ sketchsim::SimulatedSketch photographed_page()
 std::string corners_argument(const std::array<Vec2, 4>& c)
 {
     char buffer[256];
-    std::snprintf(buffer, sizeof buffer, "%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f", c[0].x(), c[0].y(), c[1].x(), c[1].y(),
-                  c[2].x(), c[2].y(), c[3].x(), c[3].y());
+    std::snprintf(buffer, sizeof buffer, "%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f", c[0].x(), c[0].y(), c[1].x(),
+                  c[1].y(), c[2].x(), c[2].y(), c[3].x(), c[3].y());
     return buffer;
 }
 
-size_t lines_in(const std::string& text) { return static_cast<size_t>(std::count(text.begin(), text.end(), '\n')); }
+size_t lines_in(const std::string& text)
+{
+    return static_cast<size_t>(std::count(text.begin(), text.end(), '\n'));
+}
 
 TEST(VectorizeCommand, PhotoWithCornersToLinesInPhotoPixels)
 {
     const auto dir = testing::scratch_dir("cli_vectorize_ok");
     const sketchsim::SimulatedSketch sketch = photographed_page();
     write_bytes(dir / "page.jpg", sketch.encoded);
-    const CliRun run = run_contour("vectorize --image " + (dir / "page.jpg").string() + " --out " + (dir / "LINES.csv").string() +
-                                       " --corners " + corners_argument(sketch.page_corners),
-                                   dir);
+    const CliRun run =
+        run_contour("vectorize --image " + (dir / "page.jpg").string() + " --out " + (dir / "LINES.csv").string() +
+                        " --corners " + corners_argument(sketch.page_corners),
+                    dir);
     ASSERT_EQ(run.exit_code, 0) << run.err;
     EXPECT_NE(run.out.find("wrote"), std::string::npos);
     EXPECT_NE(run.out.find("text region:"), std::string::npos);
@@ -90,8 +96,8 @@ TEST(VectorizeCommand, CropRectangle)
     const auto dir = testing::scratch_dir("cli_vectorize_crop");
     const sketchsim::SimulatedSketch sketch = photographed_page();
     write_bytes(dir / "page.jpg", sketch.encoded);
-    const CliRun run = run_contour("vectorize --image " + (dir / "page.jpg").string() + " --out " + (dir / "LINES.csv").string() +
-                                       " --crop 100,80,800,590",
+    const CliRun run = run_contour("vectorize --image " + (dir / "page.jpg").string() + " --out " +
+                                       (dir / "LINES.csv").string() + " --crop 100,80,800,590",
                                    dir);
     ASSERT_EQ(run.exit_code, 0) << run.err;
     Result<std::vector<Polyline2>> lines = io::read_lines_csv((dir / "LINES.csv").string());
@@ -113,7 +119,8 @@ TEST(VectorizeCommand, HelpAndUsageErrors)
         EXPECT_NE(help.out.find(word), std::string::npos) << word;
     EXPECT_EQ(run_contour("vectorize --out x.csv", dir).exit_code, 2);
     EXPECT_EQ(run_contour("vectorize --image a.jpg --out x.csv --crop 1,2,3", dir).exit_code, 2);
-    EXPECT_EQ(run_contour("vectorize --image a.jpg --out x.csv --crop 1,2,3,4 --corners 1,2,3,4,5,6,7,8", dir).exit_code, 2);
+    EXPECT_EQ(
+        run_contour("vectorize --image a.jpg --out x.csv --crop 1,2,3,4 --corners 1,2,3,4,5,6,7,8", dir).exit_code, 2);
     EXPECT_EQ(run_contour("vectorize --image a.jpg --out x.csv --corners 1,2,3,4,5,6,7,nan", dir).exit_code, 2);
     EXPECT_EQ(run_contour("vectorize --image a.jpg --out x.csv --crop 1.5,2,3,4", dir).exit_code, 2);
     EXPECT_EQ(run_contour("vectorize --image a.jpg --out x.csv --bogus 1", dir).exit_code, 2);
@@ -129,15 +136,18 @@ TEST(VectorizeCommand, BadImagesGiveOneLineAndNoOutput)
     write_bytes(dir / "truncated.jpg", truncated);
     write_bytes(dir / "empty.png", {});
     std::ofstream(dir / "notes.jpg") << "polyline_id,x,y\n";
-    std::vector<uint8_t> huge = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n', 0, 0, 0, 13, 'I', 'H', 'D', 'R',
-                                 0, 1, 0x86, 0xA0, 0, 1, 0x86, 0xA0, 8, 2, 0, 0, 0, 0, 0, 0, 0};  // 100000 x 100000
+    std::vector<uint8_t> huge = {
+        0x89, 'P',  'N',  'G', '\r', '\n', 0x1A, '\n', 0, 0, 0, 13, 'I', 'H', 'D', 'R', 0,
+        1,    0x86, 0xA0, 0,   1,    0x86, 0xA0, 8,    2, 0, 0, 0,  0,   0,   0,   0};  // 100000 x 100000
     write_bytes(dir / "huge.png", huge);
     struct Case {
         std::string file, says;
     };
-    for (const Case& c : {Case{"truncated.jpg", "truncated"}, Case{"empty.png", "empty.png"}, Case{"notes.jpg", "notes.jpg"},
-                          Case{"huge.png", "100000 x 100000"}, Case{"missing.jpg", "missing.jpg"}}) {
-        const CliRun run = run_contour("vectorize --image " + (dir / c.file).string() + " --out " + (dir / "LINES.csv").string(), dir);
+    for (const Case& c :
+         {Case{"truncated.jpg", "truncated"}, Case{"empty.png", "empty.png"}, Case{"notes.jpg", "notes.jpg"},
+          Case{"huge.png", "100000 x 100000"}, Case{"missing.jpg", "missing.jpg"}}) {
+        const CliRun run =
+            run_contour("vectorize --image " + (dir / c.file).string() + " --out " + (dir / "LINES.csv").string(), dir);
         EXPECT_EQ(run.exit_code, 1) << c.file << ": " << run.err;
         EXPECT_EQ(lines_in(run.err), 1u) << run.err;
         EXPECT_NE(run.err.find(c.says), std::string::npos) << run.err;
@@ -145,8 +155,8 @@ TEST(VectorizeCommand, BadImagesGiveOneLineAndNoOutput)
     }
     // A good photo with corners outside it.
     write_bytes(dir / "page.jpg", sketch.encoded);
-    const CliRun off = run_contour("vectorize --image " + (dir / "page.jpg").string() + " --out " + (dir / "LINES.csv").string() +
-                                       " --corners 0,0,5000,0,5000,5000,0,5000",
+    const CliRun off = run_contour("vectorize --image " + (dir / "page.jpg").string() + " --out " +
+                                       (dir / "LINES.csv").string() + " --corners 0,0,5000,0,5000,5000,0,5000",
                                    dir);
     EXPECT_EQ(off.exit_code, 1);
     EXPECT_NE(off.err.find("page.jpg"), std::string::npos) << off.err;

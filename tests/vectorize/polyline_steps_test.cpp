@@ -41,7 +41,8 @@ TEST(DouglasPeucker, KeepsEveryPointWithinToleranceWithFewVertices)
 TEST(DouglasPeucker, ClosedRingKeepsItsShape)
 {
     std::vector<Vec2> ring;
-    for (int i = 0; i < 360; ++i) ring.emplace_back(100 + 50 * std::cos(i * M_PI / 180), 100 + 50 * std::sin(i * M_PI / 180));
+    for (int i = 0; i < 360; ++i)
+        ring.emplace_back(100 + 50 * std::cos(i * M_PI / 180), 100 + 50 * std::sin(i * M_PI / 180));
     const std::vector<Vec2> simple = detail::douglas_peucker(ring, true, 0.8);
     EXPECT_GE(simple.size(), 8u);
     EXPECT_LT(simple.size(), 40u);
@@ -51,7 +52,8 @@ TEST(DouglasPeucker, ClosedRingKeepsItsShape)
 TEST(SharpTurnSplit, BreaksAContactThatRunsIntoTheOutline)
 {
     // A gentle contact, then a turn back of 150 degrees along the outline.
-    const detail::Chain joined{{{0, 0}, {50, 5}, {100, 0}, {100 - 60 * std::cos(M_PI / 6), 60 * std::sin(M_PI / 6)}}, false};
+    const detail::Chain joined{{{0, 0}, {50, 5}, {100, 0}, {100 - 60 * std::cos(M_PI / 6), 60 * std::sin(M_PI / 6)}},
+                               false};
     const auto pieces = detail::split_at_sharp_turns(joined, 110.0);
     ASSERT_EQ(pieces.size(), 2u);
     EXPECT_EQ(pieces[0].points.back(), pieces[1].points.front());  // the break point is shared

@@ -26,7 +26,8 @@ cv::Mat sketch_like_binary(int width, int height, uint32_t seed)
         cv::line(m, {uni(-20, width + 20), uni(-20, height + 20)}, {uni(0, width), uni(0, height)}, 255, uni(1, 9),
                  cv::LINE_AA);
     for (int k = 0; k < 6; ++k) cv::circle(m, {uni(0, width), uni(0, height)}, uni(5, 40), 255, uni(1, 6), cv::LINE_AA);
-    for (int k = 0; k < 4; ++k) cv::ellipse(m, {uni(0, width), uni(0, height)}, {uni(3, 30), uni(3, 20)}, uni(0, 180), 0, 360, 255, cv::FILLED);
+    for (int k = 0; k < 4; ++k)
+        cv::ellipse(m, {uni(0, width), uni(0, height)}, {uni(3, 30), uni(3, 20)}, uni(0, 180), 0, 360, 255, cv::FILLED);
     cv::putText(m, "HW 35/047 Qtz-Py", {uni(0, width / 2), uni(20, height)}, cv::FONT_HERSHEY_SIMPLEX, 0.9, 255, 2);
     for (int k = 0; k < 300; ++k) m.at<uint8_t>(uni(0, height - 1), uni(0, width - 1)) = 255;
     cv::threshold(m, m, 127, 255, cv::THRESH_BINARY);
@@ -44,7 +45,8 @@ Image to_binary_image(const cv::Mat& m)
 cv::Mat as_mat(const Image& image)
 {
     cv::Mat m(image.height(), image.width(), CV_8U);
-    for (int y = 0; y < m.rows; ++y) std::memcpy(m.ptr(y), image.data() + y * image.stride(), static_cast<size_t>(m.cols));
+    for (int y = 0; y < m.rows; ++y)
+        std::memcpy(m.ptr(y), image.data() + y * image.stride(), static_cast<size_t>(m.cols));
     return m * 255;
 }
 
@@ -61,8 +63,9 @@ TEST_P(ThinningMatchesXimgproc, PixelForPixel)
     const Case c = GetParam();
     const cv::Mat input = sketch_like_binary(c.width, c.height, c.seed);
     cv::Mat expected;
-    cv::ximgproc::thinning(input, expected,
-                           c.rule == ThinningRule::zhang_suen ? cv::ximgproc::THINNING_ZHANGSUEN : cv::ximgproc::THINNING_GUOHALL);
+    cv::ximgproc::thinning(
+        input, expected,
+        c.rule == ThinningRule::zhang_suen ? cv::ximgproc::THINNING_ZHANGSUEN : cv::ximgproc::THINNING_GUOHALL);
     Image ours = to_binary_image(input);
     ASSERT_TRUE(thin(ours, c.rule).ok());
     cv::Mat diff;
@@ -71,14 +74,15 @@ TEST_P(ThinningMatchesXimgproc, PixelForPixel)
     EXPECT_GT(cv::countNonZero(expected), 100);  // the case has something to thin
 }
 
-INSTANTIATE_TEST_SUITE_P(Sketches, ThinningMatchesXimgproc,
-                         ::testing::Values(Case{ThinningRule::zhang_suen, 320, 240, 1}, Case{ThinningRule::zhang_suen, 401, 157, 2},
-                                           Case{ThinningRule::guo_hall, 320, 240, 3}, Case{ThinningRule::guo_hall, 157, 401, 4},
-                                           Case{ThinningRule::zhang_suen, 640, 480, 5}, Case{ThinningRule::guo_hall, 640, 480, 6}),
-                         [](const ::testing::TestParamInfo<Case>& param) {
-                             return std::string(param.param.rule == ThinningRule::zhang_suen ? "ZhangSuen" : "GuoHall") + "_" +
-                                    std::to_string(param.param.width) + "x" + std::to_string(param.param.height);
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    Sketches, ThinningMatchesXimgproc,
+    ::testing::Values(Case{ThinningRule::zhang_suen, 320, 240, 1}, Case{ThinningRule::zhang_suen, 401, 157, 2},
+                      Case{ThinningRule::guo_hall, 320, 240, 3}, Case{ThinningRule::guo_hall, 157, 401, 4},
+                      Case{ThinningRule::zhang_suen, 640, 480, 5}, Case{ThinningRule::guo_hall, 640, 480, 6}),
+    [](const ::testing::TestParamInfo<Case>& param) {
+        return std::string(param.param.rule == ThinningRule::zhang_suen ? "ZhangSuen" : "GuoHall") + "_" +
+               std::to_string(param.param.width) + "x" + std::to_string(param.param.height);
+    });
 
 TEST(Thinning, TinyAndDegenerateImages)
 {
@@ -121,8 +125,8 @@ TEST(StaircaseRemoval, KeepsConnectivityAndLeavesNoStep)
                 int neighbours = 0;
                 for (int dy = -1; dy <= 1; ++dy)
                     for (int dx = -1; dx <= 1; ++dx) neighbours += (dx || dy) && after.at<uint8_t>(y + dy, x + dx);
-                const bool n = after.at<uint8_t>(y - 1, x), e = after.at<uint8_t>(y, x + 1), s = after.at<uint8_t>(y + 1, x),
-                           w = after.at<uint8_t>(y, x - 1);
+                const bool n = after.at<uint8_t>(y - 1, x), e = after.at<uint8_t>(y, x + 1),
+                           s = after.at<uint8_t>(y + 1, x), w = after.at<uint8_t>(y, x - 1);
                 steps += neighbours == 2 && ((n && e) || (e && s) || (s && w) || (w && n));
             }
         EXPECT_EQ(steps, 0);

@@ -37,7 +37,10 @@ const SimulatedSketch& page(int64_t size, int64_t framing = 0)
     return it->second;
 }
 
-double megapixels(const SimulatedSketch& s) { return s.photo.width() * static_cast<double>(s.photo.height()) / 1e6; }
+double megapixels(const SimulatedSketch& s)
+{
+    return s.photo.width() * static_cast<double>(s.photo.height()) / 1e6;
+}
 
 // The page that fills its photo, thresholded as the pipeline would (Otsu,
 // closing), ink = 255.

@@ -74,7 +74,8 @@ bool parse_numbers(const std::string& text, size_t count, std::vector<double>& o
 
 int run_vectorize_command(const std::vector<std::string>& args)
 {
-    const ParsedOptions options = parse_options(args, {"--image", "--out", "--crop", "--corners"}, {"--image", "--out"});
+    const ParsedOptions options =
+        parse_options(args, {"--image", "--out", "--crop", "--corners"}, {"--image", "--out"});
     if (options.help) {
         std::fputs(kHelp, stdout);
         return 0;
@@ -90,8 +91,8 @@ int run_vectorize_command(const std::vector<std::string>& args)
         for (const double d : v)
             if (d != std::floor(d) || std::abs(d) > 1e9)
                 return usage("--crop takes whole pixels, not '" + options.get("--crop") + "'");
-        crop = CropRegion::rectangle_of(static_cast<int32_t>(v[0]), static_cast<int32_t>(v[1]), static_cast<int32_t>(v[2]),
-                                        static_cast<int32_t>(v[3]));
+        crop = CropRegion::rectangle_of(static_cast<int32_t>(v[0]), static_cast<int32_t>(v[1]),
+                                        static_cast<int32_t>(v[2]), static_cast<int32_t>(v[3]));
     }
     if (options.has("--corners")) {
         if (!parse_numbers(options.get("--corners"), 8, v))
@@ -117,9 +118,10 @@ int run_vectorize_command(const std::vector<std::string>& args)
         cut += line.touches_border;
     }
     const VectorizeStats& s = result->stats;
-    std::printf("vectorize: %zu polylines (%d closed, %d cut by the border); %zu text regions; "
-                "%d specks and %d smudges left out; stroke width %.1f px\n",
-                result->polylines.size(), closed, cut, result->text_regions.size(), s.specks, s.smudges, s.stroke_width);
+    std::printf(
+        "vectorize: %zu polylines (%d closed, %d cut by the border); %zu text regions; "
+        "%d specks and %d smudges left out; stroke width %.1f px\n",
+        result->polylines.size(), closed, cut, result->text_regions.size(), s.specks, s.smudges, s.stroke_width);
     for (const TextRegion& t : result->text_regions)
         std::printf("text region: %.0f,%.0f %.0f,%.0f %.0f,%.0f %.0f,%.0f\n", t.corners[0].x(), t.corners[0].y(),
                     t.corners[1].x(), t.corners[1].y(), t.corners[2].x(), t.corners[2].y(), t.corners[3].x(),

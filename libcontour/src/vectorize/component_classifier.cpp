@@ -70,7 +70,10 @@ std::vector<int32_t> group_glyphs(const InkComponents& c, const std::vector<size
         while (parent[static_cast<size_t>(i)] != i) i = parent[static_cast<size_t>(i)];
         return i;
     };
-    struct Span { double left, right, top, bottom; int32_t index; };
+    struct Span {
+        double left, right, top, bottom;
+        int32_t index;
+    };
     std::vector<Span> spans;
     for (size_t k = 0; k < glyphs.size(); ++k) {
         const ComponentBox& b = c.boxes[glyphs[k]];
@@ -96,7 +99,8 @@ std::vector<SkeletonCounts> count_skeleton(const Image& skeleton, const InkCompo
     // The skeleton lies inside the ink: only the runs need looking at.
     for (int32_t y = 1; y < skeleton.height() - 1; ++y) {
         const uint8_t* row = skeleton.data() + y * stride;
-        for (size_t r = components.row_start[static_cast<size_t>(y)]; r < components.row_start[static_cast<size_t>(y) + 1]; ++r) {
+        for (size_t r = components.row_start[static_cast<size_t>(y)];
+             r < components.row_start[static_cast<size_t>(y) + 1]; ++r) {
             const InkRun& run = components.runs[r];
             SkeletonCounts& c = counts[static_cast<size_t>(run.component)];
             for (int32_t x = std::max(run.begin, 1); x < std::min(run.end, skeleton.width() - 1); ++x) {
@@ -151,8 +155,8 @@ Classification classify_components(const InkComponents& c, const std::vector<Ske
         const bool text = (members[g] >= 2 && complex_members[g] >= 1) || complex_shape(s[i]);
         if (!text) {
             // A lone simple stroke: a short line if long enough, else a speck.
-            result.classes[i] = static_cast<double>(s[i].pixels) >= options.min_line_length ? InkClass::line
-                                                                                          : InkClass::speck;
+            result.classes[i] =
+                static_cast<double>(s[i].pixels) >= options.min_line_length ? InkClass::line : InkClass::speck;
             continue;
         }
         result.classes[i] = InkClass::text;

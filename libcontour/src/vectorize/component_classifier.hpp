@@ -31,7 +31,7 @@ struct InkBox {  // a text region in working-image pixels
 struct Classification {
     std::vector<InkClass> classes;  // per component, [0] is the paper
     std::vector<InkBox> text;
-    double stroke_width = 1.0;      // median over line-sized components
+    double stroke_width = 1.0;  // median over line-sized components
 };
 
 Classification classify_components(const InkComponents& components, const std::vector<SkeletonCounts>& skeleton,

@@ -1,8 +1,8 @@
 // OpenCV translation unit (see opencv_bridge.hpp).
 #include "crop.hpp"
 
-#include "contour/image_io.hpp"
 #include "../opencv_bridge.hpp"
+#include "contour/image_io.hpp"
 
 #include <opencv2/imgproc.hpp>
 
@@ -17,11 +17,11 @@ Status check_rectangle(const ImageView& image, const CropRegion& crop)
     const int64_t right = int64_t{crop.x} + crop.width;
     const int64_t bottom = int64_t{crop.y} + crop.height;
     if (crop.x < 0 || crop.y < 0 || crop.width <= 0 || crop.height <= 0 || right > image.width || bottom > image.height)
-        return Status::error(Errc::invalid_argument,
-                             "crop " + std::to_string(crop.x) + "," + std::to_string(crop.y) + "," +
-                                 std::to_string(crop.width) + "," + std::to_string(crop.height) +
-                                 " does not lie inside the " + std::to_string(image.width) + " x " +
-                                 std::to_string(image.height) + " image");
+        return Status::error(Errc::invalid_argument, "crop " + std::to_string(crop.x) + "," + std::to_string(crop.y) +
+                                                         "," + std::to_string(crop.width) + "," +
+                                                         std::to_string(crop.height) + " does not lie inside the " +
+                                                         std::to_string(image.width) + " x " +
+                                                         std::to_string(image.height) + " image");
     return Status::success();
 }
 
@@ -86,7 +86,10 @@ Result<Drawing> crop_to_gray(const ImageView& image, const CropRegion& crop)
     CT_ASSIGN_OR_RETURN(const Image gray, to_gray(image));
     CT_ASSIGN_OR_RETURN(drawing.gray, Image::allocate(w, h, PixelFormat::gray8));
     CT_RETURN_IF_ERROR(guard_opencv("rectifying the drawing", [&] {
-        const cv::Point2f from[4] = {{0.f, 0.f}, {static_cast<float>(w - 1), 0.f}, {static_cast<float>(w - 1), static_cast<float>(h - 1)}, {0.f, static_cast<float>(h - 1)}};
+        const cv::Point2f from[4] = {{0.f, 0.f},
+                                     {static_cast<float>(w - 1), 0.f},
+                                     {static_cast<float>(w - 1), static_cast<float>(h - 1)},
+                                     {0.f, static_cast<float>(h - 1)}};
         cv::Point2f to[4];
         for (int i = 0; i < 4; ++i) to[i] = cv::Point2f(static_cast<float>(c[i].x()), static_cast<float>(c[i].y()));
         const cv::Mat h_mat = cv::getPerspectiveTransform(from, to);  // working -> input, CV_64F

@@ -12,8 +12,8 @@
 namespace contour::detail {
 
 struct Drawing {
-    Image gray;                  // the working image
-    Eigen::Matrix3d to_input;    // homogeneous map from working to input pixels
+    Image gray;                // the working image
+    Eigen::Matrix3d to_input;  // homogeneous map from working to input pixels
 };
 
 Result<Drawing> crop_to_gray(const ImageView& image, const CropRegion& crop);

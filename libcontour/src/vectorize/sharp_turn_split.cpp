@@ -44,7 +44,9 @@ std::vector<Chain> split_at_sharp_turns(const Chain& chain, double max_turn_degr
     size_t begin = 0;
     cuts.push_back(n - 1);
     for (const size_t c : cuts) {
-        pieces.push_back({std::vector<Vec2>(p.begin() + static_cast<ptrdiff_t>(begin), p.begin() + static_cast<ptrdiff_t>(c) + 1), false});
+        pieces.push_back(
+            {std::vector<Vec2>(p.begin() + static_cast<ptrdiff_t>(begin), p.begin() + static_cast<ptrdiff_t>(c) + 1),
+             false});
         begin = c;
     }
     return pieces;

@@ -15,7 +15,10 @@ constexpr uint8_t kVisited = 2;
 
 class Tracer {
 public:
-    explicit Tracer(Image& skeleton) : px_(skeleton.data()), stride_(skeleton.stride()), w_(skeleton.width()), h_(skeleton.height()) {}
+    explicit Tracer(Image& skeleton)
+        : px_(skeleton.data()), stride_(skeleton.stride()), w_(skeleton.width()), h_(skeleton.height())
+    {
+    }
 
     SkeletonGraph run()
     {
@@ -59,7 +62,8 @@ private:
             for_each_nonzero(px_ + y * stride_, 1, w_ - 1, [&](int32_t x) {
                 const int32_t i = y * static_cast<int32_t>(stride_) + x;
                 const int d = degree(i);
-                if (d == 0) px_[i] = 0;  // a lone pixel is no line
+                if (d == 0)
+                    px_[i] = 0;  // a lone pixel is no line
                 else if (d == 1) {
                     node_of_[i] = static_cast<int32_t>(graph_.nodes.size());
                     graph_.nodes.push_back(position(i));

@@ -84,7 +84,8 @@ std::vector<Chain> prune_spurs_and_join(SkeletonGraph g, double spur_length, dou
         } else {
             // Walk back to where the chain begins, then forward to its end.
             int32_t edge = static_cast<int32_t>(e0), node = first.from;
-            while (passes_through(node) && g.edges[static_cast<size_t>(edge)].from != g.edges[static_cast<size_t>(edge)].to) {
+            while (passes_through(node) &&
+                   g.edges[static_cast<size_t>(edge)].from != g.edges[static_cast<size_t>(edge)].to) {
                 const int32_t next = other_edge(node, edge);
                 if (next == static_cast<int32_t>(e0)) break;  // a cycle of degree-two nodes
                 const SkeletonGraph::Edge& n = g.edges[static_cast<size_t>(next)];

@@ -32,7 +32,7 @@ constexpr bool zhang_suen_deletes(uint32_t code, int sub_iteration)
 constexpr bool guo_hall_deletes(uint32_t code, int sub_iteration)
 {
     auto p = [code](int k) { return static_cast<int>(code >> (k - 2) & 1u); };  // p(2) .. p(9)
-    auto q = [&p](int k) { return 1 - p(k); };  // the complement, !p(k)
+    auto q = [&p](int k) { return 1 - p(k); };                                  // the complement, !p(k)
     const int c = (q(2) & (p(3) | p(4))) + (q(4) & (p(5) | p(6))) + (q(6) & (p(7) | p(8))) + (q(8) & (p(9) | p(2)));
     const int n1 = (p(9) | p(2)) + (p(3) | p(4)) + (p(5) | p(6)) + (p(7) | p(8));
     const int n2 = (p(2) | p(3)) + (p(4) | p(5)) + (p(6) | p(7)) + (p(8) | p(9));

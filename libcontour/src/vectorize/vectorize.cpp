@@ -45,14 +45,14 @@ namespace {
 
 Status check_options(const VectorizeOptions& o)
 {
-    const bool ok = o.background_cell >= 1 && o.bilateral_diameter >= 1 && o.bilateral_diameter <= 31 &&
-                    o.bilateral_sigma_color > 0 && o.bilateral_sigma_space > 0 && o.max_threshold > 0 &&
-                    o.max_threshold <= 255 && o.text_max_size >= 0 && o.min_line_length >= 0 &&
-                    o.smudge_width_ratio > 0 && o.spur_width_ratio >= 0 && o.simplify_tolerance >= 0 &&
-                    o.split_angle_degrees > 0 && o.split_angle_degrees <= 180 && o.border_margin >= 0 &&
-                    std::isfinite(o.bilateral_sigma_color + o.bilateral_sigma_space + o.text_max_size +
-                                  o.min_line_length + o.smudge_width_ratio + o.spur_width_ratio +
-                                  o.simplify_tolerance + o.border_margin);
+    const bool ok =
+        o.background_cell >= 1 && o.bilateral_diameter >= 1 && o.bilateral_diameter <= 31 &&
+        o.bilateral_sigma_color > 0 && o.bilateral_sigma_space > 0 && o.max_threshold > 0 && o.max_threshold <= 255 &&
+        o.text_max_size >= 0 && o.min_line_length >= 0 && o.smudge_width_ratio > 0 && o.spur_width_ratio >= 0 &&
+        o.simplify_tolerance >= 0 && o.split_angle_degrees > 0 && o.split_angle_degrees <= 180 &&
+        o.border_margin >= 0 &&
+        std::isfinite(o.bilateral_sigma_color + o.bilateral_sigma_space + o.text_max_size + o.min_line_length +
+                      o.smudge_width_ratio + o.spur_width_ratio + o.simplify_tolerance + o.border_margin);
     return ok ? Status::success() : Status::error(Errc::invalid_argument, "vectorize options out of range");
 }
 
@@ -99,10 +99,10 @@ Result<VectorizeResult> vectorize_image(const ImageView& image, const CropRegion
 {
     CT_RETURN_IF_ERROR(validate_image(image));
     if (image.width < kMinVectorizeSide || image.height < kMinVectorizeSide)
-        return Status::error(Errc::invalid_argument, "image is " + std::to_string(image.width) + " x " +
-                                                         std::to_string(image.height) + " pixels, too small for a sketch (at least " +
-                                                         std::to_string(kMinVectorizeSide) + " x " +
-                                                         std::to_string(kMinVectorizeSide) + ")");
+        return Status::error(Errc::invalid_argument,
+                             "image is " + std::to_string(image.width) + " x " + std::to_string(image.height) +
+                                 " pixels, too small for a sketch (at least " + std::to_string(kMinVectorizeSide) +
+                                 " x " + std::to_string(kMinVectorizeSide) + ")");
     CT_ASSIGN_OR_RETURN(detail::Drawing drawing, detail::crop_to_gray(image, crop));
     const int32_t w = drawing.gray.width(), h = drawing.gray.height();
     if (w < kMinVectorizeSide || h < kMinVectorizeSide)
@@ -113,7 +113,7 @@ Result<VectorizeResult> vectorize_image(const ImageView& image, const CropRegion
 
     CT_RETURN_IF_ERROR(detail::flatten_illumination(drawing.gray, o.background_cell));
     CT_ASSIGN_OR_RETURN(const Image smooth, detail::bilateral_filter(drawing.gray, o.bilateral_diameter,
-                                                                      o.bilateral_sigma_color, o.bilateral_sigma_space));
+                                                                     o.bilateral_sigma_color, o.bilateral_sigma_space));
     CT_ASSIGN_OR_RETURN(detail::Binarized binary, detail::otsu_threshold(smooth, o.max_threshold));
     CT_RETURN_IF_ERROR(detail::erode_and_dilate_page(binary.ink));
     CT_ASSIGN_OR_RETURN(const detail::InkComponents components, detail::label_ink_components(binary.ink));
@@ -143,7 +143,8 @@ Result<VectorizeResult> vectorize_image(const ImageView& image, const CropRegion
     const std::vector<detail::Chain> chains =
         detail::prune_spurs_and_join(detail::trace_skeleton(skeleton), spur_length, o.min_line_length);
     for (const detail::Chain& chain : chains) {
-        const detail::Chain simple{detail::douglas_peucker(chain.points, chain.closed, o.simplify_tolerance), chain.closed};
+        const detail::Chain simple{detail::douglas_peucker(chain.points, chain.closed, o.simplify_tolerance),
+                                   chain.closed};
         for (const detail::Chain& piece : detail::split_at_sharp_turns(simple, o.split_angle_degrees)) {
             if (!piece.closed && detail::chain_length(piece.points, false) < spur_length) continue;
             Polyline2 line;
@@ -160,8 +161,10 @@ Result<VectorizeResult> vectorize_image(const ImageView& image, const CropRegion
     for (const detail::InkBox& box : classes.text) {
         TextRegion region;
         region.components = box.components;
-        const Vec2 corners[4] = {{box.left, box.top}, {box.right, box.top}, {box.right, box.bottom}, {box.left, box.bottom}};
-        for (int k = 0; k < 4; ++k) region.corners[static_cast<size_t>(k)] = detail::to_input_pixels(drawing.to_input, corners[k]);
+        const Vec2 corners[4] = {
+            {box.left, box.top}, {box.right, box.top}, {box.right, box.bottom}, {box.left, box.bottom}};
+        for (int k = 0; k < 4; ++k)
+            region.corners[static_cast<size_t>(k)] = detail::to_input_pixels(drawing.to_input, corners[k]);
         result.text_regions.push_back(region);
     }
     return result;

@@ -22,7 +22,8 @@ public:
         for (size_t l = 0; l < lines.size(); ++l) {
             const auto& p = lines[l].points;
             const size_t n = p.size();
-            for (size_t i = 0; i + 1 < n + (lines[l].closed ? 1 : 0); ++i) add({p[i], p[(i + 1) % n], static_cast<int32_t>(l)});
+            for (size_t i = 0; i + 1 < n + (lines[l].closed ? 1 : 0); ++i)
+                add({p[i], p[(i + 1) % n], static_cast<int32_t>(l)});
             if (n == 1) add({p[0], p[0], static_cast<int32_t>(l)});
         }
     }
@@ -143,7 +144,8 @@ SketchScore score_sketch(const SimulatedSketch& truth, const std::vector<Polylin
     s.labels = static_cast<int32_t>(truth.labels.size());
     for (const LabelBox& label : truth.labels) {
         const Vec2 centre = 0.25 * (label.corners[0] + label.corners[1] + label.corners[2] + label.corners[3]);
-        s.labels_flagged += std::any_of(text.begin(), text.end(), [&](const TextRegion& r) { return inside(r.corners, centre); });
+        s.labels_flagged +=
+            std::any_of(text.begin(), text.end(), [&](const TextRegion& r) { return inside(r.corners, centre); });
     }
     return s;
 }

@@ -14,24 +14,31 @@ namespace {
 
 using Rng = std::mt19937_64;
 
-double uniform(Rng& rng, double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); }
-int uniform_int(Rng& rng, int a, int b) { return std::uniform_int_distribution<int>(a, b)(rng); }
+double uniform(Rng& rng, double a, double b)
+{
+    return std::uniform_real_distribution<double>(a, b)(rng);
+}
+int uniform_int(Rng& rng, int a, int b)
+{
+    return std::uniform_int_distribution<int>(a, b)(rng);
+}
 
 // Everything drawn on the page, in page pixels, before the photograph.
 struct Page {
-    cv::Mat ink;         // CV_8U coverage of strokes, 0..255 (anti-aliased)
-    cv::Mat keep_out;    // where nothing else may be placed (lines and labels, widened)
+    cv::Mat ink;       // CV_8U coverage of strokes, 0..255 (anti-aliased)
+    cv::Mat keep_out;  // where nothing else may be placed (lines and labels, widened)
     std::vector<Polyline2> lines;
     std::vector<std::pair<std::string, cv::Rect2d>> labels;
     int thickness = 3;
-    double s = 1000;     // the shorter side
+    double s = 1000;  // the shorter side
 };
 
 std::vector<cv::Point> to_cv(const std::vector<Vec2>& pts)
 {
     // 4 fractional bits: sub-pixel placement, as a hand does not draw on a grid.
     std::vector<cv::Point> out;
-    for (const Vec2& p : pts) out.emplace_back(static_cast<int>(std::lround(p.x() * 16)), static_cast<int>(std::lround(p.y() * 16)));
+    for (const Vec2& p : pts)
+        out.emplace_back(static_cast<int>(std::lround(p.x() * 16)), static_cast<int>(std::lround(p.y() * 16)));
     return out;
 }
 
@@ -94,7 +101,8 @@ void draw_face(Rng& rng, Page& page, double cx, double cy, double half_w, double
     for (int k = 0; k < contacts; ++k) {
         const double t = (k + uniform(rng, 0.25, 0.75)) / contacts;
         const double y0 = spring_y + (floor_y - spring_y) * t;
-        const double y1 = std::clamp(y0 + uniform(rng, -0.25, 0.25) * wall_h, spring_y + 0.05 * wall_h, floor_y - 0.05 * wall_h);
+        const double y1 =
+            std::clamp(y0 + uniform(rng, -0.25, 0.25) * wall_h, spring_y + 0.05 * wall_h, floor_y - 0.05 * wall_h);
         draw_line(page, wavy(rng, {cx - half_w, y0}, {cx + half_w, y1}, 0.08 * half_w), false, LineKind::contact);
     }
 }
@@ -105,9 +113,10 @@ void draw_free_contact(Rng& rng, Page& page)
         const Vec2 a(uniform(rng, 0.05, 0.95) * page.ink.cols, uniform(rng, 0.05, 0.95) * page.ink.rows);
         const double angle = uniform(rng, 0, M_PI), len = uniform(rng, 0.2, 0.45) * page.s;
         const Vec2 b = a + len * Vec2(std::cos(angle), std::sin(angle));
-        const cv::Rect box = cv::Rect(cv::Point(static_cast<int>(std::min(a.x(), b.x())), static_cast<int>(std::min(a.y(), b.y()))),
-                                      cv::Point(static_cast<int>(std::max(a.x(), b.x())), static_cast<int>(std::max(a.y(), b.y())))) +
-                             cv::Size(1, 1);
+        const cv::Rect box =
+            cv::Rect(cv::Point(static_cast<int>(std::min(a.x(), b.x())), static_cast<int>(std::min(a.y(), b.y()))),
+                     cv::Point(static_cast<int>(std::max(a.x(), b.x())), static_cast<int>(std::max(a.y(), b.y())))) +
+            cv::Size(1, 1);
         const int pad = static_cast<int>(0.05 * page.s);
         const cv::Rect padded(box.x - pad, box.y - pad, box.width + 2 * pad, box.height + 2 * pad);
         if (!free_at(page, padded)) continue;
@@ -149,9 +158,10 @@ bool place_label(Rng& rng, Page& page, const std::string& text, double height, c
     const cv::Size size = cv::getTextSize(text, font, scale, thickness, &baseline);
     const int pad = thickness + static_cast<int>(0.01 * page.s);
     for (int attempt = 0; attempt < 60; ++attempt) {
-        cv::Point origin = at != nullptr ? *at
-                                         : cv::Point(uniform_int(rng, pad, page.ink.cols - size.width - pad),
-                                                     uniform_int(rng, size.height + pad, page.ink.rows - baseline - pad));
+        cv::Point origin = at != nullptr
+                               ? *at
+                               : cv::Point(uniform_int(rng, pad, page.ink.cols - size.width - pad),
+                                           uniform_int(rng, size.height + pad, page.ink.rows - baseline - pad));
         const cv::Rect box(origin.x - pad, origin.y - size.height - pad, size.width + 2 * pad,
                            size.height + baseline + 2 * pad);
         if (!free_at(page, box)) {
@@ -194,7 +204,8 @@ void draw_specks_and_smudges(Rng& rng, Page& page, const SketchOptions& o, cv::M
     for (int k = 0; k < o.specks; ++k) {
         const int r = std::max(1, static_cast<int>(uniform(rng, 0.0008, 0.0025) * page.s));
         for (int attempt = 0; attempt < 20; ++attempt) {
-            const cv::Point c(uniform_int(rng, 4 * r, page.ink.cols - 4 * r), uniform_int(rng, 4 * r, page.ink.rows - 4 * r));
+            const cv::Point c(uniform_int(rng, 4 * r, page.ink.cols - 4 * r),
+                              uniform_int(rng, 4 * r, page.ink.rows - 4 * r));
             if (!free_at(page, cv::Rect(c.x - 3 * r, c.y - 3 * r, 6 * r, 6 * r))) continue;
             cv::circle(dirt, c, r, cv::Scalar(uniform(rng, 150, 230)), cv::FILLED, cv::LINE_AA);
             break;
@@ -203,11 +214,12 @@ void draw_specks_and_smudges(Rng& rng, Page& page, const SketchOptions& o, cv::M
     for (int k = 0; k < o.smudges; ++k) {
         const int r = static_cast<int>(uniform(rng, 0.025, 0.05) * page.s);
         for (int attempt = 0; attempt < 30; ++attempt) {
-            const cv::Point c(uniform_int(rng, 2 * r, page.ink.cols - 2 * r), uniform_int(rng, 2 * r, page.ink.rows - 2 * r));
+            const cv::Point c(uniform_int(rng, 2 * r, page.ink.cols - 2 * r),
+                              uniform_int(rng, 2 * r, page.ink.rows - 2 * r));
             if (!free_at(page, cv::Rect(c.x - 2 * r, c.y - 2 * r, 4 * r, 4 * r))) continue;
             cv::Mat blob = cv::Mat::zeros(dirt.size(), CV_8U);
-            cv::ellipse(blob, c, cv::Size(r, static_cast<int>(r * uniform(rng, 0.4, 0.9))), uniform(rng, 0, 180), 0, 360,
-                        cv::Scalar(uniform(rng, 120, 200)), cv::FILLED);
+            cv::ellipse(blob, c, cv::Size(r, static_cast<int>(r * uniform(rng, 0.4, 0.9))), uniform(rng, 0, 180), 0,
+                        360, cv::Scalar(uniform(rng, 120, 200)), cv::FILLED);
             cv::GaussianBlur(blob, blob, cv::Size(), r * 0.3);
             cv::max(dirt, blob, dirt);
             cv::rectangle(page.keep_out, cv::Rect(c.x - 2 * r, c.y - 2 * r, 4 * r, 4 * r), cv::Scalar(255), cv::FILLED);
@@ -266,14 +278,16 @@ SimulatedSketch generate_sketch(const SketchOptions& o)
     for (int k = 0; k < free_contacts; ++k) draw_free_contact(rng, page);
     if (o.hatching) draw_hatching(rng, page);
     if (o.scale_bar) draw_scale_bar(rng, page);
-    static const char* const kLabels[] = {"Qtz-Py", "HW 35/047", "FW", "Ore", "Sh 12", "Bx", "Po+Cpy", "Qtz-Carb", "FW 40/052"};
+    static const char* const kLabels[] = {"Qtz-Py", "HW 35/047", "FW",       "Ore",      "Sh 12",
+                                          "Bx",     "Po+Cpy",    "Qtz-Carb", "FW 40/052"};
     for (int k = 0; k < o.labels; ++k)
         place_label(rng, page, kLabels[uniform_int(rng, 0, 8)], uniform(rng, 0.016, 0.026) * page.s);
     cv::Mat dirt = cv::Mat::zeros(o.height, o.width, CV_8U);
     draw_specks_and_smudges(rng, page, o, dirt);
 
     // The page: off-white paper with texture, the grid, graphite or ink.
-    cv::Mat paper(o.height, o.width, CV_32FC3, cv::Scalar(uniform(rng, 225, 240), uniform(rng, 232, 242), uniform(rng, 236, 248)));
+    cv::Mat paper(o.height, o.width, CV_32FC3,
+                  cv::Scalar(uniform(rng, 225, 240), uniform(rng, 232, 242), uniform(rng, 236, 248)));
     cv::Mat texture(o.height / 4 + 1, o.width / 4 + 1, CV_32F);
     cv::randn(texture, 0.0, 6.0);
     cv::resize(texture, texture, paper.size(), 0, 0, cv::INTER_CUBIC);
@@ -291,7 +305,9 @@ SimulatedSketch generate_sketch(const SketchOptions& o)
     }
     cv::Mat coverage;
     page.ink.convertTo(coverage, CV_32F, 1.0 / 255.0);
-    const cv::Scalar ink_colour = o.pencil ? cv::Scalar::all(uniform(rng, 95, 125)) : cv::Scalar(uniform(rng, 40, 90), uniform(rng, 20, 40), uniform(rng, 15, 35));
+    const cv::Scalar ink_colour = o.pencil
+                                      ? cv::Scalar::all(uniform(rng, 95, 125))
+                                      : cv::Scalar(uniform(rng, 40, 90), uniform(rng, 20, 40), uniform(rng, 15, 35));
     if (o.pencil) {  // graphite is grainy: coverage varies from grain to grain
         cv::Mat grain(o.height, o.width, CV_32F);
         cv::randu(grain, 0.75, 1.0);
@@ -306,27 +322,33 @@ SimulatedSketch generate_sketch(const SketchOptions& o)
         const float* dp = dirt_f.ptr<float>(y);
         cv::Vec3f* out = drawn.ptr<cv::Vec3f>(y);
         for (int x = 0; x < o.width; ++x) {
-            cv::Vec3f v = pp[x] * (1.0f - cp[x]) +
-                          cv::Vec3f(static_cast<float>(ink_colour[0]), static_cast<float>(ink_colour[1]), static_cast<float>(ink_colour[2])) * cp[x];
+            cv::Vec3f v =
+                pp[x] * (1.0f - cp[x]) + cv::Vec3f(static_cast<float>(ink_colour[0]), static_cast<float>(ink_colour[1]),
+                                                   static_cast<float>(ink_colour[2])) *
+                                             cp[x];
             out[x] = v * (1.0f - 0.75f * dp[x]);
         }
     }
 
     // The photograph: the page somewhere in the frame, on a dark table.
-    std::array<Vec2, 4> corners = {Vec2(0, 0), Vec2(o.width - 1, 0), Vec2(o.width - 1, o.height - 1), Vec2(0, o.height - 1)};
+    std::array<Vec2, 4> corners = {Vec2(0, 0), Vec2(o.width - 1, 0), Vec2(o.width - 1, o.height - 1),
+                                   Vec2(0, o.height - 1)};
     if (o.perspective > 0) {
         const double inset = 0.04;
         for (size_t k = 0; k < 4; ++k) {
             const Vec2 towards = Vec2(o.width / 2.0, o.height / 2.0) - corners[k];
-            corners[k] += inset * towards * 2.0 +
-                          Vec2(uniform(rng, -1, 1) * o.perspective * o.width, uniform(rng, -1, 1) * o.perspective * o.height) * 0.5;
+            corners[k] += inset * towards * 2.0 + Vec2(uniform(rng, -1, 1) * o.perspective * o.width,
+                                                       uniform(rng, -1, 1) * o.perspective * o.height) *
+                                                      0.5;
             corners[k].x() = std::clamp(corners[k].x(), 1.0, o.width - 2.0);
             corners[k].y() = std::clamp(corners[k].y(), 1.0, o.height - 2.0);
         }
     }
-    const cv::Point2f from[4] = {{0.f, 0.f}, {o.width - 1.f, 0.f}, {o.width - 1.f, o.height - 1.f}, {0.f, o.height - 1.f}};
+    const cv::Point2f from[4] = {
+        {0.f, 0.f}, {o.width - 1.f, 0.f}, {o.width - 1.f, o.height - 1.f}, {0.f, o.height - 1.f}};
     cv::Point2f to[4];
-    for (size_t k = 0; k < 4; ++k) to[k] = cv::Point2f(static_cast<float>(corners[k].x()), static_cast<float>(corners[k].y()));
+    for (size_t k = 0; k < 4; ++k)
+        to[k] = cv::Point2f(static_cast<float>(corners[k].x()), static_cast<float>(corners[k].y()));
     const cv::Matx33d h = cv::getPerspectiveTransform(from, to);
     cv::Mat photo(o.height, o.width, CV_32FC3);
     cv::Mat table(o.height, o.width, CV_32FC3, cv::Scalar(45, 55, 65));
@@ -380,7 +402,8 @@ SimulatedSketch generate_sketch(const SketchOptions& o)
     auto image = Image::allocate(o.width, o.height, PixelFormat::bgr8);
     if (!image.ok()) throw std::runtime_error(image.status().to_string());
     sketch.photo = std::move(*image);
-    for (int y = 0; y < o.height; ++y) std::memcpy(sketch.photo.row(y), photo8.ptr(y), static_cast<size_t>(o.width) * 3);
+    for (int y = 0; y < o.height; ++y)
+        std::memcpy(sketch.photo.row(y), photo8.ptr(y), static_cast<size_t>(o.width) * 3);
 
     for (Polyline2 line : page.lines) {
         for (Vec2& p : line.points) p = apply(h, p);

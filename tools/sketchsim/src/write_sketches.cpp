@@ -33,25 +33,33 @@ int main(int argc, char** argv)
         const std::string name = argv[i];
         char* end = nullptr;
         const long value = std::strtol(argv[i + 1], &end, 10);
-        if (name == "--out") out = argv[i + 1];
-        else if (*end != '\0' || value <= 0) return usage();
-        else if (name == "--count") count = value;
-        else if (name == "--seed") seed = value;
-        else if (name == "--width") width = value;
-        else if (name == "--height") height = value;
-        else return usage();
+        if (name == "--out")
+            out = argv[i + 1];
+        else if (*end != '\0' || value <= 0)
+            return usage();
+        else if (name == "--count")
+            count = value;
+        else if (name == "--seed")
+            seed = value;
+        else if (name == "--width")
+            width = value;
+        else if (name == "--height")
+            height = value;
+        else
+            return usage();
     }
     if (out.empty() || argc % 2 == 0) return usage();
     std::filesystem::create_directories(out);
     for (long k = 0; k < count; ++k) {
-        const auto options = contour::sketchsim::varied_sketch_options(static_cast<uint64_t>(seed + k), static_cast<int32_t>(width),
-                                                                      static_cast<int32_t>(height));
+        const auto options = contour::sketchsim::varied_sketch_options(
+            static_cast<uint64_t>(seed + k), static_cast<int32_t>(width), static_cast<int32_t>(height));
         const contour::sketchsim::SimulatedSketch sketch = contour::sketchsim::generate_sketch(options);
         char stem[64];
         std::snprintf(stem, sizeof stem, "%s/page_%03ld", out.c_str(), k);
         const std::string base = stem;
         std::ofstream(base + (options.jpeg_quality > 0 ? ".jpg" : ".png"), std::ios::binary)
-            .write(reinterpret_cast<const char*>(sketch.encoded.data()), static_cast<std::streamsize>(sketch.encoded.size()));
+            .write(reinterpret_cast<const char*>(sketch.encoded.data()),
+                   static_cast<std::streamsize>(sketch.encoded.size()));
         const contour::Status written = contour::io::write_lines_csv(base + ".lines.csv", sketch.lines);
         if (!written.ok()) {
             std::fprintf(stderr, "sketchsim_write: %s\n", written.to_string().c_str());
@@ -69,7 +77,8 @@ int main(int argc, char** argv)
         }
         std::ofstream corners(base + ".corners.csv");
         corners << "x1,y1,x2,y2,x3,y3,x4,y4\n";
-        for (size_t c = 0; c < 4; ++c) corners << (c ? "," : "") << sketch.page_corners[c].x() << ',' << sketch.page_corners[c].y();
+        for (size_t c = 0; c < 4; ++c)
+            corners << (c ? "," : "") << sketch.page_corners[c].x() << ',' << sketch.page_corners[c].y();
         corners << '\n';
         std::printf("%s: %zu lines, %zu labels\n", base.c_str(), sketch.lines.size(), sketch.labels.size());
     }

@@ -21,20 +21,20 @@ struct SketchOptions {
     uint64_t seed = 1;
     int32_t width = 1600;  // photo size in pixels
     int32_t height = 1200;
-    bool pencil = false;          // graphite (grey, grainy, thinner) instead of ink
-    bool squared_paper = false;   // light-blue grid under the drawing
-    double perspective = 0.0;     // 0: the page fills the photo; up to ~0.08: corner jitter, fraction of the side
-    double light_falloff = 0.0;   // 0..0.6: darkening away from the cap-lamp spot
-    double shadow = 0.0;          // 0..0.5: darkening of one side of a soft edge
-    double blur_sigma = 0.0;      // pixels
-    double noise_sigma = 0.0;     // grey levels
-    int32_t jpeg_quality = 0;     // 0: no JPEG round trip
+    bool pencil = false;         // graphite (grey, grainy, thinner) instead of ink
+    bool squared_paper = false;  // light-blue grid under the drawing
+    double perspective = 0.0;    // 0: the page fills the photo; up to ~0.08: corner jitter, fraction of the side
+    double light_falloff = 0.0;  // 0..0.6: darkening away from the cap-lamp spot
+    double shadow = 0.0;         // 0..0.5: darkening of one side of a soft edge
+    double blur_sigma = 0.0;     // pixels
+    double noise_sigma = 0.0;    // grey levels
+    int32_t jpeg_quality = 0;    // 0: no JPEG round trip
     int32_t labels = 3;
     int32_t specks = 10;
     int32_t smudges = 1;
     bool hatching = true;
     bool scale_bar = true;
-    bool face_outline = true;     // a drift face profile with contacts ending on its walls
+    bool face_outline = true;  // a drift face profile with contacts ending on its walls
 };
 
 // A varied but reproducible member of a test set: seed picks every option.
@@ -46,12 +46,12 @@ struct LabelBox {
 };
 
 struct SimulatedSketch {
-    Image photo;                        // bgr8, as the camera saw it (after the JPEG round trip, if any)
-    std::vector<uint8_t> encoded;       // the JPEG (or, without JPEG, PNG) file's bytes
-    std::vector<Polyline2> lines;       // ground-truth centre lines, kind set
+    Image photo;                   // bgr8, as the camera saw it (after the JPEG round trip, if any)
+    std::vector<uint8_t> encoded;  // the JPEG (or, without JPEG, PNG) file's bytes
+    std::vector<Polyline2> lines;  // ground-truth centre lines, kind set
     std::vector<LabelBox> labels;
-    std::array<Vec2, 4> page_corners{}; // the drawing's corners in the photo, TL, TR, BR, BL
-    double stroke_width = 0.0;          // page pixels
+    std::array<Vec2, 4> page_corners{};  // the drawing's corners in the photo, TL, TR, BR, BL
+    double stroke_width = 0.0;           // page pixels
 };
 
 // Throws std::invalid_argument for sizes below 64 pixels (a tool, not the core).
