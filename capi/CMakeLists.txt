@@ -3,6 +3,7 @@ add_library(contour_capi SHARED
     src/capi_errors.cpp
     src/capi_mesh.cpp
     src/capi_model.cpp
+    src/capi_sketch.cpp
     src/capi_version.cpp
 )
 add_library(contour::contour ALIAS contour_capi)
@@ -20,7 +21,7 @@ target_compile_definitions(contour_capi PRIVATE CONTOUR_BUILDING_CAPI)
 target_compile_options(contour_capi PRIVATE -fno-exceptions)
 # Debug info for the ABI check (tests/capi: abidw/abidiff read the public
 # types from it); only these few translation units carry it.
-set_source_files_properties(src/capi_errors.cpp src/capi_mesh.cpp src/capi_model.cpp src/capi_version.cpp
+set_source_files_properties(src/capi_errors.cpp src/capi_mesh.cpp src/capi_model.cpp src/capi_sketch.cpp src/capi_version.cpp
                             PROPERTIES COMPILE_OPTIONS -g)
 # The core is linked in whole; a version script keeps every symbol but ct_*
 # local, including those of the static C++ runtime pieces it pulls in.

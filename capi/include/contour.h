@@ -88,7 +88,7 @@ typedef struct ct_model_options {
 } ct_model_options;
 
 #define CT_MODEL_OPTIONS_INIT \
-    { (uint32_t)sizeof(ct_model_options), CT_NORMALS_IMPROVED, CT_SURFACE_CLOSED_BODY, 0.0, 0.0, 1.0 / 150.0, 0.25 }
+    { sizeof(ct_model_options), CT_NORMALS_IMPROVED, CT_SURFACE_CLOSED_BODY, 0.0, 0.0, 1.0 / 150.0, 0.25 }
 
 /* Fills *options with the defaults (as CT_MODEL_OPTIONS_INIT). */
 CT_API int ct_model_options_init(ct_model_options *options);
@@ -116,6 +116,11 @@ CT_API int ct_model_add_polyline(ct_model *model, int64_t id, const double *xyz,
 /* CT_ENOTFOUND if there is no such polyline. Its pins go with it. */
 CT_API int ct_model_remove_polyline(ct_model *model, int64_t id);
 CT_API int ct_model_polyline_count(const ct_model *model, size_t *count);
+/* Polyline `index` (0-based, in the order added, < ct_model_polyline_count):
+ * its id, whether it is closed, and its vertices as x, y, z into
+ * xyz[0 .. 3 * capacity); *count as for the buffers below. id and closed may be NULL. */
+CT_API int ct_model_polyline(const ct_model *model, size_t index, int64_t *id, int *closed, double *xyz,
+                             size_t capacity, size_t *count);
 /* Reads a P.csv file (header polyline_id,x,y,z) and adds its polylines. */
 CT_API int ct_model_add_polylines_csv(ct_model *model, const char *path);
 
@@ -146,7 +151,7 @@ typedef struct ct_model_stats {
     double seconds_normals, seconds_solve, seconds_mesh, seconds_remesh;
 } ct_model_stats;
 
-#define CT_MODEL_STATS_INIT { (uint32_t)sizeof(ct_model_stats), 0, 0, 0, 0, 0, 0, 0.0, 0.0, 0.0, 0.0, 0.0 }
+#define CT_MODEL_STATS_INIT { sizeof(ct_model_stats), 0, 0, 0, 0, 0, 0, 0.0, 0.0, 0.0, 0.0, 0.0 }
 
 /* CT_EINVAL if the model was never updated. Set stats->struct_size first. */
 CT_API int ct_model_stats_get(const ct_model *model, ct_model_stats *stats);
@@ -201,6 +206,79 @@ CT_API int ct_mesh_triangles(const ct_mesh *mesh, uint32_t *indices, size_t capa
 /* The extension chooses the format: .ply .obj .stl .dxf .dtm (Surpac). Written atomically. */
 CT_API int ct_mesh_save(const ct_mesh *mesh, const char *path);
 CT_API int ct_mesh_load(const char *path, ct_mesh **out);
+
+/* ------------------------------------------------------------------------
+ * Sketches: 2D polylines in image pixels (x right, y down), vectorized from
+ * a photographed logging sketch or given directly, then georeferenced into
+ * a model's mine grid.
+ * ------------------------------------------------------------------------ */
+
+typedef struct ct_sketch ct_sketch;
+
+/* Pixel formats of ct_vectorize (stable values). */
+#define CT_PIXELS_GRAY8 1
+#define CT_PIXELS_BGR8 2
+#define CT_PIXELS_RGB8 3
+#define CT_PIXELS_BGRA8 4
+
+/* Which part of the photo holds the drawing (ct_vectorize_options.crop). */
+#define CT_CROP_WHOLE 0
+#define CT_CROP_RECTANGLE 1 /* crop_x, crop_y, crop_width, crop_height in pixels */
+#define CT_CROP_CORNERS 2   /* corners: the drawing's top-left, top-right, bottom-right,
+                             * bottom-left in the photo (x, y pairs); rectified first */
+
+typedef struct ct_vectorize_options {
+    uint32_t struct_size;
+    int32_t crop;
+    int32_t crop_x, crop_y, crop_width, crop_height;
+    double corners[8];
+} ct_vectorize_options;
+
+#define CT_VECTORIZE_OPTIONS_INIT \
+    { sizeof(ct_vectorize_options), CT_CROP_WHOLE, 0, 0, 0, 0, { 0, 0, 0, 0, 0, 0, 0, 0 } }
+
+CT_API int ct_vectorize_options_init(ct_vectorize_options *options);
+
+/* Vectorizes an image held by the caller: `height` rows of `width` pixels,
+ * rows `stride` bytes apart, in `format` (CT_PIXELS_*). options may be NULL.
+ * Lettering, specks and smudges are not returned as lines. */
+CT_API int ct_vectorize(const uint8_t *pixels, int32_t width, int32_t height, size_t stride, int32_t format,
+                        const ct_vectorize_options *options, ct_sketch **out);
+/* The same from an image file (PNG, JPEG, BMP); its size is checked before decoding. */
+CT_API int ct_vectorize_file(const char *path, const ct_vectorize_options *options, ct_sketch **out);
+
+/* An empty sketch, for lines that come from elsewhere. */
+CT_API int ct_sketch_create(ct_sketch **out);
+/* NULL is ignored. */
+CT_API void ct_sketch_free(ct_sketch *sketch);
+/* Adds line `id` (unique in the sketch): count vertices of two doubles (x, y)
+ * each, vertex i at xy + i * stride (stride in doubles; 0 means 2). */
+CT_API int ct_sketch_add_line(ct_sketch *sketch, int64_t id, const double *xy, size_t count, size_t stride);
+CT_API int ct_sketch_line_count(const ct_sketch *sketch, size_t *count);
+/* Line `index` (0-based, < ct_sketch_line_count): its id, and its vertices
+ * as x, y pairs into xy[0 .. 2 * capacity); *count as for the model's buffers. */
+CT_API int ct_sketch_line(const ct_sketch *sketch, size_t index, int64_t *id, double *xy, size_t capacity,
+                          size_t *count);
+/* Boxes of the lettering found by ct_vectorize, four corners (x, y pairs,
+ * eight doubles) each; count/capacity (in boxes) as above. */
+CT_API int ct_sketch_text_regions(const ct_sketch *sketch, double *corners, size_t capacity, size_t *count);
+
+typedef struct ct_georef_report {
+    uint32_t struct_size;
+    int32_t polylines_added;
+    int32_t polylines_replaced; /* of an earlier version of the same sketch id */
+    int32_t redundancy;         /* control points beyond the minimum of the fit */
+    double rms;                 /* metres, in-plane residual of the control points */
+} ct_georef_report;
+
+#define CT_GEOREF_REPORT_INIT { sizeof(ct_georef_report), 0, 0, 0, 0.0 }
+
+/* Georeferences the sketch's lines with `description` (the SKETCH.json
+ * format of docs/GEOREF.md, as text) and adds them to the model. Lines of an
+ * earlier version of the same sketch id are replaced, with their pins.
+ * report may be NULL. Nothing is added on failure. */
+CT_API int ct_model_add_sketch(ct_model *model, const ct_sketch *sketch, const char *description,
+                               ct_georef_report *report);
 
 #ifdef __cplusplus
 }

@@ -4,6 +4,7 @@
 #include "contour.h"
 #include "contour/mesh.hpp"
 #include "contour/pipeline/model_pipeline.hpp"
+#include "contour/vectorize/vectorize.hpp"
 
 #include <optional>
 #include <vector>
@@ -20,4 +21,9 @@ struct ct_model {
 
 struct ct_mesh {
     contour::Mesh mesh;
+};
+
+struct ct_sketch {
+    std::vector<contour::Polyline2> lines;
+    std::vector<contour::TextRegion> text_regions;
 };

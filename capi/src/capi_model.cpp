@@ -183,6 +183,22 @@ int ct_model_polyline_count(const ct_model* model, size_t* count)
     return report(Status::success());
 }
 
+int ct_model_polyline(const ct_model* model, size_t index, int64_t* id, int* closed, double* xyz, size_t capacity,
+                      size_t* count)
+{
+    if (model == nullptr) return report(invalid("model is NULL"));
+    if (index >= model->polylines.size())
+        return report(invalid("polyline index " + std::to_string(index) + " is past the model's " +
+                              std::to_string(model->polylines.size()) + " polylines"));
+    const contour::Polyline3& line = model->polylines[index];
+    if (id != nullptr) *id = line.id;
+    if (closed != nullptr) *closed = line.closed ? 1 : 0;
+    return report(fill_buffer(line.points.size(), xyz, capacity, count, "xyz", [&] {
+        for (size_t i = 0; i < line.points.size(); ++i)
+            for (int k = 0; k < 3; ++k) xyz[3 * i + static_cast<size_t>(k)] = line.points[i][k];
+    }));
+}
+
 int ct_model_add_polylines_csv(ct_model* model, const char* path)
 {
     if (model == nullptr || path == nullptr) return report(invalid("model and path must not be NULL"));

@@ -18,6 +18,7 @@ add_test(NAME capi.smoke_from_c COMMAND capi_smoke)
 contour_add_gtest(capi_model_tests PREFIX capi.
   SOURCES
     model_api_test.cpp
+    sketch_api_test.cpp
     ../normals/ellipsoid_sections.cpp
   LIBS contour_capi contour_core)
 
