@@ -177,6 +177,37 @@ TEST_P(ModelOnTrueNormals, MatchesTheTrueSurfaceWhereTheSectionsReach)
     EXPECT_LE(q.hausdorff_percent, 2.0);
 }
 
+// The partition of unity against the exact dense interpolant on the same mine-spaced data, meshed
+// alike: measured 1.1 % apart (RMS 0.10 %), well inside the bounds on the truth; the bounds here
+// leave room for noise in the cells' placement, not for a solver that goes its own way.
+class SolversAgree : public MineSpacedBody {};
+
+TEST_P(SolversAgree, PartitionOfUnityStaysNearTheDenseSurface)
+{
+    std::vector<OrientedPolyline> oriented;
+    for (const auto& s : sampled_) oriented.push_back({s.line, s.true_normals});
+    MarchingCubesOptions cubes;
+    cubes.cell_size = ModelPipelineOptions{}.cell_fraction * diagonal_;
+    std::vector<Mesh> meshes;
+    for (RbfSolver solver : {RbfSolver::dense, RbfSolver::partition_of_unity}) {
+        ModelOptions options;
+        options.solve.solver = solver;
+        Result<RbfModel> model = RbfModel::build(oriented, options);
+        ASSERT_TRUE(model.ok()) << model.status().to_string();
+        Result<Mesh> mesh = marching_cubes(*model, cubes);
+        ASSERT_TRUE(mesh.ok()) << mesh.status().to_string();
+        meshes.push_back(std::move(mesh).value());
+    }
+    DistanceOptions sampling;
+    sampling.spacing = diagonal_ / 300.0;
+    Result<SurfaceDistance> apart = hausdorff_distance(meshes[0], meshes[1], sampling);
+    ASSERT_TRUE(apart.ok()) << apart.status().to_string();
+    const double hausdorff = 100.0 * apart->max / diagonal_, rms = 100.0 * apart->rms / diagonal_;
+    std::printf("%s: dense and partition of unity %.3f %% apart (RMS %.3f %%)\n", GetParam(), hausdorff, rms);
+    EXPECT_LE(hausdorff, 1.5);
+    EXPECT_LE(rms, 0.2);
+}
+
 std::string body_name(const ::testing::TestParamInfo<const char*>& param) { return param.param; }
 
 INSTANTIATE_TEST_SUITE_P(Bodies, ModelOnTrueNormals,
@@ -185,6 +216,8 @@ INSTANTIATE_TEST_SUITE_P(Bodies, ModelOnTrueNormals,
                          body_name);
 INSTANTIATE_TEST_SUITE_P(Bodies, Pipeline,
                          ::testing::Values("ellipsoidal_lens", "folded_vein", "merged_lenses", "bent_lens"), body_name);
+// The smallest body (3 900 constraints) keeps the dense solve within its limit and the test short.
+INSTANTIATE_TEST_SUITE_P(Bodies, SolversAgree, ::testing::Values("bent_lens"), body_name);
 // The thin tabular body misses the Hausdorff bound in the pipeline (2.3 %) but not on its true
 // normals: the estimated normals on the longitudinal section, which grazes the steep plate, are up
 // to 144 degrees off where it crosses a level. Enable when the normals get those right.
