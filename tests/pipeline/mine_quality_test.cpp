@@ -136,9 +136,10 @@ protected:
         Quality q;
         q.rms_percent = 100.0 * std::sqrt(mean_square) / diagonal_;
         q.hausdorff_percent = 100.0 * std::max(from_model->max, from_truth->max) / diagonal_;
-        std::printf("%s, %s: RMS %.3f %%, Hausdorff %.3f %% (model to truth %.3f %%, truth to model %.3f %%) of %.1f m\n",
-                    GetParam(), what, q.rms_percent, q.hausdorff_percent, 100.0 * from_model->max / diagonal_,
-                    100.0 * from_truth->max / diagonal_, diagonal_);
+        std::printf(
+            "%s, %s: RMS %.3f %%, Hausdorff %.3f %% (model to truth %.3f %%, truth to model %.3f %%) of %.1f m\n",
+            GetParam(), what, q.rms_percent, q.hausdorff_percent, 100.0 * from_model->max / diagonal_,
+            100.0 * from_truth->max / diagonal_, diagonal_);
         return q;
     }
 
@@ -208,7 +209,10 @@ TEST_P(SolversAgree, PartitionOfUnityStaysNearTheDenseSurface)
     EXPECT_LE(rms, 0.2);
 }
 
-std::string body_name(const ::testing::TestParamInfo<const char*>& param) { return param.param; }
+std::string body_name(const ::testing::TestParamInfo<const char*>& param)
+{
+    return param.param;
+}
 
 INSTANTIATE_TEST_SUITE_P(Bodies, ModelOnTrueNormals,
                          ::testing::Values("ellipsoidal_lens", "folded_vein", "merged_lenses", "thin_steep_tabular",
