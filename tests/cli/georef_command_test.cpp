@@ -49,7 +49,10 @@ CliRun run_contour(const std::string& arguments, const std::filesystem::path& di
     return run;
 }
 
-void write(const std::filesystem::path& path, const std::string& text) { std::ofstream(path) << text; }
+void write(const std::filesystem::path& path, const std::string& text)
+{
+    std::ofstream(path) << text;
+}
 
 size_t files_in(const std::filesystem::path& dir)
 {
@@ -74,8 +77,14 @@ std::string cat(std::initializer_list<std::string_view> pieces)
     return out;
 }
 
-std::string grid(const Vec3& p) { return cat({"[", num(p.x()), ", ", num(p.y()), ", ", num(p.z()), "]"}); }
-std::string pixel_text(const Vec2& p) { return cat({"[", num(p.x()), ", ", num(p.y()), "]"}); }
+std::string grid(const Vec3& p)
+{
+    return cat({"[", num(p.x()), ", ", num(p.y()), ", ", num(p.z()), "]"});
+}
+std::string pixel_text(const Vec2& p)
+{
+    return cat({"[", num(p.x()), ", ", num(p.y()), "]"});
+}
 
 const Vec3 kLensCentre(520000.0, 6700000.0, 1000.0);
 
@@ -99,11 +108,15 @@ georef::Drift drift_through(const Vec3& station)
 
 std::string drift_json(const georef::Drift& d, const char* size_key, double size)
 {
-    return cat({"\"drift\": {\"station_point\": ", grid(d.station), ", \"azimuth_deg\": 0, \"", size_key, "\": ", num(size), "}"});
+    return cat({"\"drift\": {\"station_point\": ", grid(d.station), ", \"azimuth_deg\": 0, \"", size_key,
+                "\": ", num(size), "}"});
 }
 
 // Sketch metres to pixels: drawn to scale (10 mm per pixel), or photographed at an angle.
-Vec2 to_scale(const Vec2& st) { return {500.0 + st.x() / 0.01, 4000.0 - st.y() / 0.01}; }
+Vec2 to_scale(const Vec2& st)
+{
+    return {500.0 + st.x() / 0.01, 4000.0 - st.y() / 0.01};
+}
 Vec2 oblique_photo(const Vec2& st)
 {
     Eigen::Matrix3d h;
@@ -118,17 +131,17 @@ std::vector<DrawnSketch> lens_sketches()
     lens.centre = kLensCentre;
     std::vector<DrawnSketch> out;
     int64_t sketch_id = 0;
-    auto add = [&](const Polyline3& section, georef::SketchKind kind, const georef::Drift& drift, const std::string& body,
-                   Vec2 (*pixel_of)(const Vec2&)) {
+    auto add = [&](const Polyline3& section, georef::SketchKind kind, const georef::Drift& drift,
+                   const std::string& body, Vec2 (*pixel_of)(const Vec2&)) {
         const georef::SketchFrame frame = *georef::drift_sketch_frame(drift, kind);
         DrawnSketch s;
         s.truth = section;
         s.pixels.id = 0;
         s.pixels.closed = section.closed;
         for (const Vec3& p : section.points) s.pixels.points.push_back(pixel_of(frame.to_sketch(p)));
-        s.json = cat({"{\"sketch_id\": ", std::to_string(sketch_id), ", \"station\": \"L0980-N", std::to_string(sketch_id),
-                      "\", \"kind\": \"", georef::sketch_kind_name(kind), "\",\n", body, ",\n\"polyline_id_offset\": ",
-                      std::to_string(1000 * sketch_id), "}\n"});
+        s.json = cat({"{\"sketch_id\": ", std::to_string(sketch_id), ", \"station\": \"L0980-N",
+                      std::to_string(sketch_id), "\", \"kind\": \"", georef::sketch_kind_name(kind), "\",\n", body,
+                      ",\n\"polyline_id_offset\": ", std::to_string(1000 * sketch_id), "}\n"});
         ++sketch_id;
         out.push_back(std::move(s));
     };
@@ -136,7 +149,8 @@ std::vector<DrawnSketch> lens_sketches()
         const georef::Drift d = drift_through(kLensCentre + Vec3(x + 2.5, -60.0, -30.0));
         add(lens.section(0, x, 60, 1), georef::SketchKind::left_rib, d,
             cat({drift_json(d, "width", 5.0),
-                 ",\n\"scale\": {\"metres_per_pixel\": 0.01, \"reference\": {\"pixel\": [500, 4000], \"sketch\": [0, 0]}}"}),
+                 ",\n\"scale\": {\"metres_per_pixel\": 0.01, \"reference\": {\"pixel\": [500, 4000], \"sketch\": [0, "
+                 "0]}}"}),
             to_scale);
     }
     for (double y : {-10.0, 0.0, 10.0}) {  // faces, placed by three surveyed points each (similarity)
@@ -145,8 +159,8 @@ std::vector<DrawnSketch> lens_sketches()
         const georef::SketchFrame frame = *georef::drift_sketch_frame(d, georef::SketchKind::face);
         std::string points;
         for (const Vec2& st : {Vec2(-30, 2), Vec2(35, 5), Vec2(0, 28)}) {
-            points += cat({points.empty() ? "" : ", ", "{\"pixel\": ", pixel_text(to_scale(st)), ", \"point\": ",
-                           grid(frame.to_grid(st)), "}"});
+            points += cat({points.empty() ? "" : ", ", "{\"pixel\": ", pixel_text(to_scale(st)),
+                           ", \"point\": ", grid(frame.to_grid(st)), "}"});
         }
         add(lens.section(1, y, 60, 1), georef::SketchKind::face, d,
             cat({drift_json(d, "face_distance", d.face_distance), ",\n\"control_points\": [", points, "]"}), to_scale);
@@ -157,8 +171,9 @@ std::vector<DrawnSketch> lens_sketches()
         std::string points;
         int k = 0;
         for (const Vec2& st : {Vec2(-45, 35), Vec2(50, 40), Vec2(45, 85), Vec2(-40, 80), Vec2(5, 60)}) {
-            points += cat({points.empty() ? "" : ", ", "{\"name\": \"B", std::to_string(++k), "\", \"pixel\": ",
-                           pixel_text(oblique_photo(st)), ", \"point\": ", grid(frame.to_grid(st)), "}"});
+            points +=
+                cat({points.empty() ? "" : ", ", "{\"name\": \"B", std::to_string(++k),
+                     "\", \"pixel\": ", pixel_text(oblique_photo(st)), ", \"point\": ", grid(frame.to_grid(st)), "}"});
         }
         add(lens.section(2, z, 60, 1), georef::SketchKind::back, d,
             cat({drift_json(d, "height", 4.5), ",\n\"fit\": \"projective\",\n\"control_points\": [", points, "]"}),
@@ -177,9 +192,8 @@ TEST(GeorefCommand, SketchesOfFacesRibsAndBacksComeBackToTheNanometreAndFeedCont
         const auto out = dir / "P.csv";
         ASSERT_TRUE(io::write_lines_csv(lines.string(), std::span(&s.pixels, 1)).ok());
         write(sketch, s.json);
-        const CliRun run = run_contour("georef --lines " + lines.string() + " --sketch " + sketch.string() + " --out " +
-                                           out.string(),
-                                       dir);
+        const CliRun run = run_contour(
+            "georef --lines " + lines.string() + " --sketch " + sketch.string() + " --out " + out.string(), dir);
         ASSERT_EQ(run.exit_code, 0) << run.err << "\n" << s.json;
         EXPECT_NE(run.out.find("wrote"), std::string::npos);
         Result<std::vector<Polyline3>> placed = io::read_polylines_csv(out.string());
@@ -189,7 +203,8 @@ TEST(GeorefCommand, SketchesOfFacesRibsAndBacksComeBackToTheNanometreAndFeedCont
         EXPECT_TRUE(line.closed);
         ASSERT_EQ(line.points.size(), s.truth.points.size());
         double worst = 0.0;
-        for (size_t i = 0; i < line.points.size(); ++i) worst = std::max(worst, (line.points[i] - s.truth.points[i]).norm());
+        for (size_t i = 0; i < line.points.size(); ++i)
+            worst = std::max(worst, (line.points[i] - s.truth.points[i]).norm());
         EXPECT_LE(worst, 1e-9) << s.json;
         all.push_back(line);
     }
@@ -199,7 +214,8 @@ TEST(GeorefCommand, SketchesOfFacesRibsAndBacksComeBackToTheNanometreAndFeedCont
 
     const auto combined = dir / "ALL.csv";
     ASSERT_TRUE(io::write_polylines_csv(combined.string(), all).ok());
-    const CliRun model = run_contour("model --polylines " + combined.string() + " --out " + (dir / "lens.ply").string(), dir);
+    const CliRun model =
+        run_contour("model --polylines " + combined.string() + " --out " + (dir / "lens.ply").string(), dir);
     ASSERT_EQ(model.exit_code, 0) << model.err;
     Result<Mesh> mesh = load_mesh((dir / "lens.ply").string());
     ASSERT_TRUE(mesh.ok()) << mesh.status().to_string();
@@ -236,15 +252,17 @@ struct BadCase {
 
 std::string face_json(const std::string& placement)
 {
-    return cat({"{\"sketch_id\": 1, \"station\": \"S1\", \"kind\": \"face\",\n"
-                "\"drift\": {\"station_point\": [520000, 6700000, 1000], \"azimuth_deg\": 90, \"face_distance\": 8},\n",
-                placement, "}\n"});
+    return cat(
+        {"{\"sketch_id\": 1, \"station\": \"S1\", \"kind\": \"face\",\n"
+         "\"drift\": {\"station_point\": [520000, 6700000, 1000], \"azimuth_deg\": 90, \"face_distance\": 8},\n",
+         placement, "}\n"});
 }
 
 TEST(GeorefCommand, BadInputIsOneLineNamingTheFileAndLeavesNothing)
 {
     const std::string good_lines = "polyline_id,x,y\n0,10,10\n0,20,30\n";
-    const std::string scale = "\"scale\": {\"metres_per_pixel\": 0.01, \"reference\": {\"pixel\": [0, 0], \"sketch\": [0, 0]}}";
+    const std::string scale =
+        "\"scale\": {\"metres_per_pixel\": 0.01, \"reference\": {\"pixel\": [0, 0], \"sketch\": [0, 0]}}";
     const BadCase cases[] = {
         {"typo", face_json("\"scael\": {}"), good_lines, "SKETCH.json:3:1: unknown key 'scael' in the sketch"},
         {"json", face_json(scale + ",,"), good_lines, "SKETCH.json:3:"},
@@ -253,7 +271,8 @@ TEST(GeorefCommand, BadInputIsOneLineNamingTheFileAndLeavesNothing)
                    " {\"pixel\": [100, 0], \"point\": [520011, 6700001, 1000]}]"),
          good_lines, "SKETCH.json: control point 2 lies"},
         {"too few",
-         face_json("\"fit\": \"projective\", \"control_points\": [{\"pixel\": [0, 0], \"point\": [520008, 6700000, 1000]}]"),
+         face_json(
+             "\"fit\": \"projective\", \"control_points\": [{\"pixel\": [0, 0], \"point\": [520008, 6700000, 1000]}]"),
          good_lines, "SKETCH.json: a projective fit needs at least 4 control points, got 1"},
         {"collinear",
          face_json("\"fit\": \"affine\", \"control_points\": [{\"pixel\": [0, 0], \"point\": [520008, 6700000, 1000]},"

@@ -38,7 +38,8 @@ SketchDescription plane_sketch()
     s.sketch_id = 7;
     s.station = "L1020-RAISE1";
     s.kind = SketchKind::plane;
-    s.plane_points = {kStation + Vec3(1.5, 2.0, 0.25), kStation + Vec3(4.0, -1.0, 0.75), kStation + Vec3(2.0, 1.0, 5.0)};
+    s.plane_points = {kStation + Vec3(1.5, 2.0, 0.25), kStation + Vec3(4.0, -1.0, 0.75),
+                      kStation + Vec3(2.0, 1.0, 5.0)};
     return s;
 }
 
@@ -102,8 +103,8 @@ void expect_round_trip(const SketchDescription& description, const std::vector<V
 std::vector<SketchDescription> every_kind()
 {
     std::vector<SketchDescription> out;
-    for (SketchKind kind : {SketchKind::face, SketchKind::left_rib, SketchKind::right_rib, SketchKind::back,
-                            SketchKind::floor})
+    for (SketchKind kind :
+         {SketchKind::face, SketchKind::left_rib, SketchKind::right_rib, SketchKind::back, SketchKind::floor})
         out.push_back(drift_sketch(kind));
     out.push_back(drift_sketch(SketchKind::back));
     out.back().view = BackView::from_below;

@@ -22,7 +22,8 @@ std::string error_of(const std::string& text)
 
 TEST(JsonParser, ReadsEveryKindOfValueWithPositions)
 {
-    Result<Value> v = parse("{\n  \"a\": [1, -2.5e3, true, false, null],\n  \"b\": {\"c\": \"x\\u00e9\\n\"}\n}", "S.json");
+    Result<Value> v =
+        parse("{\n  \"a\": [1, -2.5e3, true, false, null],\n  \"b\": {\"c\": \"x\\u00e9\\n\"}\n}", "S.json");
     ASSERT_TRUE(v.ok()) << v.status().to_string();
     ASSERT_EQ(v->type, Type::object);
     ASSERT_EQ(v->members.size(), 2u);
@@ -40,7 +41,10 @@ TEST(JsonParser, ReadsEveryKindOfValueWithPositions)
 
 TEST(JsonParser, SurrogatePairsAndRawUtf8AreDecoded)
 {
-    Result<Value> v = parse(R"(["\ud83d\ude00", "caf\u00e9 \u6f22", "rib )" "\xe2\x86\x92" R"( face"])", "S.json");
+    Result<Value> v = parse(R"(["\ud83d\ude00", "caf\u00e9 \u6f22", "rib )"
+                            "\xe2\x86\x92"
+                            R"( face"])",
+                            "S.json");
     ASSERT_TRUE(v.ok()) << v.status().to_string();
     EXPECT_EQ(v->items[0].text, "\xF0\x9F\x98\x80");
     EXPECT_EQ(v->items[2].text, "rib \xE2\x86\x92 face");
@@ -108,7 +112,8 @@ TEST(JsonParser, DeepNestingIsRefusedWithoutRecursingFurther)
     // A million brackets would overflow the stack of a naive reader.
     const std::string deep(1000000, '[');
     EXPECT_EQ(error_of(deep), "S.json:1:33: nested deeper than 32 levels");
-    EXPECT_NE(error_of(std::string(40, '[') + "{\"a\":" + std::string(40, '{')).find("nested deeper"), std::string::npos);
+    EXPECT_NE(error_of(std::string(40, '[') + "{\"a\":" + std::string(40, '{')).find("nested deeper"),
+              std::string::npos);
 }
 
 TEST(JsonParser, ManyKeysAndLongArraysStayLinear)

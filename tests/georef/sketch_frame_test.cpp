@@ -43,9 +43,9 @@ TEST(SketchFrame, FaceOfANorthDriftSeenFromTheDrift)
 {
     const SketchFrame f = frame_of(drift_heading(0.0), SketchKind::face);
     expect_vec(f.origin, kStation + Vec3(0, 12, 0));  // the face's floor centre
-    expect_vec(f.right, kEast);                        // the geologist's right
+    expect_vec(f.right, kEast);                       // the geologist's right
     expect_vec(f.up, kUp);
-    expect_vec(f.normal(), -kNorth);                   // towards the geologist
+    expect_vec(f.normal(), -kNorth);  // towards the geologist
 }
 
 TEST(SketchFrame, RibsOfANorthDriftSeenFromInside)
@@ -66,9 +66,9 @@ TEST(SketchFrame, BackIsAPlanUnlessDrawnFromBelow)
 {
     const SketchFrame plan = frame_of(drift_heading(90.0), SketchKind::back);  // heading east
     expect_vec(plan.origin, kStation + 4.0 * kUp);
-    expect_vec(plan.up, kEast);      // towards the face
-    expect_vec(plan.right, -kNorth); // the right rib of an east drift is south
-    expect_vec(plan.normal(), kUp);  // seen from above
+    expect_vec(plan.up, kEast);       // towards the face
+    expect_vec(plan.right, -kNorth);  // the right rib of an east drift is south
+    expect_vec(plan.normal(), kUp);   // seen from above
 
     const SketchFrame below = frame_of(drift_heading(90.0), SketchKind::back, BackView::from_below);
     expect_vec(below.up, kEast);
@@ -102,8 +102,8 @@ TEST(SketchFrame, FramesAreOrthonormalAtAnyAzimuth)
     for (double azimuth : {0.0, 37.5, 145.0, 270.0, 359.9}) {
         Drift d = drift_heading(azimuth);
         d.plunge_deg = 7.0;
-        for (SketchKind kind : {SketchKind::face, SketchKind::left_rib, SketchKind::right_rib, SketchKind::back,
-                                SketchKind::floor}) {
+        for (SketchKind kind :
+             {SketchKind::face, SketchKind::left_rib, SketchKind::right_rib, SketchKind::back, SketchKind::floor}) {
             const SketchFrame f = frame_of(d, kind);
             EXPECT_NEAR(f.right.norm(), 1.0, 1e-15);
             EXPECT_NEAR(f.up.norm(), 1.0, 1e-15);

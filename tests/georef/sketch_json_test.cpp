@@ -23,7 +23,10 @@ const char kFace[] = R"({
   "polyline_id_offset": 12000
 })";
 
-Result<SketchDescription> parse(const std::string& text) { return parse_sketch_json(text, "SKETCH.json"); }
+Result<SketchDescription> parse(const std::string& text)
+{
+    return parse_sketch_json(text, "SKETCH.json");
+}
 
 std::string error_of(const std::string& text)
 {
@@ -76,7 +79,8 @@ TEST(SketchJson, ARibWithAScaleBarAndASurveyedReference)
 
 TEST(SketchJson, AnObliquePhotoOfABackWithControlPoints)
 {
-    Result<SketchDescription> d = parse(R"({"sketch_id": 4, "station": "L1000-XC03", "kind": "back", "view": "from_below",
+    Result<SketchDescription> d =
+        parse(R"({"sketch_id": 4, "station": "L1000-XC03", "kind": "back", "view": "from_below",
       "drift": {"station_point": [520000, 6700000, 1000], "azimuth_deg": 30, "height": 4.8},
       "fit": "projective", "max_off_plane": 0.2,
       "control_points": [
@@ -111,8 +115,9 @@ TEST(SketchJson, AMisspeltKeyIsAnErrorNotIgnored)
     EXPECT_EQ(error_of(face_with("\"width\"", "\"widht\"")),
               "SKETCH.json:6:36: unknown key 'widht' in drift (known: station_point, azimuth_deg, plunge_deg, "
               "face_distance, width, height)");
-    EXPECT_NE(error_of(face_with("\"polyline_id_offset\"", "\"polyline_offset\"")).find("unknown key 'polyline_offset'"),
-              std::string::npos);
+    EXPECT_NE(
+        error_of(face_with("\"polyline_id_offset\"", "\"polyline_offset\"")).find("unknown key 'polyline_offset'"),
+        std::string::npos);
     EXPECT_NE(error_of(face_with("\"sketch\": [0, 0]", "\"sketch\": [0, 0], \"rotation\": 3"))
                   .find("unknown key 'rotation' in reference"),
               std::string::npos);
@@ -126,13 +131,15 @@ TEST(SketchJson, KeysThatDoNotBelongToTheKindAreRefused)
     EXPECT_NE(error_of(face_with("\"polyline_id_offset\": 12000", "\"fit\": \"affine\""))
                   .find("key 'fit' is for control_points only"),
               std::string::npos);
-    EXPECT_NE(error_of(face_with("\"kind\": \"face\"", "\"kind\": \"plane\"")).find("key 'drift' is for drift sketches"),
-              std::string::npos);
+    EXPECT_NE(
+        error_of(face_with("\"kind\": \"face\"", "\"kind\": \"plane\"")).find("key 'drift' is for drift sketches"),
+        std::string::npos);
 }
 
 TEST(SketchJson, MissingAndWrongValuesAreNamed)
 {
-    EXPECT_EQ(error_of(face_with("\"face_distance\": 12.5, ", "")), "SKETCH.json:5:12: missing key 'face_distance' in drift");
+    EXPECT_EQ(error_of(face_with("\"face_distance\": 12.5, ", "")),
+              "SKETCH.json:5:12: missing key 'face_distance' in drift");
     EXPECT_EQ(error_of(face_with("\"sketch_id\": 12", "\"sketch_id\": 12.5")),
               "SKETCH.json:2:16: sketch_id must be an integer, not 12.5");
     EXPECT_EQ(error_of(face_with("\"sketch_id\": 12", "\"sketch_id\": \"12\"")),
@@ -153,16 +160,18 @@ TEST(SketchJson, MissingAndWrongValuesAreNamed)
 TEST(SketchJson, ExactlyOnePlacement)
 {
     const std::string neither = face_with(
-        "  \"scale\": {\"metres_per_pixel\": 0.005, \"reference\": {\"pixel\": [812, 1500], \"sketch\": [0, 0]}},\n", "");
+        "  \"scale\": {\"metres_per_pixel\": 0.005, \"reference\": {\"pixel\": [812, 1500], \"sketch\": [0, 0]}},\n",
+        "");
     EXPECT_EQ(error_of(neither), "SKETCH.json:1:1: the sketch needs exactly one of 'scale' and 'control_points'");
     EXPECT_NE(error_of(face_with("\"polyline_id_offset\": 12000",
                                  "\"control_points\": [{\"pixel\": [0, 0], \"point\": [520000, 6700000, 1000]}]"))
                   .find("exactly one of 'scale' and 'control_points'"),
               std::string::npos);
-    EXPECT_NE(error_of(face_with("\"metres_per_pixel\": 0.005",
-                                 "\"metres_per_pixel\": 0.005, \"bar\": {\"from\": [0, 0], \"to\": [9, 0], \"metres\": 1}"))
-                  .find("exactly one of 'metres_per_pixel' and 'bar'"),
-              std::string::npos);
+    EXPECT_NE(
+        error_of(face_with("\"metres_per_pixel\": 0.005",
+                           "\"metres_per_pixel\": 0.005, \"bar\": {\"from\": [0, 0], \"to\": [9, 0], \"metres\": 1}"))
+            .find("exactly one of 'metres_per_pixel' and 'bar'"),
+        std::string::npos);
 }
 
 TEST(SketchJson, BadPlanesAndBarsCarryTheirPosition)

@@ -77,8 +77,7 @@ void print_placement(const georef::SketchDescription& sketch, const georef::Geor
     }
     std::printf("placement: %s fit to %zu control points, RMS %.4f m", georef::fit_model_name(sketch.fit),
                 sketch.control_points.size(), placement.rms);
-    if (placement.redundancy == 0)
-        std::printf(" (the minimum number of points: residuals are zero and check nothing)");
+    if (placement.redundancy == 0) std::printf(" (the minimum number of points: residuals are zero and check nothing)");
     std::printf("\n");
     for (size_t i = 0; i < placement.residuals.size(); ++i) {
         const georef::PointResidual& r = placement.residuals[i];

@@ -20,8 +20,9 @@ Status check_on_plane(const SketchFrame& frame, const Vec3& grid, double max_off
     const double off = frame.off_plane(grid);
     if (std::abs(off) > max_off_plane) {
         char text[160];
-        std::snprintf(text, sizeof text, " lies %.3f m off the sketch plane (limit %.3f m): a typo, or the wrong plane?",
-                      off, max_off_plane);
+        std::snprintf(text, sizeof text,
+                      " lies %.3f m off the sketch plane (limit %.3f m): a typo, or the wrong plane?", off,
+                      max_off_plane);
         return Status::error(Errc::invalid_argument, label + text);
     }
     return Status::success();
@@ -41,7 +42,8 @@ Result<Placement> place(const SketchDescription& sketch, const SketchFrame& fram
         const ScalePlacement& scale = *sketch.scale;
         Vec2 st = scale.reference_st;
         if (scale.reference_grid) {
-            CT_RETURN_IF_ERROR(check_on_plane(frame, *scale.reference_grid, sketch.max_off_plane, "the scale's reference point"));
+            CT_RETURN_IF_ERROR(
+                check_on_plane(frame, *scale.reference_grid, sketch.max_off_plane, "the scale's reference point"));
             st = frame.to_sketch(*scale.reference_grid);
             out.residuals.push_back({"reference", 0.0, frame.off_plane(*scale.reference_grid)});
         }
@@ -56,7 +58,8 @@ Result<Placement> place(const SketchDescription& sketch, const SketchFrame& fram
     }
     CT_ASSIGN_OR_RETURN(ImageFit fit, fit_image_to_sketch(points, sketch.fit));
     for (size_t i = 0; i < points.size(); ++i)
-        out.residuals.push_back({sketch.control_points[i].name, fit.residuals[i], frame.off_plane(sketch.control_points[i].grid)});
+        out.residuals.push_back(
+            {sketch.control_points[i].name, fit.residuals[i], frame.off_plane(sketch.control_points[i].grid)});
     out.transform = fit.transform;
     out.rms = fit.rms;
     out.redundancy = fit.redundancy;
@@ -115,7 +118,8 @@ Result<std::vector<Polyline3>> map_lines(const SketchDescription& sketch, const 
             Result<Vec2> st = placement.transform.apply(pixel);
             if (!st.ok()) return st.status().with_context(where);
             const Vec3 point = placement.frame.to_grid(*st);
-            if (!point.allFinite()) return Status::error(Errc::invalid_argument, where + " maps beyond the range of a double");
+            if (!point.allFinite())
+                return Status::error(Errc::invalid_argument, where + " maps beyond the range of a double");
             out.points.push_back(point);
         }
         result.push_back(std::move(out));

@@ -19,9 +19,12 @@ constexpr size_t kMaxControlPoints = 10000;
 int parameter_count(FitModel model)
 {
     switch (model) {
-        case FitModel::similarity: return 4;
-        case FitModel::affine: return 6;
-        case FitModel::projective: return 8;
+        case FitModel::similarity:
+            return 4;
+        case FitModel::affine:
+            return 6;
+        case FitModel::projective:
+            return 8;
     }
     return 0;
 }
@@ -31,11 +34,12 @@ Status check_input(std::span<const ControlPoint> points, FitModel model)
     if (parameter_count(model) == 0) return Status::error(Errc::invalid_argument, "unknown fit model");
     const auto needed = static_cast<size_t>(minimum_control_points(model));
     if (points.size() < needed)
-        return Status::error(Errc::invalid_argument, std::string("a ") + fit_model_name(model) + " fit needs at least " +
-                                                         std::to_string(needed) + " control points, got " +
-                                                         std::to_string(points.size()));
+        return Status::error(Errc::invalid_argument, std::string("a ") + fit_model_name(model) +
+                                                         " fit needs at least " + std::to_string(needed) +
+                                                         " control points, got " + std::to_string(points.size()));
     if (points.size() > kMaxControlPoints)
-        return Status::error(Errc::invalid_argument, "more than " + std::to_string(kMaxControlPoints) + " control points");
+        return Status::error(Errc::invalid_argument,
+                             "more than " + std::to_string(kMaxControlPoints) + " control points");
     for (size_t i = 0; i < points.size(); ++i) {
         if (!points[i].pixel.allFinite() || !points[i].st.allFinite())
             return Status::error(Errc::invalid_argument, "control point " + std::to_string(i + 1) + " is not finite");
@@ -52,9 +56,12 @@ Status check_input(std::span<const ControlPoint> points, FitModel model)
 const char* fit_model_name(FitModel model)
 {
     switch (model) {
-        case FitModel::similarity: return "similarity";
-        case FitModel::affine: return "affine";
-        case FitModel::projective: return "projective";
+        case FitModel::similarity:
+            return "similarity";
+        case FitModel::affine:
+            return "affine";
+        case FitModel::projective:
+            return "projective";
     }
     return "unknown";
 }

@@ -69,8 +69,7 @@ private:
         if (at_end()) return error("unexpected end of the document, expected a value");
         const char c = peek();
         if (c == '{' || c == '[') {
-            if (depth >= kMaxJsonDepth)
-                return error("nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+            if (depth >= kMaxJsonDepth) return error("nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
             return c == '{' ? object(out, depth + 1) : array(out, depth + 1);
         }
         if (c == '"') {
@@ -111,8 +110,9 @@ private:
         std::unordered_map<std::string, int64_t> first_line;
         while (true) {
             skip_space();
-            if (peek() != '"') return at_end() ? error("unexpected end of the document inside an object")
-                                               : error("unexpected " + shown(peek()) + ", expected a key in quotes");
+            if (peek() != '"')
+                return at_end() ? error("unexpected end of the document inside an object")
+                                : error("unexpected " + shown(peek()) + ", expected a key in quotes");
             Member member;
             member.position = where_;
             CT_RETURN_IF_ERROR(string(member.key));
@@ -212,22 +212,41 @@ private:
         const char c = peek();
         const char* simple = nullptr;
         switch (c) {
-            case '"': simple = "\""; break;
-            case '\\': simple = "\\"; break;
-            case '/': simple = "/"; break;
-            case 'b': simple = "\b"; break;
-            case 'f': simple = "\f"; break;
-            case 'n': simple = "\n"; break;
-            case 'r': simple = "\r"; break;
-            case 't': simple = "\t"; break;
-            default: break;
+            case '"':
+                simple = "\"";
+                break;
+            case '\\':
+                simple = "\\";
+                break;
+            case '/':
+                simple = "/";
+                break;
+            case 'b':
+                simple = "\b";
+                break;
+            case 'f':
+                simple = "\f";
+                break;
+            case 'n':
+                simple = "\n";
+                break;
+            case 'r':
+                simple = "\r";
+                break;
+            case 't':
+                simple = "\t";
+                break;
+            default:
+                break;
         }
         if (simple != nullptr) {
             out += simple;
             advance();
             return Status::success();
         }
-        if (c != 'u') return at_end() ? error("unexpected end of the document in a string") : error("unknown escape \\" + std::string(1, c));
+        if (c != 'u')
+            return at_end() ? error("unexpected end of the document in a string")
+                            : error("unknown escape \\" + std::string(1, c));
         advance();
         uint32_t code = 0;
         CT_RETURN_IF_ERROR(hex4(code));
@@ -251,10 +270,20 @@ private:
         int length = 0;
         uint32_t code = 0;
         uint32_t minimum = 0;
-        if (lead >= 0xC2 && lead <= 0xDF) { length = 2; code = lead & 0x1F; minimum = 0x80; }
-        else if (lead >= 0xE0 && lead <= 0xEF) { length = 3; code = lead & 0x0F; minimum = 0x800; }
-        else if (lead >= 0xF0 && lead <= 0xF4) { length = 4; code = lead & 0x07; minimum = 0x10000; }
-        else return error("invalid UTF-8 " + shown(peek()));
+        if (lead >= 0xC2 && lead <= 0xDF) {
+            length = 2;
+            code = lead & 0x1F;
+            minimum = 0x80;
+        } else if (lead >= 0xE0 && lead <= 0xEF) {
+            length = 3;
+            code = lead & 0x0F;
+            minimum = 0x800;
+        } else if (lead >= 0xF0 && lead <= 0xF4) {
+            length = 4;
+            code = lead & 0x07;
+            minimum = 0x10000;
+        } else
+            return error("invalid UTF-8 " + shown(peek()));
         for (int i = 1; i < length; ++i) {
             if (pos_ + static_cast<size_t>(i) >= text_.size()) return error("truncated UTF-8 sequence");
             const auto next = static_cast<unsigned char>(text_[pos_ + static_cast<size_t>(i)]);
@@ -342,12 +371,18 @@ private:
 const char* type_name(Type type)
 {
     switch (type) {
-        case Type::null: return "null";
-        case Type::boolean: return "a boolean";
-        case Type::number: return "a number";
-        case Type::string: return "a string";
-        case Type::array: return "an array";
-        case Type::object: return "an object";
+        case Type::null:
+            return "null";
+        case Type::boolean:
+            return "a boolean";
+        case Type::number:
+            return "a number";
+        case Type::string:
+            return "a string";
+        case Type::array:
+            return "an array";
+        case Type::object:
+            return "an object";
     }
     return "?";
 }

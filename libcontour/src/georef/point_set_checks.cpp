@@ -65,7 +65,8 @@ Status check_no_three_on_a_line(std::span<const Vec2> points, const char* what)
                     return Status::error(Errc::degenerate,
                                          std::string("control points ") + std::to_string(i + 1) + ", " +
                                              std::to_string(j + 1) + " and " + std::to_string(k + 1) + ": their " +
-                                             what + " lie on a line (a projective fit from 4 points needs no 3 on a line)");
+                                             what +
+                                             " lie on a line (a projective fit from 4 points needs no 3 on a line)");
             }
     return Status::success();
 }

@@ -95,17 +95,19 @@ Result<Eigen::Matrix3d> fit_projective(std::span<const Vec2> pixels, std::span<c
         system.row(8).setZero();
     }
     const Eigen::JacobiSVD<Eigen::MatrixXd> svd(system, Eigen::ComputeFullV);
-    const Eigen::VectorXd sigma = svd.singularValues();
+    const Eigen::VectorXd& sigma = svd.singularValues();
     if (!(sigma(7) > 1e-10 * sigma(0)))
         return Status::error(Errc::numerical, "the projective fit is under-determined by these control points");
     Vec9 h = svd.matrixV().col(8);
     // The DLT's sign is arbitrary: choose the one that puts the control points in front (w > 0).
     int in_front = 0;
-    for (const Vec2& p : from.points) in_front += h.segment<3>(6).dot(Eigen::Vector3d(p.x(), p.y(), 1.0)) > 0.0 ? 1 : -1;
+    for (const Vec2& p : from.points)
+        in_front += h.segment<3>(6).dot(Eigen::Vector3d(p.x(), p.y(), 1.0)) > 0.0 ? 1 : -1;
     if (in_front < 0) h = -h;
     if (std::abs(in_front) != static_cast<int>(n))
-        return Status::error(Errc::degenerate, "the projective fit folds the sketch: its horizon runs between the "
-                                               "control points (check for swapped or mistyped points)");
+        return Status::error(Errc::degenerate,
+                             "the projective fit folds the sketch: its horizon runs between the "
+                             "control points (check for swapped or mistyped points)");
     h = refine(h, from.points, to.points);
 
     Eigen::Matrix3d result = to.transform.inverse() * as_matrix(h) * from.transform;

@@ -19,7 +19,7 @@ Result<Eigen::Matrix3d> fit_similarity(std::span<const Vec2> pixels, std::span<c
     const Eigen::Matrix2Xd to_centred = to.colwise() - to.rowwise().mean();
     const Eigen::Matrix2d cross = to_centred * from_centred.transpose();
     const Eigen::JacobiSVD<Eigen::Matrix2d> svd(cross);
-    const Vec2 sigma = svd.singularValues();
+    const Vec2& sigma = svd.singularValues();
     if (cross.determinant() < 0.0 && sigma(1) >= kMirrorCheckSpread * sigma(0))
         return Status::error(Errc::degenerate,
                              "the control points show a mirrored sketch: check the sketch kind and view "

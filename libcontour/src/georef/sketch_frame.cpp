@@ -1,7 +1,7 @@
 #include "contour/georef/sketch_frame.hpp"
 
-#include <array>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -9,16 +9,20 @@
 namespace contour::georef {
 namespace {
 
-constexpr std::array<const char*, 7> kKindNames = {"unknown", "face", "left_rib", "right_rib", "back", "floor", "plane"};
+constexpr std::array<const char*, 7> kKindNames = {"unknown", "face",  "left_rib", "right_rib",
+                                                   "back",    "floor", "plane"};
 
-bool finite(const Vec3& v) { return v.allFinite(); }
+bool finite(const Vec3& v)
+{
+    return v.allFinite();
+}
 
 Status check_size(const char* name, double value, bool needed)
 {
     if (!std::isfinite(value) || value < 0.0 || (needed && value == 0.0))
-        return Status::error(Errc::invalid_argument,
-                             std::string("drift ") + name + " must be a " + (needed ? "positive" : "non-negative") +
-                                 " number of metres, not " + std::to_string(value));
+        return Status::error(Errc::invalid_argument, std::string("drift ") + name + " must be a " +
+                                                         (needed ? "positive" : "non-negative") +
+                                                         " number of metres, not " + std::to_string(value));
     return Status::success();
 }
 
@@ -44,8 +48,9 @@ Result<SketchFrame> drift_sketch_frame(const Drift& drift, SketchKind kind, Back
         return Status::error(Errc::invalid_argument, "drift azimuth must lie in [0, 360] degrees");
     if (!std::isfinite(drift.plunge_deg)) return Status::error(Errc::invalid_argument, "drift plunge is not finite");
     if (std::abs(drift.plunge_deg) > kMaxPlungeDeg)
-        return Status::error(Errc::unsupported, "drift plunge beyond +-60 degrees (a raise or shaft): "
-                                                "describe the sketch as a plane through three surveyed points");
+        return Status::error(Errc::unsupported,
+                             "drift plunge beyond +-60 degrees (a raise or shaft): "
+                             "describe the sketch as a plane through three surveyed points");
     CT_RETURN_IF_ERROR(check_size("face_distance", drift.face_distance, false));
     CT_RETURN_IF_ERROR(check_size("width", drift.width, kind == SketchKind::left_rib || kind == SketchKind::right_rib));
     CT_RETURN_IF_ERROR(check_size("height", drift.height, kind == SketchKind::back));
@@ -84,7 +89,8 @@ Result<SketchFrame> drift_sketch_frame(const Drift& drift, SketchKind kind, Back
 
 Result<SketchFrame> plane_sketch_frame(const Vec3& a, const Vec3& b, const Vec3& c)
 {
-    if (!finite(a) || !finite(b) || !finite(c)) return Status::error(Errc::invalid_argument, "plane point is not finite");
+    if (!finite(a) || !finite(b) || !finite(c))
+        return Status::error(Errc::invalid_argument, "plane point is not finite");
     // Relative to a, so that mine-grid magnitudes never enter the cross products.
     const Vec3 ab = b - a;
     const Vec3 ac = c - a;

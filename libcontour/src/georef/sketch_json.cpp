@@ -20,7 +20,11 @@ using json::Value;
 class Fields {
 public:
     Fields(const Value& object, std::string context, std::string_view file, std::vector<std::string> known)
-        : object_(object), context_(std::move(context)), file_(file), known_(std::move(known)), used_(object.members.size(), false)
+        : object_(object),
+          context_(std::move(context)),
+          file_(file),
+          known_(std::move(known)),
+          used_(object.members.size(), false)
     {
     }
 
@@ -61,7 +65,8 @@ public:
                 if (!list.empty()) list += ", ";
                 list += k;
             }
-            if (!is_known) return error_at(m.position, "unknown key '" + m.key + "' in " + context_ + " (known: " + list + ")");
+            if (!is_known)
+                return error_at(m.position, "unknown key '" + m.key + "' in " + context_ + " (known: " + list + ")");
         }
         return Status::success();
     }
@@ -143,10 +148,12 @@ public:
     {
         CT_RETURN_IF_ERROR(expect(v, Type::array, what));
         if (v.items.size() != static_cast<size_t>(N))
-            return error_at(v, what + " must have " + std::to_string(N) + " numbers, not " + std::to_string(v.items.size()));
+            return error_at(
+                v, what + " must have " + std::to_string(N) + " numbers, not " + std::to_string(v.items.size()));
         Eigen::Matrix<double, N, 1> out;
         for (int i = 0; i < N; ++i) {
-            CT_ASSIGN_OR_RETURN(out(i), number(v.items[static_cast<size_t>(i)], what + " entry " + std::to_string(i + 1)));
+            CT_ASSIGN_OR_RETURN(out(i),
+                                number(v.items[static_cast<size_t>(i)], what + " entry " + std::to_string(i + 1)));
         }
         return out;
     }
@@ -161,7 +168,9 @@ public:
     Status drift(const Value& v, SketchDescription& out) const
     {
         CT_RETURN_IF_ERROR(expect(v, Type::object, "drift"));
-        CT_ASSIGN_OR_RETURN(Fields f, fields(v, "drift", {"station_point", "azimuth_deg", "plunge_deg", "face_distance", "width", "height"}));
+        CT_ASSIGN_OR_RETURN(
+            Fields f,
+            fields(v, "drift", {"station_point", "azimuth_deg", "plunge_deg", "face_distance", "width", "height"}));
         CT_ASSIGN_OR_RETURN(const Value* station, f.require("station_point"));
         CT_ASSIGN_OR_RETURN(out.drift.station, vector<3>(*station, "drift station_point"));
         CT_ASSIGN_OR_RETURN(const Value* azimuth, f.require("azimuth_deg"));
@@ -171,10 +180,10 @@ public:
         }
         // A drift block may be copied between the sketches of one drift: every size is allowed,
         // the one the kind uses is required.
-        const char* needed = out.kind == SketchKind::face   ? "face_distance"
-                             : out.kind == SketchKind::back ? "height"
+        const char* needed = out.kind == SketchKind::face    ? "face_distance"
+                             : out.kind == SketchKind::back  ? "height"
                              : out.kind == SketchKind::floor ? nullptr
-                                                              : "width";
+                                                             : "width";
         if (needed != nullptr) CT_RETURN_IF_ERROR(f.require(needed).status());
         if (const Value* d = f.find("face_distance")) {
             CT_ASSIGN_OR_RETURN(out.drift.face_distance, number(*d, "drift face_distance"));
@@ -194,11 +203,13 @@ public:
     Status plane(const Value& v, SketchDescription& out) const
     {
         CT_RETURN_IF_ERROR(expect(v, Type::array, "plane"));
-        if (v.items.size() != 3) return error_at(v, "plane must list 3 surveyed points, not " + std::to_string(v.items.size()));
+        if (v.items.size() != 3)
+            return error_at(v, "plane must list 3 surveyed points, not " + std::to_string(v.items.size()));
         for (size_t i = 0; i < 3; ++i) {
             CT_ASSIGN_OR_RETURN(out.plane_points[i], vector<3>(v.items[i], "plane point " + std::to_string(i + 1)));
         }
-        if (Result<SketchFrame> frame = plane_sketch_frame(out.plane_points[0], out.plane_points[1], out.plane_points[2]);
+        if (Result<SketchFrame> frame =
+                plane_sketch_frame(out.plane_points[0], out.plane_points[1], out.plane_points[2]);
             !frame.ok())
             return error_at(v, frame.status().message());
         return Status::success();
@@ -238,7 +249,8 @@ public:
         const Value* point = r.find("point");
         const Value* sketch = r.find("sketch");
         if ((point == nullptr) == (sketch == nullptr))
-            return error_at(*reference, "reference needs exactly one of 'point' (mine grid) and 'sketch' (sketch metres)");
+            return error_at(*reference,
+                            "reference needs exactly one of 'point' (mine grid) and 'sketch' (sketch metres)");
         if (point != nullptr) {
             CT_ASSIGN_OR_RETURN(placement.reference_grid, vector<3>(*point, "reference point"));
         } else {
@@ -276,8 +288,9 @@ public:
     Result<SketchDescription> document(const Value& root) const
     {
         CT_RETURN_IF_ERROR(expect(root, Type::object, "the document"));
-        CT_ASSIGN_OR_RETURN(Fields f, fields(root, "the sketch", {"sketch_id", "station", "kind", "view", "drift", "plane", "scale",
-                                               "control_points", "fit", "max_off_plane", "polyline_id_offset"}));
+        CT_ASSIGN_OR_RETURN(Fields f, fields(root, "the sketch",
+                                             {"sketch_id", "station", "kind", "view", "drift", "plane", "scale",
+                                              "control_points", "fit", "max_off_plane", "polyline_id_offset"}));
         SketchDescription out;
         CT_ASSIGN_OR_RETURN(const Value* id, f.require("sketch_id"));
         CT_ASSIGN_OR_RETURN(out.sketch_id, integer(*id, "sketch_id"));
@@ -296,9 +309,12 @@ public:
         if (out.kind == SketchKind::back) {
             if (const Value* view = f.find("view")) {
                 CT_ASSIGN_OR_RETURN(const std::string name, string(*view, "view"));
-                if (name == "plan") out.view = BackView::plan;
-                else if (name == "from_below") out.view = BackView::from_below;
-                else return error_at(*view, "unknown view '" + name + "' (plan, from_below)");
+                if (name == "plan")
+                    out.view = BackView::plan;
+                else if (name == "from_below")
+                    out.view = BackView::from_below;
+                else
+                    return error_at(*view, "unknown view '" + name + "' (plan, from_below)");
             }
         } else {
             CT_RETURN_IF_ERROR(f.refuse("view", "is for back sketches only"));
@@ -324,10 +340,14 @@ public:
             CT_RETURN_IF_ERROR(control_points(*points_value, out));
             if (const Value* fit = f.find("fit")) {
                 CT_ASSIGN_OR_RETURN(const std::string name, string(*fit, "fit"));
-                if (name == "similarity") out.fit = FitModel::similarity;
-                else if (name == "affine") out.fit = FitModel::affine;
-                else if (name == "projective") out.fit = FitModel::projective;
-                else return error_at(*fit, "unknown fit '" + name + "' (similarity, affine, projective)");
+                if (name == "similarity")
+                    out.fit = FitModel::similarity;
+                else if (name == "affine")
+                    out.fit = FitModel::affine;
+                else if (name == "projective")
+                    out.fit = FitModel::projective;
+                else
+                    return error_at(*fit, "unknown fit '" + name + "' (similarity, affine, projective)");
             }
         }
         if (const Value* limit = f.find("max_off_plane")) {
@@ -352,7 +372,8 @@ Result<SketchDescription> parse_sketch_json(std::string_view text, std::string_v
     if (static_cast<int64_t>(text.size()) > kMaxSketchJsonBytes)
         return Status::error(Errc::out_of_memory, std::string(display_name) + ": larger than the limit of " +
                                                       std::to_string(kMaxSketchJsonBytes) + " bytes");
-    if (text.empty()) return Status::error(Errc::parse, std::string(display_name) + ": empty file, expected a JSON object");
+    if (text.empty())
+        return Status::error(Errc::parse, std::string(display_name) + ": empty file, expected a JSON object");
     CT_ASSIGN_OR_RETURN(const Value root, json::parse(text, display_name));
     return Reader(display_name).document(root);
 }

@@ -42,14 +42,14 @@ struct SketchDescription {
     int64_t sketch_id = -1;
     std::string station;  // survey station name, kept in the provenance
     SketchKind kind = SketchKind::unknown;
-    BackView view = BackView::plan;     // back sketches only
-    Drift drift;                        // drift kinds
+    BackView view = BackView::plan;      // back sketches only
+    Drift drift;                         // drift kinds
     std::array<Vec3, 3> plane_points{};  // SketchKind::plane
     // Exactly one of the two placements.
     std::optional<ScalePlacement> scale;
     std::vector<SurveyedPoint> control_points;
     FitModel fit = FitModel::similarity;
-    double max_off_plane = 0.5;  // metres: a surveyed point farther from the plane is refused as a typo
+    double max_off_plane = 0.5;      // metres: a surveyed point farther from the plane is refused as a typo
     int64_t polyline_id_offset = 0;  // added to every LINES.csv id, so several sketches share one P.csv
 };
 
