@@ -193,6 +193,27 @@ TEST(Georeference, ASurveyedPointOffThePlaneIsRefusedByName)
     EXPECT_NE(s.message().find("off the sketch plane"), std::string::npos) << s.message();
 }
 
+TEST(Georeference, ABackDrawnFromBelowButDescribedAsAPlanIsCaughtByTheSimilarity)
+{
+    SketchDescription drawn_from_below = drift_sketch(SketchKind::back);
+    drawn_from_below.view = BackView::from_below;
+    const SketchFrame seen = *sketch_frame(drawn_from_below);
+    SketchDescription described = drawn_from_below;
+    described.view = BackView::plan;
+    for (const Vec3& p : points_on(seen, 5, 9)) {
+        const Vec2 st = seen.to_sketch(p);
+        described.control_points.push_back({"", Vec2(1000 + 200 * st.x(), 2000 - 200 * st.y()), p});
+    }
+    const Status wrong = georeference(described, {}).status();
+    EXPECT_EQ(wrong.code(), Errc::degenerate);
+    EXPECT_NE(wrong.message().find("mirrored sketch: check the sketch kind and view"), std::string::npos)
+        << wrong.message();
+    drawn_from_below.control_points = described.control_points;
+    Result<GeorefResult> right = georeference(drawn_from_below, {});
+    ASSERT_TRUE(right.ok()) << right.status().to_string();
+    EXPECT_LT(right->rms, 1e-9);
+}
+
 TEST(Georeference, EitherAScaleOrControlPoints)
 {
     SketchDescription d = drift_sketch(SketchKind::face);
