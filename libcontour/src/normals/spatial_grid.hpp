@@ -89,23 +89,25 @@ void for_each_overlapping_pair(const std::vector<Eigen::AlignedBox3d>& boxes, co
     }
 }
 
-// Points in cells of the query radius: nearest_within looks at 27 cells.
+// Points in cells twice the query radius: a ball of that radius meets at
+// most two cells an axis, so nearest_within looks at eight, not 27.
 class PointGrid {
 public:
-    PointGrid(double cell, size_t expected) : cell_(cell) { cells_.reserve(expected); }
+    PointGrid(double radius, size_t expected) : cell_(2.0 * radius) { cells_.reserve(expected); }
 
     void insert(const Vec3& p, int32_t index) { cells_[key(cell_of(p, Vec3::Zero(), cell_))].push_back(index); }
 
-    // The lowest-index point within radius of p (radius <= cell), or -1.
+    // The lowest-index point within radius of p (radius at most the one the grid was made for), or -1.
     int32_t nearest_within(const Vec3& p, double radius, const std::vector<Vec3>& points) const
     {
-        const CellCoord c = cell_of(p, Vec3::Zero(), cell_);
+        const CellCoord lo = cell_of(p - Vec3::Constant(radius), Vec3::Zero(), cell_);
+        const CellCoord hi = cell_of(p + Vec3::Constant(radius), Vec3::Zero(), cell_);
         int32_t best = -1;
         double best_distance = radius;
-        for (int32_t dx = -1; dx <= 1; ++dx)
-            for (int32_t dy = -1; dy <= 1; ++dy)
-                for (int32_t dz = -1; dz <= 1; ++dz) {
-                    const auto it = cells_.find(key({c.x + dx, c.y + dy, c.z + dz}));
+        for (int32_t x = lo.x; x <= hi.x; ++x)
+            for (int32_t y = lo.y; y <= hi.y; ++y)
+                for (int32_t z = lo.z; z <= hi.z; ++z) {
+                    const auto it = cells_.find(key({x, y, z}));
                     if (it == cells_.end()) continue;
                     for (int32_t i : it->second) {
                         const double d = (points[static_cast<size_t>(i)] - p).norm();
