@@ -58,6 +58,20 @@ class _PinSuggestion(ctypes.Structure):
                 ("score", ctypes.c_double)]
 
 
+class _VectorizeOptions(ctypes.Structure):
+    _fields_ = [("struct_size", ctypes.c_uint32), ("crop", ctypes.c_int32), ("crop_x", ctypes.c_int32),
+                ("crop_y", ctypes.c_int32), ("crop_width", ctypes.c_int32), ("crop_height", ctypes.c_int32),
+                ("corners", ctypes.c_double * 8)]
+
+
+class _GeorefReport(ctypes.Structure):
+    _fields_ = [("struct_size", ctypes.c_uint32), ("polylines_added", ctypes.c_int32),
+                ("polylines_replaced", ctypes.c_int32), ("redundancy", ctypes.c_int32), ("rms", ctypes.c_double)]
+
+
+PIXELS_GRAY8, PIXELS_BGR8, PIXELS_RGB8, PIXELS_BGRA8 = 1, 2, 3, 4
+_CHANNELS = {PIXELS_GRAY8: 1, PIXELS_BGR8: 3, PIXELS_RGB8: 3, PIXELS_BGRA8: 4}
+
 _PROGRESS = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_void_p, ctypes.c_char_p, ctypes.c_double)
 _LIB = None
 
@@ -87,6 +101,16 @@ def _declare(lib):
         "ct_mesh_vertices": (i, [p, ctypes.POINTER(dbl), sz]),
         "ct_mesh_triangles": (i, [p, ctypes.POINTER(ctypes.c_uint32), sz]),
         "ct_mesh_save": (i, [p, ctypes.c_char_p]), "ct_mesh_load": (i, [ctypes.c_char_p, ctypes.POINTER(p)]),
+        "ct_model_polyline": (i, [p, sz, ctypes.POINTER(i64), ctypes.POINTER(i), ctypes.POINTER(dbl), sz, psz]),
+        "ct_vectorize_options_init": (i, [ctypes.POINTER(_VectorizeOptions)]),
+        "ct_vectorize": (i, [ctypes.c_char_p, i32, i32, sz, i32, ctypes.POINTER(_VectorizeOptions), ctypes.POINTER(p)]),
+        "ct_vectorize_file": (i, [ctypes.c_char_p, ctypes.POINTER(_VectorizeOptions), ctypes.POINTER(p)]),
+        "ct_sketch_create": (i, [ctypes.POINTER(p)]), "ct_sketch_free": (None, [p]),
+        "ct_sketch_add_line": (i, [p, i64, ctypes.POINTER(dbl), sz, sz]),
+        "ct_sketch_line_count": (i, [p, psz]),
+        "ct_sketch_line": (i, [p, sz, ctypes.POINTER(i64), ctypes.POINTER(dbl), sz, psz]),
+        "ct_sketch_text_regions": (i, [p, ctypes.POINTER(dbl), sz, psz]),
+        "ct_model_add_sketch": (i, [p, p, ctypes.c_char_p, ctypes.POINTER(_GeorefReport)]),
     }
     for name, (restype, argtypes) in signatures.items():
         function = getattr(lib, name)
@@ -169,6 +193,89 @@ class Mesh:
         _check(_lib().ct_mesh_save(self._handle, os.fsencode(path)))
 
 
+def _vectorize_options(crop, corners):
+    options = _VectorizeOptions()
+    _check(_lib().ct_vectorize_options_init(ctypes.byref(options)))
+    if crop is not None and corners is not None:
+        raise ValueError("give crop or corners, not both")
+    if crop is not None:
+        options.crop = 1
+        options.crop_x, options.crop_y, options.crop_width, options.crop_height = crop
+    if corners is not None:
+        options.crop = 2
+        for k, value in enumerate(c for corner in corners for c in corner):
+            options.corners[k] = value
+    return options
+
+
+class Sketch:
+    """2D lines in image pixels (x right, y down): vectorized from a photo, or given."""
+
+    def __init__(self, handle=None):
+        if handle is None:
+            handle = ctypes.c_void_p()
+            _check(_lib().ct_sketch_create(ctypes.byref(handle)))
+        self._handle = handle
+
+    @classmethod
+    def vectorize(cls, pixels, width, height, stride=None, pixel_format=PIXELS_GRAY8, crop=None, corners=None):
+        """pixels: bytes of `height` rows, `stride` bytes apart. crop: (x, y, w, h); corners: four (x, y)."""
+        stride = stride if stride is not None else width * _CHANNELS.get(pixel_format, 1)
+        handle = ctypes.c_void_p()
+        options = _vectorize_options(crop, corners)
+        _check(_lib().ct_vectorize(bytes(pixels), width, height, stride, pixel_format, ctypes.byref(options),
+                                   ctypes.byref(handle)))
+        return cls(handle)
+
+    @classmethod
+    def vectorize_file(cls, path, crop=None, corners=None):
+        handle = ctypes.c_void_p()
+        options = _vectorize_options(crop, corners)
+        _check(_lib().ct_vectorize_file(os.fsencode(path), ctypes.byref(options), ctypes.byref(handle)))
+        return cls(handle)
+
+    def close(self):
+        if getattr(self, "_handle", None):
+            _lib().ct_sketch_free(self._handle)
+            self._handle = None
+
+    __del__ = close
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+    def add_line(self, line_id, points):
+        flat = [float(c) for p in points for c in p]
+        if len(flat) != 2 * len(points):
+            raise ValueError("every point needs two coordinates")
+        buffer = (ctypes.c_double * max(len(flat), 1))(*flat)
+        _check(_lib().ct_sketch_add_line(self._handle, line_id, buffer, len(points), 0))
+
+    def lines(self):
+        """[(id, [(x, y), ...]), ...]; a closed line ends where it starts."""
+        lib, count = _lib(), ctypes.c_size_t()
+        _check(lib.ct_sketch_line_count(self._handle, ctypes.byref(count)))
+        out = []
+        for index in range(count.value):
+            line_id, n = ctypes.c_int64(), ctypes.c_size_t()
+            _check(lib.ct_sketch_line(self._handle, index, ctypes.byref(line_id), None, 0, ctypes.byref(n)))
+            buffer = (ctypes.c_double * (2 * max(n.value, 1)))()
+            _check(lib.ct_sketch_line(self._handle, index, ctypes.byref(line_id), buffer, n.value, ctypes.byref(n)))
+            out.append((line_id.value, [(buffer[2 * k], buffer[2 * k + 1]) for k in range(n.value)]))
+        return out
+
+    def text_regions(self):
+        """The lettering ct_vectorize flagged: four (x, y) corners a box."""
+        lib, count = _lib(), ctypes.c_size_t()
+        _check(lib.ct_sketch_text_regions(self._handle, None, 0, ctypes.byref(count)))
+        buffer = (ctypes.c_double * (8 * max(count.value, 1)))()
+        _check(lib.ct_sketch_text_regions(self._handle, buffer, count.value, ctypes.byref(count)))
+        return [[(buffer[8 * r + 2 * c], buffer[8 * r + 2 * c + 1]) for c in range(4)] for r in range(count.value)]
+
+
 class Model:
     """Polylines, pins and the orebody model built from them (ct_model)."""
 
@@ -201,6 +308,26 @@ class Model:
             raise ValueError("every point needs three coordinates")
         buffer = (ctypes.c_double * max(len(flat), 1))(*flat)
         _check(_lib().ct_model_add_polyline(self._handle, polyline_id, buffer, len(points), 0, 1 if closed else 0))
+
+    def polylines(self):
+        """[(id, closed, [(x, y, z), ...]), ...] in the order they were added."""
+        lib, result = _lib(), []
+        for index in range(len(self)):
+            line_id, closed, n = ctypes.c_int64(), ctypes.c_int(), ctypes.c_size_t()
+            _check(lib.ct_model_polyline(self._handle, index, ctypes.byref(line_id), ctypes.byref(closed), None, 0,
+                                         ctypes.byref(n)))
+            buffer = (ctypes.c_double * (3 * max(n.value, 1)))()
+            _check(lib.ct_model_polyline(self._handle, index, None, None, buffer, n.value, ctypes.byref(n)))
+            result.append((line_id.value, bool(closed.value),
+                           [(buffer[3 * k], buffer[3 * k + 1], buffer[3 * k + 2]) for k in range(n.value)]))
+        return result
+
+    def add_sketch(self, sketch, description):
+        """Georeferences a Sketch with a SKETCH.json description (text) into the model; returns the report."""
+        report = _GeorefReport()
+        report.struct_size = ctypes.sizeof(_GeorefReport)
+        _check(_lib().ct_model_add_sketch(self._handle, sketch._handle, description.encode(), ctypes.byref(report)))
+        return {name: getattr(report, name) for name, _ in _GeorefReport._fields_ if name != "struct_size"}
 
     def remove_polyline(self, polyline_id):
         _check(_lib().ct_model_remove_polyline(self._handle, polyline_id))
