@@ -54,9 +54,9 @@ int main(int argc, char** argv)
         const auto options = contour::sketchsim::varied_sketch_options(
             static_cast<uint64_t>(seed + k), static_cast<int32_t>(width), static_cast<int32_t>(height));
         const contour::sketchsim::SimulatedSketch sketch = contour::sketchsim::generate_sketch(options);
-        char stem[64];
-        std::snprintf(stem, sizeof stem, "%s/page_%03ld", out.c_str(), k);
-        const std::string base = stem;
+        char name[32];
+        std::snprintf(name, sizeof name, "page_%03ld", k);
+        const std::string base = (std::filesystem::path(out) / name).string();
         std::ofstream(base + (options.jpeg_quality > 0 ? ".jpg" : ".png"), std::ios::binary)
             .write(reinterpret_cast<const char*>(sketch.encoded.data()),
                    static_cast<std::streamsize>(sketch.encoded.size()));
