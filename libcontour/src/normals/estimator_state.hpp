@@ -30,6 +30,17 @@ struct ComponentState {
     double margin = 0.0;               // |global sign score| when not anchored
 };
 
+// A piece's control variables and the signs its normals stand for now
+// (piece_signs times piece_flip), flat, so that re-orienting a large
+// component compares signs without visiting every piece's vectors.
+// count -1: not kept (a pin among the controls, more than kMaxControls, or stale).
+struct PieceSignature {
+    static constexpr size_t kMaxControls = 2;
+    int32_t variable[kMaxControls] = {-1, -1};
+    int8_t sign[kMaxControls] = {0, 0};
+    int8_t count = -1;
+};
+
 struct EstimatorState {
     NormalOptions options;
     std::vector<Polyline3> input;
@@ -55,6 +66,7 @@ struct EstimatorState {
     std::vector<std::vector<Vec3>> piece_normals;
     std::vector<std::vector<int8_t>> piece_signs;
     std::vector<int8_t> piece_flip;
+    std::vector<PieceSignature> piece_signature;
     std::vector<ComponentState> components;
 
     std::vector<int32_t> parent;

@@ -54,6 +54,7 @@ void build_piece(EstimatorState& s, int32_t piece)
     controls = piece_controls(s.net, piece, s.node_estimates, pins, s.frames[static_cast<size_t>(piece)],
                               s.piece_variable(piece));
     s.piece_signs[static_cast<size_t>(piece)].clear();  // controls changed: interpolate afresh
+    s.piece_signature[static_cast<size_t>(piece)].count = -1;
     std::vector<Relation>& relations = s.piece_relations[static_cast<size_t>(piece)];
     relations.clear();
     auto relate = [&](const Control& x, const Control& y, int32_t order) {
@@ -174,10 +175,27 @@ void interpolate_component(EstimatorState& s, int32_t component)
     const PinLookup pins = s.pin_lookup();
     std::vector<Control> oriented;
     for (int32_t piece : c.pieces) {
+        PieceSignature& signature = s.piece_signature[static_cast<size_t>(piece)];
+        int8_t& flip = s.piece_flip[static_cast<size_t>(piece)];
+        // The common case, from one flat array: unchanged, or all signs flipped.
+        if (signature.count >= 0) {
+            bool same = true;
+            bool negated = signature.count > 0;
+            for (int8_t k = 0; k < signature.count; ++k) {
+                const int8_t sign = s.outcome.sign[static_cast<size_t>(signature.variable[k])];
+                same = same && signature.sign[k] == sign;
+                negated = negated && signature.sign[k] == -sign;
+            }
+            if (same) continue;
+            if (negated) {
+                flip = static_cast<int8_t>(-flip);
+                for (int8_t k = 0; k < signature.count; ++k) signature.sign[k] = static_cast<int8_t>(-signature.sign[k]);
+                continue;
+            }
+        }
         const auto& controls = s.controls[static_cast<size_t>(piece)];
         std::vector<int8_t>& before = s.piece_signs[static_cast<size_t>(piece)];
         std::vector<Vec3>& normals = s.piece_normals[static_cast<size_t>(piece)];
-        int8_t& flip = s.piece_flip[static_cast<size_t>(piece)];
         // Compare with the signs the normals stand for now (before times flip).
         bool same = before.size() == controls.size() && !normals.empty();
         bool negated = same && !controls.empty() && !has_pin_control(controls);
@@ -186,19 +204,27 @@ void interpolate_component(EstimatorState& s, int32_t component)
             same = same && before[k] * flip == sign;
             negated = negated && before[k] * flip == -sign;
         }
-        if (same) continue;
         if (negated) {
             flip = static_cast<int8_t>(-flip);
-            continue;
+        } else if (!same) {
+            oriented = controls;
+            before.resize(controls.size());
+            for (size_t k = 0; k < oriented.size(); ++k) {
+                before[k] = s.outcome.sign[static_cast<size_t>(s.variable_of(controls[k], component))];
+                oriented[k].code *= before[k];
+            }
+            interpolate_piece(s.net, piece, oriented, s.frames[static_cast<size_t>(piece)], pins, normals);
+            flip = 1;
         }
-        oriented = controls;
-        before.resize(controls.size());
-        for (size_t k = 0; k < oriented.size(); ++k) {
-            before[k] = s.outcome.sign[static_cast<size_t>(s.variable_of(controls[k], component))];
-            oriented[k].code *= before[k];
+        // Pieces with a pin, or more controls than the signature holds, keep the slow path.
+        signature.count = -1;
+        if (controls.size() <= PieceSignature::kMaxControls && !has_pin_control(controls) && !normals.empty()) {
+            signature.count = static_cast<int8_t>(controls.size());
+            for (size_t k = 0; k < controls.size(); ++k) {
+                signature.variable[k] = s.variable_of(controls[k], component);
+                signature.sign[k] = static_cast<int8_t>(before[k] * flip);
+            }
         }
-        interpolate_piece(s.net, piece, oriented, s.frames[static_cast<size_t>(piece)], pins, normals);
-        flip = 1;
     }
 }
 
@@ -249,7 +275,15 @@ bool settle_weak_clusters(EstimatorState& s, int32_t component, const std::vecto
     if (!weak_links) return false;
     // Pieces by cluster (the cluster of their first control), and each cluster's strongest weak link.
     std::vector<std::pair<int32_t, int32_t>> piece_roots;  // (root, piece)
+    piece_roots.reserve(c.pieces.size());
     for (int32_t piece : c.pieces) {
+        // The flat signature when it is kept: the controls themselves are a cache miss a piece.
+        const PieceSignature& signature = s.piece_signature[static_cast<size_t>(piece)];
+        if (signature.count == 0) continue;
+        if (signature.count > 0) {
+            piece_roots.emplace_back(find(signature.variable[0]), piece);
+            continue;
+        }
         const auto& controls = s.controls[static_cast<size_t>(piece)];
         if (controls.empty()) continue;
         piece_roots.emplace_back(find(s.variable_of(controls.front(), component)), piece);
@@ -333,7 +367,11 @@ void orient_component(EstimatorState& s, int32_t component)
         c.margin = std::abs(score);
         if (score < 0.0) {
             for (int32_t v : variables) s.outcome.sign[static_cast<size_t>(v)] = static_cast<int8_t>(-s.outcome.sign[static_cast<size_t>(v)]);
-            for (int32_t piece : c.pieces) s.piece_flip[static_cast<size_t>(piece)] = static_cast<int8_t>(-s.piece_flip[static_cast<size_t>(piece)]);
+            for (int32_t piece : c.pieces) {
+                s.piece_flip[static_cast<size_t>(piece)] = static_cast<int8_t>(-s.piece_flip[static_cast<size_t>(piece)]);
+                PieceSignature& signature = s.piece_signature[static_cast<size_t>(piece)];
+                for (int8_t k = 0; k < signature.count; ++k) signature.sign[k] = static_cast<int8_t>(-signature.sign[k]);
+            }
         }
     }
     if (s.improved && settle_weak_clusters(s, component, variables)) interpolate_component(s, component);
@@ -547,6 +585,7 @@ Result<NormalEstimator> NormalEstimator::create(std::vector<Polyline3> polylines
     s.piece_normals.assign(s.net.pieces.size(), {});
     s.piece_signs.assign(s.net.pieces.size(), {});
     s.piece_flip.assign(s.net.pieces.size(), 1);
+    s.piece_signature.assign(s.net.pieces.size(), {});
     s.components.assign(static_cast<size_t>(s.net.component_count), {});
     for (int32_t p = 0; p < static_cast<int32_t>(s.net.pieces.size()); ++p) {
         ComponentState& c = s.components[static_cast<size_t>(s.net.component_of_piece[static_cast<size_t>(p)])];
