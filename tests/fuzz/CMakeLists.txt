@@ -49,3 +49,13 @@ contour_add_fuzzer(polyline_csv SOURCE polyline_csv_fuzzer.cpp MAX_LEN 65536 LIB
 contour_add_fuzzer(lines_csv SOURCE lines_csv_fuzzer.cpp MAX_LEN 65536 LIBS contour_core)
 contour_add_fuzzer(pins_csv SOURCE pins_csv_fuzzer.cpp MAX_LEN 65536 LIBS contour_core)
 contour_add_fuzzer(normals_csv SOURCE normals_csv_fuzzer.cpp MAX_LEN 65536 LIBS contour_core)
+contour_add_fuzzer(ply SOURCE ply_fuzzer.cpp MAX_LEN 65536 LIBS contour_core)
+contour_add_fuzzer(obj SOURCE obj_fuzzer.cpp MAX_LEN 65536 LIBS contour_core)
+contour_add_fuzzer(stl SOURCE stl_fuzzer.cpp MAX_LEN 65536 LIBS contour_core)
+contour_add_fuzzer(dxf SOURCE dxf_fuzzer.cpp MAX_LEN 65536 LIBS contour_core)
+contour_add_fuzzer(surpac SOURCE surpac_fuzzer.cpp MAX_LEN 65536 LIBS contour_core)
+contour_add_fuzzer(image_header SOURCE image_header_fuzzer.cpp MAX_LEN 1048576 LIBS contour_core)
+contour_add_fuzzer(image_decode SOURCE image_decode_fuzzer.cpp MAX_LEN 1048576 LIBS contour_core)
+contour_add_fuzzer(sketch_json SOURCE sketch_json_fuzzer.cpp MAX_LEN 65536 LIBS contour_core)
+# A C API program of a few hundred calls needs far less than 4 KiB.
+contour_add_fuzzer(capi SOURCE capi_fuzzer.cpp MAX_LEN 4096 LIBS contour_capi)

@@ -12,7 +12,7 @@ if(MODE STREQUAL "run")
   file(COPY ${inputs} DESTINATION "${WORK}/corpus")
   execute_process(COMMAND "${FUZZER}" -max_total_time=${SECONDS} -rss_limit_mb=2048 -max_len=${MAX_LEN}
                           -timeout=10 -print_final_stats=1 "-artifact_prefix=${WORK}/" "${WORK}/corpus"
-                  RESULT_VARIABLE result)
+                  WORKING_DIRECTORY "${WORK}" RESULT_VARIABLE result)
 elseif(MODE STREQUAL "replay")
   execute_process(COMMAND "${FUZZER}" ${inputs} RESULT_VARIABLE result)
 else()
