@@ -208,10 +208,12 @@ TEST(ImageFit, AProjectiveFitWhoseHorizonCrossesThePointsIsRefused)
     EXPECT_NE(s.message().find("horizon"), std::string::npos) << s.message();
 }
 
-TEST(ImageFit, NonFiniteControlPointsAreRefused)
+TEST(ImageFit, NonFiniteOrHugeControlPointsAreRefused)
 {
     std::vector<ControlPoint> cps = control_points(affine_pixel_from_st(), survey_points(4, 2));
     cps[2].st.x() = NAN;
+    EXPECT_EQ(fit_image_to_sketch(cps, FitModel::affine).status().code(), Errc::invalid_argument);
+    cps[2].st.x() = 1e200;  // finite, but its square would overflow the fit
     EXPECT_EQ(fit_image_to_sketch(cps, FitModel::affine).status().code(), Errc::invalid_argument);
 }
 

@@ -130,6 +130,8 @@ TEST(SketchFrame, BadDriftsAreRefused)
     d = drift_heading(10.0);
     d.station.y() = NAN;
     EXPECT_EQ(drift_sketch_frame(d, SketchKind::face).status().code(), Errc::invalid_argument);
+    d.station.y() = 1e300;
+    EXPECT_EQ(drift_sketch_frame(d, SketchKind::face).status().code(), Errc::invalid_argument);
     EXPECT_EQ(drift_sketch_frame(drift_heading(0.0), SketchKind::plane).status().code(), Errc::invalid_argument);
 }
 

@@ -16,7 +16,8 @@ std::string point_label(const SurveyedPoint& p, size_t index)
 
 Status check_on_plane(const SketchFrame& frame, const Vec3& grid, double max_off_plane, const std::string& label)
 {
-    if (!grid.allFinite()) return Status::error(Errc::invalid_argument, label + " is not finite");
+    if (!grid.allFinite() || grid.cwiseAbs().maxCoeff() > kMaxGridCoordinate)
+        return Status::error(Errc::invalid_argument, label + " is not finite or beyond 1e9 m");
     const double off = frame.off_plane(grid);
     if (std::abs(off) > max_off_plane) {
         char text[160];

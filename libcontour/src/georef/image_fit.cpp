@@ -43,6 +43,10 @@ Status check_input(std::span<const ControlPoint> points, FitModel model)
     for (size_t i = 0; i < points.size(); ++i) {
         if (!points[i].pixel.allFinite() || !points[i].st.allFinite())
             return Status::error(Errc::invalid_argument, "control point " + std::to_string(i + 1) + " is not finite");
+        if (points[i].pixel.cwiseAbs().maxCoeff() > kMaxFitCoordinate ||
+            points[i].st.cwiseAbs().maxCoeff() > kMaxFitCoordinate)
+            return Status::error(Errc::invalid_argument,
+                                 "control point " + std::to_string(i + 1) + " lies beyond 1e9 pixels or metres");
         for (size_t j = 0; j < i; ++j)
             if (points[j].pixel == points[i].pixel)
                 return Status::error(Errc::degenerate, "control points " + std::to_string(j + 1) + " and " +

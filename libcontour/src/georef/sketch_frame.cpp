@@ -14,7 +14,7 @@ constexpr std::array<const char*, 7> kKindNames = {"unknown", "face",  "left_rib
 
 bool finite(const Vec3& v)
 {
-    return v.allFinite();
+    return v.allFinite() && v.cwiseAbs().maxCoeff() <= kMaxGridCoordinate;
 }
 
 Status check_size(const char* name, double value, bool needed)
@@ -43,7 +43,8 @@ std::optional<SketchKind> sketch_kind_from_name(std::string_view name)
 
 Result<SketchFrame> drift_sketch_frame(const Drift& drift, SketchKind kind, BackView view)
 {
-    if (!finite(drift.station)) return Status::error(Errc::invalid_argument, "drift station is not finite");
+    if (!finite(drift.station))
+        return Status::error(Errc::invalid_argument, "drift station is not finite or beyond 1e9 m");
     if (!std::isfinite(drift.azimuth_deg) || drift.azimuth_deg < 0.0 || drift.azimuth_deg > 360.0)
         return Status::error(Errc::invalid_argument, "drift azimuth must lie in [0, 360] degrees");
     if (!std::isfinite(drift.plunge_deg)) return Status::error(Errc::invalid_argument, "drift plunge is not finite");
@@ -90,7 +91,7 @@ Result<SketchFrame> drift_sketch_frame(const Drift& drift, SketchKind kind, Back
 Result<SketchFrame> plane_sketch_frame(const Vec3& a, const Vec3& b, const Vec3& c)
 {
     if (!finite(a) || !finite(b) || !finite(c))
-        return Status::error(Errc::invalid_argument, "plane point is not finite");
+        return Status::error(Errc::invalid_argument, "plane point is not finite or beyond 1e9 m");
     // Relative to a, so that mine-grid magnitudes never enter the cross products.
     const Vec3 ab = b - a;
     const Vec3 ac = c - a;

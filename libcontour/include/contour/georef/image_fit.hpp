@@ -27,6 +27,10 @@ int minimum_control_points(FitModel model);
 // the spread along it counts as lying on a line.
 inline constexpr double kMinSpreadRatio = 1e-3;
 
+// Control-point pixels and sketch metres beyond this are refused: no sketch is
+// that large, and squares of such numbers in the fits stay far from overflow.
+inline constexpr double kMaxFitCoordinate = 1e9;
+
 // The map as a 3x3 matrix on homogeneous pixels: (s, t, w) = H (x, y, 1),
 // scaled so that w > 0 on the control points (w = 1 for similarity and affine).
 class ImageToSketch {
@@ -69,7 +73,8 @@ struct ImageFit {
 // pixels, pixels or surveyed points on a line (affine, projective) or all in one
 // spot (similarity), 3 of 4 projective points on a line, a similarity that would
 // have to mirror the sketch, a projective fit whose horizon crosses the points,
-// a singular solve (Errc::numerical), non-finite input (Errc::invalid_argument).
+// a singular solve (Errc::numerical), non-finite input or coordinates beyond
+// kMaxFitCoordinate (Errc::invalid_argument).
 Result<ImageFit> fit_image_to_sketch(std::span<const ControlPoint> points, FitModel model);
 
 }  // namespace contour::georef

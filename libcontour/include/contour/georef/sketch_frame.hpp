@@ -53,6 +53,10 @@ inline constexpr double kMaxPlungeDeg = 60.0;
 // its longest side) span no plane to trust.
 inline constexpr double kMinPlaneFlatness = 1e-3;
 
+// Mine-grid coordinates beyond this (metres) are refused: every grid on Earth
+// fits, and differences of such numbers keep micrometres.
+inline constexpr double kMaxGridCoordinate = 1e9;
+
 struct SketchFrame {
     Vec3 origin = Vec3::Zero();  // absolute mine grid; all arithmetic below is relative to it
     Vec3 right = Vec3::UnitX();
@@ -68,12 +72,13 @@ struct SketchFrame {
     double off_plane(const Vec3& p) const { return (p - origin).dot(normal()); }
 };
 
-// Errc::invalid_argument for non-finite values, an azimuth outside [0, 360],
+// Errc::invalid_argument for non-finite values or a station beyond
+// kMaxGridCoordinate, an azimuth outside [0, 360],
 // a negative or (where the kind needs it) zero size, a kind that is not a drift
 // surface; Errc::unsupported for |plunge| > kMaxPlungeDeg.
 Result<SketchFrame> drift_sketch_frame(const Drift& drift, SketchKind kind, BackView view = BackView::plan);
 
-// Errc::invalid_argument for non-finite points, Errc::degenerate when they
+// Errc::invalid_argument for non-finite points or beyond kMaxGridCoordinate, Errc::degenerate when they
 // coincide or lie on a line (flatter than kMinPlaneFlatness).
 Result<SketchFrame> plane_sketch_frame(const Vec3& a, const Vec3& b, const Vec3& c);
 
