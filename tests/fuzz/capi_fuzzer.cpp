@@ -1,7 +1,7 @@
 // The C API (capi/include/contour.h): the fuzz bytes are a little program of
 // ct_* calls on one model: add polylines (mine-like rings, or raw doubles with
 // NaN and huge values, odd strides, NULL buffers), remove them, pin and unpin,
-// update with a progress callback that may cancel, and read everything back
+// update (cancelled before the solve, see on_progress), and read everything back
 // into heap buffers of exactly the size claimed, so that ASan sees any write
 // past a capacity or a struct_size. Nothing may crash, every call returns CT_OK
 // or a published error, and a failure is what ct_last_error_code() reports.
@@ -136,9 +136,14 @@ struct Progress {
     int calls_left;  // 0: never cancel
 };
 
+// Under ASan, UBSan and coverage one full update of two small rings takes
+// seconds (the RBF solve), too slow to fuzz: every update is cancelled when
+// the solve starts, if the fuzz bytes have not cancelled it earlier, so the
+// normals run in full and the cancellation path is taken every time.
 int on_progress(void* user, const char* stage, double fraction) {
     FUZZ_CHECK(stage != nullptr);
     FUZZ_CHECK(fraction >= 0.0 && fraction <= 1.0);
+    if (std::strcmp(stage, "normals") != 0) return 0;
     auto* progress = static_cast<Progress*>(user);
     if (progress->calls_left == 0) return 1;
     return --progress->calls_left > 0 ? 1 : 0;
@@ -146,8 +151,9 @@ int on_progress(void* user, const char* stage, double fraction) {
 
 void update(ct_model* model, Bytes& in) {
     Progress progress{in.u8() % 6};
-    const int status = ct_model_update(model, in.u8() % 4 == 0 ? nullptr : on_progress, &progress);
+    const int status = ct_model_update(model, on_progress, &progress);
     check_status(status);
+    FUZZ_CHECK(status != CT_OK);
 }
 
 // count/capacity reads into a buffer of exactly `capacity` elements.
