@@ -1,7 +1,9 @@
 // The checks every mesh reader's harness makes on what the reader accepted:
 // indices in range and normals the right size (what every consumer relies
 // on), the topology checks run on it without crashing, and a mesh that
-// validate_mesh accepts encodes and reads back with the same triangles.
+// validate_mesh accepts encodes and reads back with the same triangles
+// (STL: at most as many, since its reader merges corners that float
+// coordinates relative to a new origin can make identical).
 #pragma once
 
 #include "contour/mesh.hpp"
@@ -21,14 +23,20 @@ inline void check_decoded_mesh(const Mesh& mesh) {
 }
 
 // encode: Mesh -> Result<std::string>; decode: (std::string_view, name) -> Result<Mesh>.
+enum class Triangles { same, at_most };
+
 template <typename Encode, typename Decode>
-void check_round_trip(const Mesh& mesh, Encode encode, Decode decode) {
+void check_round_trip(const Mesh& mesh, Encode encode, Decode decode, Triangles expect = Triangles::same) {
     if (!validate_mesh(mesh).ok()) return;
     auto bytes = encode(mesh);
     if (!bytes.ok()) return;
     auto again = decode(*bytes, std::string("encoded"));
     FUZZ_CHECK(again.ok());
-    FUZZ_CHECK(again->triangles.size() == mesh.triangles.size());
+    if (expect == Triangles::same) {
+        FUZZ_CHECK(again->triangles.size() == mesh.triangles.size());
+    } else {
+        FUZZ_CHECK(again->triangles.size() <= mesh.triangles.size());
+    }
     check_decoded_mesh(*again);
 }
 

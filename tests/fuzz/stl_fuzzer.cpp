@@ -8,6 +8,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (!mesh.ok()) return 0;
     contour::fuzz::check_decoded_mesh(*mesh);
     contour::fuzz::check_round_trip(*mesh, [](const contour::Mesh& m) { return contour::encode_stl(m); },
-                                    [](std::string_view bytes, const std::string& name) { return contour::decode_stl(bytes, name); });
+                                    [](std::string_view bytes, const std::string& name) { return contour::decode_stl(bytes, name); },
+                                    contour::fuzz::Triangles::at_most);
     return 0;
 }
