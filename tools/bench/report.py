@@ -16,6 +16,15 @@ TARGETS = [
     ("BM_normals_scaling", "normals, growth with the node count", "near-linear; 100 000 nodes < 1 s"),
     ("BM_normals_repin_10k/read_result:0", "re-estimation after one pin, 10 000-node network", "< 1 ms"),
     ("BM_normals_repin_10k/read_result:1", "the same, plus reading every normal back", "(context)"),
+    ("BM_pipeline_paper_size", "normals + solve + mesh + remesh at the paper's size, cell 1/150 of the diagonal",
+     "<= 0.5 s"),
+    ("BM_pipeline_ten_times", "the same with ten times the data", "<= 5 s"),
+    ("BM_model_add_section", "the implicit model after adding one section", "<= 20 % of BM_model_rebuild"),
+    ("BM_model_rebuild", "the implicit model rebuilt from scratch", "(context)"),
+    ("BM_vectorize_photo", "a whole 12 MP photo to polylines", "<= 0.5 s"),
+    ("BM_decode_and_vectorize", "the same from the JPEG bytes", "(context)"),
+    ("BM_thinning_ours", "thinning a 12 MP page", ">= 10x faster than BM_thinning_ximgproc"),
+    ("BM_thinning_ximgproc", "OpenCV 4.6 ximgproc::thinning on the same page", "(baseline)"),
 ]
 
 
@@ -66,7 +75,9 @@ def main():
         for b in data["benchmarks"]:
             if b.get("aggregate_name", "median") != "median":
                 continue
-            counters = {k: v for k, v in b.items() if k in ("nodes", "pieces", "polylines", "megapixels")}
+            counters = {k: v for k, v in b.items()
+                        if k in ("nodes", "pieces", "polylines", "constraints", "triangles", "megapixels",
+                                 "peak_rss_MiB")}
             rows.append((b["run_name"] if "run_name" in b else b["name"], to_ns(b["real_time"], b["time_unit"]),
                          to_ns(b["cpu_time"], b["time_unit"]), counters))
     print("# Benchmarks\n")
@@ -77,7 +88,7 @@ def main():
     print("|---|---:|---:|---|---|")
     for name, wall, cpu, counters in rows:
         target = next((t for prefix, _, t in TARGETS if name.startswith(prefix)), "")
-        size = ", ".join(f"{k} {v:,.0f}" for k, v in counters.items())
+        size = ", ".join(f"{k} {v:,.1f}" if k == "megapixels" else f"{k} {v:,.0f}" for k, v in counters.items())
         print(f"| `{name}` | {fmt_time(wall)} | {fmt_time(cpu)} | {size} | {target} |")
     print("\nWhat each row answers:\n")
     for prefix, what, target in TARGETS:
