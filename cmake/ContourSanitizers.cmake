@@ -10,5 +10,9 @@ if(CONTOUR_SANITIZE)
   # the target's own link options and so wins over them.
   if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     link_libraries("$<$<STREQUAL:$<TARGET_PROPERTY:TYPE>,SHARED_LIBRARY>:-Wl,-z,undefs>")
+    # A C program linked by the C driver gets no C++ UBSan runtime, which the C
+    # ABI library's instrumented C++ needs: link it (and libstdc++) everywhere.
+    add_link_options(-fsanitize-link-c++-runtime)
+    link_libraries(stdc++)
   endif()
 endif()
