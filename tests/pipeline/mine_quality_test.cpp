@@ -143,7 +143,7 @@ protected:
         return q;
     }
 
-    const synth::MineSectionOptions layout_;
+    const synth::MineSectionOptions layout_{};
     std::unique_ptr<synth::Body> body_;
     std::vector<synth::SampledPolyline> sampled_;
     std::vector<Polyline3> lines_;
