@@ -90,15 +90,18 @@ test)
     build "$root/build" -DCMAKE_BUILD_TYPE=Release -DCONTOUR_WARNINGS_AS_ERRORS=ON
     run_tests "$root/build"
     # Sanitizers: the same tests under ASan + UBSan, no recovery, optimised (-O2 -g)
-    # so that the geometry-heavy tests stay within the CI budget. The package
-    # test is left out: it installs and links a consumer without the sanitizer runtime.
+    # so that the geometry-heavy tests stay within the CI budget. Left out: the
+    # package test (it installs and links a consumer without the sanitizer
+    # runtime) and the per-body surface-quality measurements of tests/pipeline
+    # (pure numerics over code the model and mesh tests already run under the
+    # sanitizers; 2 minutes each there). SolversAgree stays.
     # Built with clang so that the libFuzzer harnesses (fuzz.*: a few seconds of
     # fuzzing each, then the past crashes) come from this same build. Warnings are
     # errors in the build above only.
     build "$root/build-asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCONTOUR_SANITIZE=ON -DCONTOUR_BUILD_BENCH=OFF \
         -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DCONTOUR_BUILD_FUZZERS=ON
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-        run_tests "$root/build-asan" --exclude-regex '^package\.'
+        run_tests "$root/build-asan" --exclude-regex '^package\.|^pipeline\.Bodies/(Pipeline|ModelOnTrueNormals)\.'
     say "all tests passed (plain and ASan+UBSan builds)"
     ;;
 *)
