@@ -8,11 +8,10 @@
 #include "contour/mesh/mesh_file.hpp"
 
 #include "../core/test_support.hpp"
+#include "run_contour.hpp"
 #include "../normals/ellipsoid_sections.hpp"
 
 #include <gtest/gtest.h>
-
-#include <sys/wait.h>
 
 #include <charconv>
 #include <cstdio>
@@ -24,30 +23,8 @@
 namespace contour {
 namespace {
 
-struct CliRun {
-    int exit_code = -1;
-    std::string out;
-    std::string err;
-};
-
-CliRun run_contour(const std::string& arguments, const std::filesystem::path& dir)
-{
-    const std::string out_file = (dir / "stdout.txt").string();
-    const std::string err_file = (dir / "stderr.txt").string();
-    const std::string command = std::string(CONTOUR_CLI) + " " + arguments + " >" + out_file + " 2>" + err_file;
-    const int status = std::system(command.c_str());
-    CliRun run;
-    run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    auto slurp = [](const std::string& path) {
-        std::ifstream in(path);
-        return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-    };
-    run.out = slurp(out_file);
-    run.err = slurp(err_file);
-    std::filesystem::remove(out_file);
-    std::filesystem::remove(err_file);
-    return run;
-}
+using testing::CliRun;
+using testing::run_contour;
 
 void write(const std::filesystem::path& path, const std::string& text)
 {

@@ -5,10 +5,9 @@
 #include "contour/sketchsim/sketch.hpp"
 
 #include "../core/test_support.hpp"
+#include "run_contour.hpp"
 
 #include <gtest/gtest.h>
-
-#include <sys/wait.h>
 
 #include <cstdio>
 #include <fstream>
@@ -17,32 +16,9 @@
 namespace contour {
 namespace {
 
-struct CliRun {
-    int exit_code = -1;
-    std::string out;
-    std::string err;
-};
-
-std::string slurp(const std::filesystem::path& path)
-{
-    std::ifstream in(path, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-CliRun run_contour(const std::string& arguments, const std::filesystem::path& dir)
-{
-    const auto out_file = dir / "stdout.txt", err_file = dir / "stderr.txt";
-    const std::string command =
-        std::string(CONTOUR_CLI) + " " + arguments + " >" + out_file.string() + " 2>" + err_file.string();
-    const int status = std::system(command.c_str());
-    CliRun run;
-    run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    run.out = slurp(out_file);
-    run.err = slurp(err_file);
-    std::filesystem::remove(out_file);
-    std::filesystem::remove(err_file);
-    return run;
-}
+using testing::CliRun;
+using testing::run_contour;
+using testing::slurp;
 
 void write_bytes(const std::filesystem::path& path, const std::vector<uint8_t>& bytes)
 {
