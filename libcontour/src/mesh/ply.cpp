@@ -254,6 +254,8 @@ Result<Mesh> decode_ply(std::string_view bytes, const std::string& name)
             mesh.triangles.reserve(static_cast<size_t>(element.count));
         }
 
+        // Instances of an element without properties hold no bytes: nothing to read, however many it claims.
+        if (element.properties.empty()) continue;
         std::vector<double> scalars(element.properties.size());
         std::vector<uint32_t> polygon;
         for (uint64_t instance = 0; instance < element.count; ++instance) {
