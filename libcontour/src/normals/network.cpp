@@ -363,6 +363,8 @@ Result<Network> build_network(const std::vector<Polyline3>& polylines, const Net
         net.origin = box.center();
     }
     if (!(net.diagonal > 0.0)) return Status::error(Errc::degenerate, "all vertices coincide");
+    if (!std::isfinite(net.diagonal))  // finite coordinates whose differences overflow a double
+        return Status::error(Errc::invalid_argument, "the vertices are too far apart to measure");
     if (settings.tolerance < 0.0 || !std::isfinite(settings.tolerance) || settings.max_segment_length < 0.0 ||
         !std::isfinite(settings.max_segment_length))
         return Status::error(Errc::invalid_argument, "tolerance and segment length must be finite and not negative");
