@@ -161,6 +161,8 @@ TEST(MeshFile, PlyReaderRejectsBadInputNamingTheLine)
          Errc::parse, "m.ply:3: element 'vertex' claims 4000000000 entries"},
         {"bad type", "ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty quad x\nend_header\n", Errc::parse,
          "m.ply:4: unknown property type 'quad'"},
+        {"element twice", "ply\nformat binary_little_endian 1.0\nelement vertex 0\nproperty float x\nelement vertex 0\nend_header\n",
+         Errc::parse, "m.ply:5: element 'vertex' declared twice"},
         {"counts beyond the data", good.substr(0, body + 40), Errc::parse, "m.ply:5: element 'vertex' claims 8 entries"},
         {"truncated", good.substr(0, good.size() - 5), Errc::parse, "m.ply: byte"},
         {"index out of range", good.substr(0, good.size() - 4) + std::string("\x63\0\0\0", 4), Errc::parse,

@@ -146,6 +146,9 @@ Result<Header> parse_header(std::string_view bytes, const std::string& name)
             int64_t count = 0;
             if (words.size() != 3 || !detail::parse_int64(words[2], count) || count < 0)
                 return parse_error(name, number, "expected 'element <name> <count>'");
+            for (const Element& earlier : header.elements)
+                if (earlier.name == words[1])
+                    return parse_error(name, number, "element " + quoted(words[1]) + " declared twice");
             header.elements.push_back({std::string(words[1]), static_cast<uint64_t>(count), {}, number});
         } else if (words[0] == "property") {
             if (header.elements.empty()) return parse_error(name, number, "property before any element");
