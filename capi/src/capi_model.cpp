@@ -157,9 +157,9 @@ int ct_model_add_polyline(ct_model* model, int64_t id, const double* xyz, size_t
     for (size_t i = 0; i < count; ++i) {
         const double* v = xyz + i * stride;
         const contour::Vec3 p(v[0], v[1], v[2]);
-        if (!p.allFinite())
+        if (!contour::is_usable_point(p))
             return report(invalid("polyline " + std::to_string(id) + " vertex " + std::to_string(i) +
-                                  " has a non-finite coordinate"));
+                                  " has a non-finite coordinate or one beyond 1e12"));
         line.points.push_back(p);
     }
     model->polylines.push_back(std::move(line));

@@ -103,7 +103,12 @@ TEST(Network, BadInputIsNamed)
     Result<Network> nan = build_network({line(3, {{0, 0, 0}, {1, NAN, 0}})}, {});
     ASSERT_FALSE(nan.ok());
     EXPECT_EQ(nan.status().code(), Errc::invalid_argument);
-    EXPECT_EQ(nan.status().message(), "polyline 3 vertex 1 has a non-finite coordinate");
+    EXPECT_EQ(nan.status().message(), "polyline 3 vertex 1 has a non-finite coordinate or one beyond 1e12");
+
+    // Finite, but their sum overflows: the box centre would be infinite.
+    Result<Network> huge = build_network({line(7, {{1.5e308, 0, 0}, {1.6e308, 1, 0}})}, {});
+    ASSERT_FALSE(huge.ok());
+    EXPECT_EQ(huge.status().message(), "polyline 7 vertex 0 has a non-finite coordinate or one beyond 1e12");
 
     Result<Network> single = build_network({line(4, {{0, 0, 0}}), line(5, {{0, 0, 0}, {1, 0, 0}})}, {});
     ASSERT_FALSE(single.ok());

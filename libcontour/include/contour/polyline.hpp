@@ -16,6 +16,14 @@ namespace contour {
 using Vec2 = Eigen::Vector2d;
 using Vec3 = Eigen::Vector3d;
 
+// The largest coordinate magnitude the geometry accepts, in model units. A
+// million kilometres is far beyond any mine grid, yet small enough that sums,
+// differences and cubed distances of such coordinates cannot overflow a double.
+inline constexpr double max_coordinate_magnitude = 1e12;
+
+// Finite and within max_coordinate_magnitude on every axis.
+inline bool is_usable_point(const Vec3& p) { return p.allFinite() && p.cwiseAbs().maxCoeff() <= max_coordinate_magnitude; }
+
 // What a traced line is, when known. Values are stable (they cross the C ABI).
 enum class LineKind : int32_t {
     unknown = 0,

@@ -352,9 +352,9 @@ Result<Network> build_network(const std::vector<Polyline3>& polylines, const Net
     Network net;
     for (const Polyline3& line : polylines)
         for (size_t i = 0; i < line.points.size(); ++i)
-            if (!line.points[i].allFinite())
+            if (!is_usable_point(line.points[i]))
                 return Status::error(Errc::invalid_argument, "polyline " + std::to_string(line.id) + " vertex " +
-                                                                 std::to_string(i) + " has a non-finite coordinate");
+                                                                 std::to_string(i) + " has a non-finite coordinate or one beyond 1e12");
     net.diagonal = data_diagonal(polylines);
     {
         Eigen::AlignedBox3d box;
@@ -363,8 +363,6 @@ Result<Network> build_network(const std::vector<Polyline3>& polylines, const Net
         net.origin = box.center();
     }
     if (!(net.diagonal > 0.0)) return Status::error(Errc::degenerate, "all vertices coincide");
-    if (!std::isfinite(net.diagonal))  // finite coordinates whose differences overflow a double
-        return Status::error(Errc::invalid_argument, "the vertices are too far apart to measure");
     if (settings.tolerance < 0.0 || !std::isfinite(settings.tolerance) || settings.max_segment_length < 0.0 ||
         !std::isfinite(settings.max_segment_length))
         return Status::error(Errc::invalid_argument, "tolerance and segment length must be finite and not negative");
