@@ -7,6 +7,10 @@
 # harness links replay_main.cpp instead and fuzz.<name>.replay replays both
 # folders, so inputs that once crashed are rerun by the plain test run too.
 set(CONTOUR_FUZZ_SECONDS 10 CACHE STRING "Seconds each fuzz.<name>.run test fuzzes")
+# A fixed seed makes the test run explore the same inputs first on every
+# machine, so CI does not fail at random on a finding nobody has seen yet.
+# 0 lets libFuzzer pick a new seed each run: use it, with more seconds, to hunt.
+set(CONTOUR_FUZZ_SEED 1 CACHE STRING "libFuzzer -seed for fuzz.<name>.run (0: a random seed each run)")
 set(fuzz_script ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.cmake)
 
 # contour_add_fuzzer(<name> SOURCE <harness.cpp> MAX_LEN <bytes> LIBS ...)
@@ -30,7 +34,7 @@ function(contour_add_fuzzer name)
     add_test(NAME fuzz.${name}.run
              COMMAND ${CMAKE_COMMAND} -DMODE=run -DFUZZER=$<TARGET_FILE:${target}> -DCORPUS=${corpus}
                      -DREGRESSIONS=${regressions} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/work/${name}
-                     -DMAX_LEN=${arg_MAX_LEN} -DSECONDS=${CONTOUR_FUZZ_SECONDS} -P ${fuzz_script})
+                     -DMAX_LEN=${arg_MAX_LEN} -DSECONDS=${CONTOUR_FUZZ_SECONDS} -DSEED=${CONTOUR_FUZZ_SEED} -P ${fuzz_script})
     add_test(NAME fuzz.${name}.regressions
              COMMAND ${CMAKE_COMMAND} -DMODE=replay -DFUZZER=$<TARGET_FILE:${target}> -DCORPUS=${corpus}
                      -DREGRESSIONS=${regressions} -P ${fuzz_script})

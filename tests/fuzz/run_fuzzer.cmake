@@ -1,5 +1,5 @@
 # Runs one harness for tests/fuzz/CMakeLists.txt.
-#   MODE=run:    fuzz SECONDS from a fresh copy of CORPUS and REGRESSIONS under WORK
+#   MODE=run:    fuzz SECONDS with libFuzzer's SEED from a fresh copy of CORPUS and REGRESSIONS under WORK
 #                (new inputs and crash artifacts stay in the build tree).
 #   MODE=replay: run every file of CORPUS and REGRESSIONS once.
 file(GLOB inputs LIST_DIRECTORIES false "${CORPUS}/*" "${REGRESSIONS}/*")
@@ -10,7 +10,7 @@ if(MODE STREQUAL "run")
   file(REMOVE_RECURSE "${WORK}")
   file(MAKE_DIRECTORY "${WORK}/corpus")
   file(COPY ${inputs} DESTINATION "${WORK}/corpus")
-  execute_process(COMMAND "${FUZZER}" -max_total_time=${SECONDS} -rss_limit_mb=2048 -max_len=${MAX_LEN}
+  execute_process(COMMAND "${FUZZER}" -max_total_time=${SECONDS} -seed=${SEED} -rss_limit_mb=2048 -max_len=${MAX_LEN}
                           -timeout=10 -print_final_stats=1 "-artifact_prefix=${WORK}/" "${WORK}/corpus"
                   WORKING_DIRECTORY "${WORK}" RESULT_VARIABLE result)
 elseif(MODE STREQUAL "replay")
