@@ -1,0 +1,92 @@
+# bench.table1.*: runs `table1 --cases CASE --no-scaling` and checks the JSON report.py reads:
+# every field there, every number finite (the JSON would not parse otherwise) and sane:
+# sizes and times positive, shares in [0, 1], Hausdorff max >= RMS >= 0 and >= min.
+# Timings are checked for being measured, never against a bound.
+#   cmake -DTABLE1=path/to/table1 -DCASE=paper_bent_lens -P check_table1.cmake
+execute_process(COMMAND ${TABLE1} --cases ${CASE} --no-scaling
+                OUTPUT_VARIABLE json ERROR_VARIABLE log RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "table1 failed (${rc}):\n${log}")
+endif()
+
+string(JSON count ERROR_VARIABLE error LENGTH "${json}" cases)
+if(error)
+  message(FATAL_ERROR "not the JSON report.py reads: ${error}\n${json}")
+endif()
+if(NOT count EQUAL 1)
+  message(FATAL_ERROR "expected one case, got ${count}")
+endif()
+string(JSON scaling LENGTH "${json}" scaling)
+if(NOT scaling EQUAL 0)
+  message(FATAL_ERROR "--no-scaling still ran ${scaling} scaling points")
+endif()
+string(JSON row GET "${json}" cases 0)
+string(JSON name GET "${row}" name)
+if(NOT name STREQUAL CASE)
+  message(FATAL_ERROR "the row is for ${name}, not ${CASE}")
+endif()
+
+# value(<out> <key path...>): the number at the path, failing when it is absent or not a number.
+function(value out)
+  string(JSON v ERROR_VARIABLE error GET "${row}" ${ARGN})
+  string(JSON type ERROR_VARIABLE type_error TYPE "${row}" ${ARGN})
+  if(error OR NOT type STREQUAL "NUMBER")
+    message(FATAL_ERROR "${ARGN}: missing or not a number (${error}${type})")
+  endif()
+  set(${out} ${v} PARENT_SCOPE)
+endfunction()
+
+function(expect_positive)
+  value(v ${ARGN})
+  if(NOT v GREATER 0)
+    message(FATAL_ERROR "${ARGN} = ${v}, expected > 0")
+  endif()
+endfunction()
+
+function(expect_between low high)
+  value(v ${ARGN})
+  if(v LESS low OR v GREATER high)
+    message(FATAL_ERROR "${ARGN} = ${v}, expected in [${low}, ${high}]")
+  endif()
+endfunction()
+
+foreach(key N_pt N_pl polylines vertices constraints triangles diagonal_m T_ne_ms T_de_ms T_model_mesh_s T_to_s
+            T_to_standard_pca_s rss_before_MiB peak_rss_MiB)
+  expect_positive(${key})
+endforeach()
+# The geologist answers the top three suggestions.
+expect_between(1 3 N_se)
+
+foreach(model pinned standard_pca)
+  expect_between(0 1 truth ${model} within_15_deg)
+  expect_between(0 1 truth ${model} outward)
+  expect_between(0 100 truth ${model} rms_pct)
+  expect_between(0 100 truth ${model} hausdorff_pct)
+  expect_positive(truth ${model} rms_pct)
+  value(rms truth ${model} rms_pct)
+  value(hausdorff truth ${model} hausdorff_pct)
+  if(hausdorff LESS rms)
+    message(FATAL_ERROR "${model}: Hausdorff ${hausdorff} % below RMS ${rms} % against the truth")
+  endif()
+endforeach()
+expect_between(0 1 truth unpinned_normals within_15_deg)
+expect_between(0 1 truth unpinned_normals outward)
+
+value(min hausdorff_vs_standard_pca min_pct)
+value(max hausdorff_vs_standard_pca max_pct)
+value(rms hausdorff_vs_standard_pca rms_pct)
+if(min LESS 0 OR rms LESS 0 OR max LESS rms OR max LESS min OR max GREATER 100)
+  message(FATAL_ERROR "Hausdorff between the models: min ${min} %, max ${max} %, RMS ${rms} %")
+endif()
+
+value(total T_to_s)
+value(model_mesh T_model_mesh_s)
+if(total LESS model_mesh)
+  message(FATAL_ERROR "T_to ${total} s is less than its model + mesh stage ${model_mesh} s")
+endif()
+value(before rss_before_MiB)
+value(peak peak_rss_MiB)
+if(peak LESS before)
+  message(FATAL_ERROR "peak memory ${peak} MiB below the ${before} MiB held before the pipeline")
+endif()
+message(STATUS "${CASE}: ${row}")
