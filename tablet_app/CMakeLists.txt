@@ -1,2 +1,23 @@
-# The field-tablet app (issue 10): nothing is built here yet.
-message(STATUS "tablet_app/: no sources yet (issue 10)")
+# The field-tablet app (issue 10): Dear ImGui 1.86 + SDL2 + OpenGL 3.3 over the C ABI.
+# Debian's libimgui-dev ships a static libimgui.a with the SDL2 and OpenGL3
+# backends compiled in and an imgui.pc, but no CMake config: pkg-config it.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CONTOUR_IMGUI REQUIRED IMPORTED_TARGET imgui)
+pkg_check_modules(CONTOUR_SDL2 REQUIRED IMPORTED_TARGET sdl2)
+pkg_check_modules(CONTOUR_SQLITE REQUIRED IMPORTED_TARGET sqlite3)
+find_package(OpenGL REQUIRED COMPONENTS OpenGL)
+
+# Everything but the window and the screens: the store, the session, the
+# script, touch handling. Tested without a display.
+find_package(Threads REQUIRED)
+add_library(contour_tablet_logic STATIC
+    src/project_store.cpp
+    src/sqlite_db.cpp
+)
+target_include_directories(contour_tablet_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# The core only for Status/Result and the atomic file writer; all geology goes through the C ABI.
+target_link_libraries(contour_tablet_logic PUBLIC contour_capi contour_core PkgConfig::CONTOUR_SQLITE
+                                           PkgConfig::CONTOUR_IMGUI Threads::Threads)
+target_compile_options(contour_tablet_logic PRIVATE -fno-exceptions)
+contour_enable_warnings(contour_tablet_logic)
+

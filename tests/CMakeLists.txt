@@ -42,6 +42,7 @@ add_subdirectory(vectorize)
 add_subdirectory(georef)
 add_subdirectory(cli)
 add_subdirectory(capi)
+add_subdirectory(tablet_app)
 add_subdirectory(lint)
 add_subdirectory(fuzz)
 # package.*: install into a scratch prefix and build a consumer against it,
