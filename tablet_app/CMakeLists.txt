@@ -11,8 +11,15 @@ find_package(OpenGL REQUIRED COMPONENTS OpenGL)
 # script, touch handling. Tested without a display.
 find_package(Threads REQUIRED)
 add_library(contour_tablet_logic STATIC
+    src/demo_sketches.cpp
+    src/model_worker.cpp
+    src/pointer_pacer.cpp
     src/project_store.cpp
+    src/script.cpp
+    src/script_runner.cpp
+    src/session.cpp
     src/sqlite_db.cpp
+    src/still_source.cpp
 )
 target_include_directories(contour_tablet_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # The core only for Status/Result and the atomic file writer; all geology goes through the C ABI.
@@ -21,3 +28,8 @@ target_link_libraries(contour_tablet_logic PUBLIC contour_capi contour_core PkgC
 target_compile_options(contour_tablet_logic PRIVATE -fno-exceptions)
 contour_enable_warnings(contour_tablet_logic)
 
+
+add_executable(contour_tablet_demo src/demo_main.cpp)
+target_link_libraries(contour_tablet_demo PRIVATE contour_tablet_logic)
+target_compile_options(contour_tablet_demo PRIVATE -fno-exceptions)
+contour_enable_warnings(contour_tablet_demo)

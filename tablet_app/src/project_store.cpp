@@ -190,8 +190,10 @@ Status ProjectStore::set_crop(int64_t sketch_id, const std::array<double, 8>& co
 
 Status ProjectStore::write_line(int64_t sketch_id, const StoredLine& line)
 {
+// An upsert, not INSERT OR REPLACE: a replace deletes the row first, and the delete cascades to its pins.
     CT_ASSIGN_OR_RETURN(SqliteStatement stmt,
-                        db_.prepare("INSERT OR REPLACE INTO polylines(sketch_id, line_id, kind, xy) VALUES(?, ?, ?, ?)"));
+                        db_.prepare("INSERT INTO polylines(sketch_id, line_id, kind, xy) VALUES(?, ?, ?, ?) "
+                                    "ON CONFLICT(sketch_id, line_id) DO UPDATE SET kind=excluded.kind, xy=excluded.xy"));
     return stmt.bind(1, sketch_id).bind(2, line.line_id).bind(3, kind_text(line.kind)).bind_blob(4, line.xy).run();
 }
 

@@ -1,0 +1,189 @@
+#include "demo_sketches.hpp"
+
+#include "contour/atomic_file.hpp"
+
+#include <stb_image_write.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <numbers>
+#include <vector>
+
+namespace contour::tablet {
+
+namespace {
+
+constexpr int kWidth = 1200, kHeight = 900;
+constexpr double kPixelsPerMetre = 120.0;
+constexpr double kFloorRow = 780.0;  // the drift floor's image row (t = 0)
+constexpr double kStation[3] = {520012.4, 6700031.8, 1000.0};
+constexpr double kOreCentre[3] = {0.0, 12.0, 2.5};  // metres from the station: E, N, RL
+constexpr double kOreSemi[3] = {3.0, 6.0, 2.0};
+
+struct DemoSketch {
+    const char* name;
+    const char* kind;  // face, left_rib, right_rib
+    double face_distance;
+};
+
+constexpr DemoSketch kSketches[] = {
+    {"face_1", "face", 9.5}, {"face_2", "face", 12.0}, {"face_3", "face", 14.5},
+    {"left_rib", "left_rib", 0.0}, {"right_rib", "right_rib", 0.0},
+};
+
+// Azimuth 0, plunge 0, width 5: the sketch frame's origin and right axis relative to the station (docs/GEOREF.md).
+void frame(const DemoSketch& sketch, double origin[3], double right[3])
+{
+    const std::string kind = sketch.kind;
+    origin[0] = kind == "left_rib" ? -2.5 : kind == "right_rib" ? 2.5 : 0.0;
+    origin[1] = kind == "face" ? sketch.face_distance : 0.0;
+    origin[2] = 0.0;
+    right[0] = kind == "face" ? 1.0 : 0.0;
+    right[1] = kind == "left_rib" ? 1.0 : kind == "right_rib" ? -1.0 : 0.0;
+    right[2] = 0.0;
+}
+
+// The image column of the sketch's s = 0: the ore is drawn in the middle of the page.
+double origin_column(const DemoSketch& sketch)
+{
+    const std::string kind = sketch.kind;
+    const double centre_s = kind == "face" ? 0.0 : kind == "left_rib" ? kOreCentre[1] : -kOreCentre[1];
+    return kWidth / 2.0 - centre_s * kPixelsPerMetre;
+}
+
+void to_grid(const DemoSketch& sketch, double px, double py, double out[3])
+{
+    double origin[3], right[3];
+    frame(sketch, origin, right);
+    const double s = (px - origin_column(sketch)) / kPixelsPerMetre, t = (kFloorRow - py) / kPixelsPerMetre;
+    for (int k = 0; k < 3; ++k) out[k] = kStation[k] + origin[k] + s * right[k] + (k == 2 ? t : 0.0);
+}
+
+class Page {
+public:
+    Page() : rgb_(static_cast<size_t>(kWidth) * kHeight * 3)
+    {
+        for (size_t i = 0; i < rgb_.size(); i += 3) {
+            rgb_[i] = 236;
+            rgb_[i + 1] = 232;
+            rgb_[i + 2] = 220;
+        }
+    }
+    void dot(double x, double y, double radius)
+    {
+        for (int py = static_cast<int>(y - radius); py <= static_cast<int>(y + radius) + 1; ++py)
+            for (int px = static_cast<int>(x - radius); px <= static_cast<int>(x + radius) + 1; ++px) {
+                if (px < 0 || py < 0 || px >= kWidth || py >= kHeight) continue;
+                if (std::hypot(px - x, py - y) > radius) continue;
+                const size_t i = (static_cast<size_t>(py) * kWidth + static_cast<size_t>(px)) * 3;
+                rgb_[i] = 30;
+                rgb_[i + 1] = 30;
+                rgb_[i + 2] = 40;
+            }
+    }
+    void segment(double x0, double y0, double x1, double y1)
+    {
+        const int steps = static_cast<int>(std::hypot(x1 - x0, y1 - y0)) + 1;
+        for (int i = 0; i <= steps; ++i) {
+            const double f = static_cast<double>(i) / steps;
+            dot(x0 + f * (x1 - x0), y0 + f * (y1 - y0), 3.0);
+        }
+    }
+    Status write_png(const std::string& path) const
+    {
+        std::vector<uint8_t> bytes;
+        const auto sink = [](void* context, void* data, int size) {
+            auto* out = static_cast<std::vector<uint8_t>*>(context);
+            const auto* first = static_cast<const uint8_t*>(data);
+            out->insert(out->end(), first, first + size);
+        };
+        if (stbi_write_png_to_func(sink, &bytes, kWidth, kHeight, 3, rgb_.data(), kWidth * 3) == 0)
+            return Status::error(Errc::internal, "encoding " + path);
+        return write_file_atomically(path, bytes);
+    }
+
+private:
+    std::vector<uint8_t> rgb_;
+};
+
+// The ore outline where the sketch's plane cuts the ellipsoid, as photo pixels.
+std::vector<std::array<double, 2>> ore_outline(const DemoSketch& sketch)
+{
+    const std::string kind = sketch.kind;
+    const int across = kind == "face" ? 1 : 0;  // the axis the plane cuts
+    const double offset = kind == "face" ? sketch.face_distance : kind == "left_rib" ? -2.5 : 2.5;
+    const double ratio = (offset - kOreCentre[across]) / kOreSemi[across];
+    const double shrink = std::sqrt(std::max(0.0, 1.0 - ratio * ratio));
+    const int along = 1 - across;
+    std::vector<std::array<double, 2>> out;
+    const double x0 = origin_column(sketch);
+    const double sign = kind == "right_rib" ? -1.0 : 1.0;
+    for (int i = 0; i < 400; ++i) {
+        const double angle = 2.0 * std::numbers::pi * i / 400.0;
+        const double a = kOreCentre[along] + kOreSemi[along] * shrink * std::cos(angle);
+        const double t = kOreCentre[2] + kOreSemi[2] * shrink * std::sin(angle);
+        out.push_back({x0 + sign * a * kPixelsPerMetre, kFloorRow - t * kPixelsPerMetre});
+    }
+    return out;
+}
+
+std::string number(double value)
+{
+    char text[40];
+    std::snprintf(text, sizeof text, "%.3f", value);
+    return text;
+}
+
+}  // namespace
+
+Status write_demo(const std::string& dir)
+{
+    std::error_code ec;
+    std::filesystem::create_directories(std::filesystem::path(dir) / "photos", ec);
+    if (ec) return Status::error(Errc::io, "creating " + dir + "/photos: " + ec.message());
+    std::string script = "# A whole field session over the demo photos (contour_tablet --script).\n";
+    script += "camera " + (std::filesystem::path(dir) / "photos").string() + "\n";
+    script += "station L1000-XC03 " + number(kStation[0]) + " " + number(kStation[1]) + " " + number(kStation[2]) + "\n";
+    bool first = true;
+    for (const DemoSketch& sketch : kSketches) {
+        Page page;
+        const auto outline = ore_outline(sketch);
+        for (size_t i = 0; i < outline.size(); ++i) {
+            const auto& p = outline[i];
+            const auto& q = outline[(i + 1) % outline.size()];
+            page.segment(p[0], p[1], q[0], q[1]);
+        }
+        // The drift floor, drawn as a line under the ore: the geologist marks it as an outline.
+        page.segment(250, kFloorRow + 40, 950, kFloorRow + 40);
+        const std::string photo = std::string(sketch.name) + ".png";
+        CT_RETURN_IF_ERROR(page.write_png((std::filesystem::path(dir) / "photos" / photo).string()));
+
+        if (first) script += "screen Capture\nscreenshot\n";
+        script += "snap " + photo + "\n";
+        if (first) script += "screen Crop\n";
+        script += "crop 10 10 1190 10 1190 890 10 890\n";
+        if (first) script += "screenshot\nscreen Vectorize\n";
+        script += "vectorize\ntap_line 600 " + number(kFloorRow + 40) + " drift_outline\n";
+        if (first) script += "screenshot\nscreen Georeference\n";
+        script += std::string("georef L1000-XC03 ") + sketch.kind + " 0 0 " + number(sketch.face_distance) + " 5 5\n";
+        const double pegs[4][2] = {{150, 120}, {1050, 120}, {1050, 860}, {150, 860}};
+        for (const auto& peg : pegs) {
+            double grid[3];
+            to_grid(sketch, peg[0], peg[1], grid);
+            script += "control_point " + number(peg[0]) + " " + number(peg[1]) + " " + number(grid[0]) + " " +
+                      number(grid[1]) + " " + number(grid[2]) + "\n";
+        }
+        script += "apply_georef\n";
+        if (first) script += "screenshot\n";
+        first = false;
+    }
+    script += "screen Model\nupdate_cancel\nupdate\norbit 35 25 1\nscreenshot\n";
+    // Polyline 10001: line 1 of sketch 1, the first face's ore outline.
+    script += "screen Normals\npin_segment 10001 5\nscreenshot\n";
+    script += "screen Model\nupdate\n";
+    script += "screen Export\nexport " + (std::filesystem::path(dir) / "orebody.ply").string() + "\nscreenshot\n";
+    return write_file_atomically((std::filesystem::path(dir) / "session.script").string(), script);
+}
+
+}  // namespace contour::tablet

@@ -1,0 +1,16 @@
+// The demo project's inputs: photos of face and rib sketches of one small
+// ellipsoidal orebody beside a drift, the control points the geologist would
+// read off the survey pegs, and the script of a whole session over them.
+// Used by README's demo and by the scripted-session test.
+#pragma once
+
+#include "contour/status.hpp"
+
+#include <string>
+
+namespace contour::tablet {
+
+// Writes DIR/photos/*.png and DIR/session.script (screenshots of every screen).
+Status write_demo(const std::string& dir);
+
+}  // namespace contour::tablet

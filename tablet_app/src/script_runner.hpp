@@ -1,0 +1,22 @@
+// Runs parsed script commands against a Session, as taps on the screens would.
+// The window (or a test) supplies the hooks: drawing frames while an update
+// runs, screenshots, the 3D view's angles.
+#pragma once
+
+#include "script.hpp"
+#include "session.hpp"
+
+namespace contour::tablet {
+
+class ScriptHooks {
+public:
+    virtual ~ScriptHooks() = default;
+    // Draws one frame of the UI (the update runs meanwhile on its worker thread).
+    virtual void frame() = 0;
+    virtual Status screenshot(const std::string& screen) = 0;
+    virtual void orbit(double yaw_deg, double pitch_deg, double zoom) = 0;
+};
+
+Status run_script_command(Session& session, const ScriptCommand& command, ScriptHooks& hooks);
+
+}  // namespace contour::tablet

@@ -1,0 +1,124 @@
+// The app's state between the screens and the store: the current sketch, its
+// photo and lines, the georeferencing being entered, the model update on its
+// worker thread and the 3D scene to draw. Every edit goes to the store first
+// and is shown only once the store has committed it.
+#pragma once
+
+#include "contour.h"
+#include "contour/status.hpp"
+#include "model_worker.hpp"
+#include "project_store.hpp"
+#include "still_source.hpp"
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace contour::tablet {
+
+// Model polyline ids: sketch_id * kLineIdsPerSketch + line id within the sketch.
+inline constexpr int64_t kLineIdsPerSketch = 10000;
+
+struct Photo {
+    int width = 0, height = 0;
+    std::vector<uint8_t> rgba;
+    uint64_t generation = 0;  // changes whenever the pixels do, for the GL texture
+};
+
+struct SceneLine {
+    int64_t polyline_id = 0;
+    std::vector<double> xyz;      // relative to Scene::origin
+    std::vector<double> normals;  // per vertex, empty if the model was not updated with it
+};
+
+struct Scene {
+    std::array<double, 3> origin{};  // mine grid; everything below is relative to it (floats would lose cm)
+    std::vector<double> vertices;
+    std::vector<uint32_t> triangles;
+    std::vector<SceneLine> lines;
+    std::vector<ct_node> nodes;
+    std::vector<ct_pin_suggestion> suggestions;
+    int64_t version = 0;  // the model version shown, 0 for none
+    double radius = 1.0;  // of the bounding sphere, for the view
+};
+
+class Session {
+public:
+    static Result<std::unique_ptr<Session>> open(const std::string& project_path);
+
+    ProjectStore& store() { return store_; }
+    const std::string& screen() const { return screen_; }
+    Status set_screen(const std::string& name);
+    static const std::vector<std::string>& screen_names();
+
+    // Capture
+    Status set_camera(const std::string& dir);
+    const StillSource* camera() const { return camera_ ? &*camera_ : nullptr; }
+    Status snap(const std::string& file_name);
+    Status select_sketch(int64_t sketch_id);
+    int64_t sketch_id() const { return sketch_id_; }
+    const Photo& photo() const { return photo_; }
+    Result<std::vector<StoredSketch>> sketches() { return store_.sketches(); }
+
+    // Crop
+    const std::array<double, 8>& corners() const { return corners_; }
+    Status set_corners(const std::array<double, 8>& corners);
+
+    // Vectorize
+    Status vectorize();
+    const std::vector<StoredLine>& lines() const { return lines_; }
+    std::optional<int64_t> line_near(double x, double y, double max_distance) const;
+    // action: delete, contact, drift_outline, split
+    Status tap_line(double x, double y, const std::string& action);
+    Status join_near(double x1, double y1, double x2, double y2);
+
+    // Georeference
+    Georef& georef_draft() { return georef_; }
+    std::vector<ControlPoint>& points_draft() { return points_; }
+    Status save_station(const Station& station);
+    Result<int64_t> station_id(const std::string& name);
+    Status apply_georef();
+    const std::optional<GeorefResult>& georef_result() const { return georef_result_; }
+
+    // Model and normals
+    Status start_update();
+    ModelWorker& worker() { return worker_; }
+    // Called every frame: adopts a finished update (saves its mesh as a new version).
+    Status poll_update();
+    const Scene& scene() const { return scene_; }
+    Status pin_suggested();
+    // Pins segment `segment` of a model polyline with its estimate (flip: the opposite).
+    Status pin_segment(int64_t polyline_id, int32_t segment, bool flip);
+    Status restore_version(int64_t version);
+    Status export_mesh(const std::string& path);
+
+    // The last message for the status bar.
+    std::string message;
+
+private:
+    explicit Session(ProjectStore store) : store_(std::move(store)) {}
+    Status load_sketch();
+    Result<std::string> description(int64_t sketch_id);
+    Result<ModelInput> model_input();
+    Status adopt(ModelHandle model);
+    Status load_mesh(const std::string& path, int64_t version);
+
+    ProjectStore store_;
+    std::string screen_ = "Capture";
+    std::optional<StillSource> camera_;
+    int64_t sketch_id_ = 0;
+    Photo photo_;
+    std::array<double, 8> corners_{};
+    std::vector<StoredLine> lines_;
+    Georef georef_;
+    std::vector<ControlPoint> points_;
+    std::optional<GeorefResult> georef_result_;
+    ModelWorker worker_;
+    ModelHandle model_;
+    Scene scene_;
+};
+
+}  // namespace contour::tablet
