@@ -50,6 +50,7 @@ if(CONTOUR_CLANG_TIDY)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)
 include(ContourFindOpenCV)
 
 add_subdirectory(libcontour)

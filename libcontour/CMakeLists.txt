@@ -14,6 +14,7 @@ add_library(contour_core STATIC
     src/atomic_file.cpp
     src/image.cpp
     src/image_header.cpp
+    src/parallel_jobs.cpp
     src/polyline.cpp
     src/status.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/version.cpp
@@ -32,7 +33,7 @@ set_target_properties(contour_core PROPERTIES EXPORT_NAME core)
 target_include_directories(contour_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(contour_core PUBLIC cxx_std_20)
-target_link_libraries(contour_core PUBLIC Eigen3::Eigen PRIVATE ${CONTOUR_OPENCV_TARGETS})
+target_link_libraries(contour_core PUBLIC Eigen3::Eigen Threads::Threads PRIVATE ${CONTOUR_OPENCV_TARGETS})
 target_compile_options(contour_core PRIVATE -fno-exceptions)
 set_source_files_properties(${CONTOUR_OPENCV_SOURCES} PROPERTIES COMPILE_OPTIONS -fexceptions)
 contour_enable_warnings(contour_core)

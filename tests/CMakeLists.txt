@@ -25,6 +25,7 @@ contour_add_gtest(core_tests PREFIX core.
     core/image_io_test.cpp
     core/image_test.cpp
     core/opencv_bridge_test.cpp
+    core/parallel_jobs_test.cpp
     core/polyline_test.cpp
     core/status_test.cpp
   LIBS contour_core ${CONTOUR_OPENCV_TARGETS})

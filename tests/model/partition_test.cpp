@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <thread>
 
 namespace contour::model_detail {
 namespace {
@@ -138,6 +139,54 @@ TEST(PartitionOfUnity, InterpolatesAndBlendsSmoothly)
         EXPECT_NEAR(f[i], 0, 2e-3) << probes[i].transpose();
         EXPECT_NEAR(f[i], pu->value(probes[i]), 1e-12);
     }
+}
+
+TEST(PartitionOfUnity, TheThreadCountChangesNothing)
+{
+    const Sheet sheet = wavy_sheet(30);
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(-1.1, 1.1);
+    std::vector<Vec3> probes;
+    for (int q = 0; q < 3000; ++q) probes.emplace_back(u(rng), u(rng), 0.3 * u(rng));
+    std::vector<double> reference;
+    for (unsigned threads : {1u, 2u, 5u}) {
+        SolveOptions options;
+        options.partition = small_cells();
+        options.threads = threads;
+        auto pu = PartitionOfUnity::fit(sheet.points, sheet.values, sheet.ids, domain(), 1.0, options, nullptr, nullptr,
+                                        nullptr);
+        ASSERT_TRUE(pu.ok()) << pu.status().to_string();
+        ASSERT_GT(pu->leaves().size(), 8u);
+        std::vector<double> f(probes.size());
+        pu->values(probes, f);
+        if (reference.empty()) reference = f;
+        for (size_t i = 0; i < f.size(); ++i) ASSERT_EQ(f[i], reference[i]) << threads << " threads, probe " << i;
+    }
+}
+
+TEST(PartitionOfUnity, ProgressComesFromTheCallingThreadAndCanCancel)
+{
+    const Sheet sheet = wavy_sheet(30);
+    SolveOptions options;
+    options.partition = small_cells();
+    options.threads = 3;
+    const std::thread::id caller = std::this_thread::get_id();
+    int calls = 0;
+    bool elsewhere = false;
+    double last = 0;
+    const ProgressFn cancel_midway = [&](double fraction) {
+        elsewhere |= std::this_thread::get_id() != caller;
+        last = fraction;
+        return ++calls < 3;
+    };
+    auto pu = PartitionOfUnity::fit(sheet.points, sheet.values, sheet.ids, domain(), 1.0, options, nullptr,
+                                    &cancel_midway, nullptr);
+    ASSERT_FALSE(pu.ok());
+    EXPECT_EQ(pu.status().code(), Errc::cancelled);
+    EXPECT_EQ(calls, 3);
+    EXPECT_FALSE(elsewhere);
+    EXPECT_GT(last, 0.0);
+    EXPECT_LT(last, 1.0);
 }
 
 TEST(PartitionOfUnity, ReusesUnchangedCellsExactly)

@@ -157,6 +157,28 @@ TEST(RbfModel, MineGridCoordinatesGiveTheSameSurfaceAsTheOrigin)
     }
 }
 
+TEST(RbfModel, TheThreadCountChangesNoValue)
+{
+    // Mine-grid coordinates, both solvers, batches of several evaluation chunks.
+    std::vector<Vec3> probes;
+    for (int i = 0; i < 40; ++i)
+        for (int j = 0; j < 20; ++j)
+            for (int k = 0; k < 8; ++k) probes.push_back(kMineBody.centre + Vec3(-80 + 4.0 * i, -30 + 3.0 * j, -15 + 4.0 * k));
+    for (RbfSolver solver : {RbfSolver::dense, RbfSolver::partition_of_unity}) {
+        std::vector<double> reference;
+        for (unsigned threads : {1u, 2u, 4u}) {
+            ModelOptions options = options_for(solver);
+            options.solve.threads = threads;
+            auto model = RbfModel::build(lens_sections(), options);
+            ASSERT_TRUE(model.ok()) << model.status().to_string();
+            std::vector<double> f(probes.size());
+            model->values(probes, f);
+            if (reference.empty()) reference = f;
+            for (size_t i = 0; i < f.size(); ++i) ASSERT_EQ(f[i], reference[i]) << threads << " threads, probe " << i;
+        }
+    }
+}
+
 TEST(RbfModel, AutomaticSolverSwitchesToThePartitionPastTheDenseSize)
 {
     ModelOptions options = options_for(RbfSolver::automatic);

@@ -1,8 +1,10 @@
 #include "partition_of_unity.hpp"
 
+#include "../parallel_jobs.hpp"
 #include "dense_rbf.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <string>
 #include <unordered_map>
@@ -67,21 +69,13 @@ Result<PartitionOfUnity> PartitionOfUnity::fit(std::span<const Vec3> points, std
                                                              previous != nullptr ? &history : nullptr));
     const std::vector<PartitionCell>& cells = partition.leaves;
 
-    double total_work = 0;
-    for (const PartitionCell& cell : cells) total_work += std::pow(static_cast<double>(cell.members.size()), 3);
-
     PartitionOfUnity pu;
     pu.leaves_.reserve(cells.size());
     FitStats counts;
-    double work = 0;
     size_t previous_at = 0;  // both leaf lists are in CellKey order: walk them together
-    DenseRbf::Options dense;
-    dense.kernel = options.kernel;
-    dense.max_points = options.dense_limit;
-    dense.min_rcond = options.min_rcond;
-    std::vector<Vec3> local_points;
-    std::vector<double> local_values;
-    for (const PartitionCell& cell : cells) {
+    std::vector<size_t> to_solve;
+    for (size_t c = 0; c < cells.size(); ++c) {
+        const PartitionCell& cell = cells[c];
         Leaf leaf;
         leaf.key = cell.key;
         leaf.centre = cell.centre;
@@ -100,26 +94,62 @@ Result<PartitionOfUnity> PartitionOfUnity::fit(std::span<const Vec3> points, std
                 leaf.rcond = old[previous_at].rcond;
             }
         }
-        if (leaf.fit) {
+        if (leaf.fit)
             ++counts.reused;
-        } else {
-            local_points.clear();
-            local_values.clear();
-            for (uint32_t m : cell.members) {
-                local_points.push_back((points[m] - cell.centre) / cell.support);
-                local_values.push_back(values[m]);
-            }
-            auto fitted = DenseRbf::fit(local_points, local_values, {}, dense);
-            if (!fitted.ok()) return fitted.status().with_context(describe(cell));
-            leaf.rcond = fitted->rcond();
-            leaf.fit = std::make_shared<const RbfTerms>(fitted->terms());
-            ++counts.solved;
-        }
+        else
+            to_solve.push_back(c);
         pu.leaves_.push_back(std::move(leaf));
-        work += std::pow(static_cast<double>(cell.members.size()), 3);
-        if (progress != nullptr && *progress && !(*progress)(work / total_work))
-            return Status::error(Errc::cancelled, "RBF solve cancelled");
     }
+
+    // The local solves are independent: spread them over the threads. Each leaf's result does not
+    // depend on which thread solved it.
+    DenseRbf::Options dense;
+    dense.kernel = options.kernel;
+    dense.max_points = options.dense_limit;
+    dense.min_rcond = options.min_rcond;
+    const auto cube = [](size_t n) { return static_cast<double>(n) * static_cast<double>(n) * static_cast<double>(n); };
+    double total_work = 0;
+    for (size_t c : to_solve) total_work += cube(cells[c].members.size());
+    std::vector<Status> failures(to_solve.size());
+    std::atomic<double> work{0.0};
+    const auto solve_leaf = [&](size_t job) {
+        const PartitionCell& cell = cells[to_solve[job]];
+        std::vector<Vec3> local_points;
+        std::vector<double> local_values;
+        local_points.reserve(cell.members.size());
+        local_values.reserve(cell.members.size());
+        for (uint32_t m : cell.members) {
+            local_points.push_back((points[m] - cell.centre) / cell.support);
+            local_values.push_back(values[m]);
+        }
+        auto fitted = DenseRbf::fit(local_points, local_values, {}, dense);
+        if (!fitted.ok()) {
+            failures[job] = fitted.status().with_context(describe(cell));
+            return false;
+        }
+        Leaf& leaf = pu.leaves_[to_solve[job]];
+        leaf.rcond = fitted->rcond();
+        leaf.fit = std::make_shared<const RbfTerms>(fitted->terms());
+        // fetch_add on atomic<double> is C++20; a CAS loop keeps older standard libraries happy.
+        double seen = work.load();
+        while (!work.compare_exchange_weak(seen, seen + cube(cell.members.size()))) {
+        }
+        return true;
+    };
+    bool cancelled = false;
+    const auto report_progress = [&] {
+        if (progress == nullptr || !*progress || (*progress)(work.load() / total_work)) return true;
+        cancelled = true;
+        return false;
+    };
+    detail::run_parallel_jobs(to_solve.size(), options.threads, solve_leaf, report_progress);
+    // The first failure in leaf order: every job before it ran, so the report does not depend on timing.
+    for (const Status& failure : failures)
+        if (!failure.ok()) return failure;
+    // The caller reports only after its own jobs: the others' last ones complete the work.
+    if (!cancelled && !to_solve.empty()) report_progress();
+    if (cancelled) return Status::error(Errc::cancelled, "RBF solve cancelled");
+    counts.solved = to_solve.size();
 
     std::vector<Vec3> centres;
     std::vector<double> radii;

@@ -1,5 +1,6 @@
 #include "contour/model/rbf_model.hpp"
 
+#include "../parallel_jobs.hpp"
 #include "dense_rbf.hpp"
 #include "partition_of_unity.hpp"
 #include "rbf_terms.hpp"
@@ -31,7 +32,7 @@ struct RbfModel::State {
 namespace {
 
 // Evaluation converts to local coordinates in chunks of this many points.
-constexpr size_t kChunk = 4096;
+constexpr size_t kChunk = 1024;
 
 Status validate_options(const ModelOptions& options)
 {
@@ -308,10 +309,14 @@ void RbfModel::values(std::span<const Vec3> points, std::span<double> out) const
 {
     assert(points.size() == out.size());
     const size_t count = std::min(points.size(), out.size());
-    std::vector<Vec3> local;
-    std::vector<double> x, y, z;
-    for (size_t start = 0; start < count; start += kChunk) {
+    // Each chunk of points is independent of the others and of the split: the same values come
+    // out bit for bit whatever the thread count.
+    const size_t chunks = (count + kChunk - 1) / kChunk;
+    detail::run_parallel_jobs(chunks, state_->options.solve.threads, [&](size_t chunk) {
+        const size_t start = chunk * kChunk;
         const size_t m = std::min(kChunk, count - start);
+        std::vector<Vec3> local;
+        std::vector<double> x, y, z;
         if (state_->dense) {
             x.resize(m), y.resize(m), z.resize(m);
             for (size_t i = 0; i < m; ++i) {
@@ -324,7 +329,8 @@ void RbfModel::values(std::span<const Vec3> points, std::span<double> out) const
             for (size_t i = 0; i < m; ++i) local[i] = state_->frame.to_local(points[start + i]);
             state_->partition->values(local, out.subspan(start, m));
         }
-    }
+        return true;
+    });
 }
 
 Eigen::AlignedBox3d RbfModel::bounds() const

@@ -46,6 +46,9 @@ struct SolveOptions {
     PartitionOptions partition;
     // A system whose estimated reciprocal condition number is below this is refused (Errc::numerical).
     double min_rcond = 1e-14;
+    // Threads for the local solves of the partition of unity and for evaluating the field
+    // (0: every hardware thread). The results do not depend on it, bit for bit.
+    unsigned threads = 0;
     ProgressFn progress;
 };
 
