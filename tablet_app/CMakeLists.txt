@@ -13,6 +13,7 @@ find_package(Threads REQUIRED)
 add_library(contour_tablet_logic STATIC
     src/demo_sketches.cpp
     src/model_worker.cpp
+    src/orbit_view.cpp
     src/pointer_pacer.cpp
     src/project_store.cpp
     src/script.cpp
@@ -33,3 +34,21 @@ add_executable(contour_tablet_demo src/demo_main.cpp)
 target_link_libraries(contour_tablet_demo PRIVATE contour_tablet_logic)
 target_compile_options(contour_tablet_demo PRIVATE -fno-exceptions)
 contour_enable_warnings(contour_tablet_demo)
+
+# The app: the window, the screens, touch input and the scripted mode.
+add_executable(contour_tablet
+    src/gl_texture.cpp
+    src/main.cpp
+    src/screens_capture.cpp
+    src/screens_common.cpp
+    src/screens_georef.cpp
+    src/screens_model.cpp
+    src/screens_sketch.cpp
+    src/screenshot.cpp
+    src/theme.cpp
+    src/touch_input.cpp
+)
+target_link_libraries(contour_tablet PRIVATE contour_tablet_logic PkgConfig::CONTOUR_IMGUI PkgConfig::CONTOUR_SDL2
+                                             OpenGL::GL ${CMAKE_DL_LIBS})
+target_compile_options(contour_tablet PRIVATE -fno-exceptions)
+contour_enable_warnings(contour_tablet)

@@ -46,7 +46,7 @@ ModelHandle ModelWorker::take_result()
 {
     wait();
     std::lock_guard lock(mutex_);
-    if (state_ == State::succeeded) state_ = State::idle;
+    if (state_ != State::running) state_ = State::idle;
     return std::move(result_);
 }
 

@@ -58,7 +58,7 @@ public:
     std::string stage() const;
     // The failure's message once state() is failed.
     std::string error() const;
-    // The updated model once state() is succeeded; the worker is idle again afterwards.
+    // The updated model once state() is succeeded (else null); the worker is idle again afterwards.
     ModelHandle take_result();
     // Blocks until the running update ends.
     void wait();

@@ -1,0 +1,104 @@
+// Georeference: station, drift azimuth and plunge, sketch kind; tap control
+// points on the photo and type their mine-grid coordinates; the fit's residual.
+#include "screens.hpp"
+#include "theme.hpp"
+
+#include <cstdio>
+
+namespace contour::tablet {
+
+void draw_georeference(Ui& ui)
+{
+    Session& session = ui.session;
+    Georef& g = session.georef_draft();
+    std::vector<ControlPoint>& points = session.points_draft();
+    const float side = dp(560);
+    const ImVec2 avail = ImGui::GetContentRegionAvail();
+    ImGui::BeginChild("georef_photo", ImVec2(avail.x - side, 0));
+    const PhotoFrame frame = draw_photo(ui, ImGui::GetContentRegionAvail(), 0.7f, "georef_photo");
+    if (frame.valid) {
+        if (ui.adding_points && ImGui::IsItemClicked()) {
+            const ImVec2 p = frame.to_photo(ImGui::GetIO().MousePos);
+            points.push_back({p.x, p.y, 0, 0, 0});
+            ui.adding_points = false;
+            session.message = "control point added: type its coordinates";
+        }
+        ImDrawList* draw = ImGui::GetWindowDrawList();
+        for (const StoredLine& line : session.lines()) {
+            std::vector<ImVec2> pts;
+            for (size_t i = 0; i + 1 < line.xy.size(); i += 2) pts.push_back(frame.to_screen(line.xy[i], line.xy[i + 1]));
+            draw->AddPolyline(pts.data(), static_cast<int>(pts.size()),
+                              line.kind == LineKind::contact ? kContactColour : kOutlineColour, ImDrawFlags_None, dp(2));
+        }
+        for (size_t i = 0; i < points.size(); ++i) {
+            const ImVec2 p = frame.to_screen(points[i].px, points[i].py);
+            draw->AddCircle(p, dp(16), kDoubtfulColour, 0, dp(3));
+            draw->AddLine(ImVec2(p.x - dp(22), p.y), ImVec2(p.x + dp(22), p.y), kDoubtfulColour, dp(2));
+            draw->AddLine(ImVec2(p.x, p.y - dp(22)), ImVec2(p.x, p.y + dp(22)), kDoubtfulColour, dp(2));
+            const std::string label = std::to_string(i + 1);
+            draw->AddText(ImVec2(p.x + dp(18), p.y - dp(26)), IM_COL32_WHITE, label.c_str());
+        }
+    }
+    ImGui::EndChild();
+    ImGui::SameLine();
+    ImGui::BeginChild("georef_form", ImVec2(0, 0), true);
+    ImGui::PushItemWidth(dp(260));
+    auto stations = session.store().stations();
+    std::string current = "(none)";
+    if (stations.ok())
+        for (const Station& s : *stations)
+            if (s.id == g.station_id) current = s.name;
+    if (ImGui::BeginCombo("Station", current.c_str())) {
+        if (stations.ok())
+            for (const Station& s : *stations)
+                if (ImGui::Selectable(s.name.c_str(), s.id == g.station_id, 0, ImVec2(0, dp(kTouchTargetDp))))
+                    g.station_id = s.id;
+        ImGui::EndCombo();
+    }
+    if (ImGui::CollapsingHeader("New station")) {
+        ImGui::InputText("Name", ui.station_name, sizeof ui.station_name);
+        ImGui::InputScalarN("E N RL", ImGuiDataType_Double, ui.station_xyz, 3, nullptr, nullptr, "%.3f");
+        if (touch_button("Save station", -1) && ui.station_name[0] != '\0')
+            report(ui, session.save_station({0, ui.station_name, ui.station_xyz[0], ui.station_xyz[1], ui.station_xyz[2]}));
+    }
+    static const char* const kinds[] = {"face", "left_rib", "right_rib", "back", "floor"};
+    if (ImGui::BeginCombo("Sketch kind", g.kind.c_str())) {
+        for (const char* kind : kinds)
+            if (ImGui::Selectable(kind, g.kind == kind, 0, ImVec2(0, dp(kTouchTargetDp)))) g.kind = kind;
+        ImGui::EndCombo();
+    }
+    ImGui::InputDouble("Azimuth (deg)", &g.azimuth_deg, 1.0, 10.0, "%.2f");
+    ImGui::InputDouble("Plunge (deg)", &g.plunge_deg, 1.0, 5.0, "%.2f");
+    ImGui::InputDouble("Face distance (m)", &g.face_distance, 0.5, 5.0, "%.2f");
+    ImGui::InputDouble("Width (m)", &g.width, 0.1, 1.0, "%.2f");
+    ImGui::InputDouble("Height (m)", &g.height, 0.1, 1.0, "%.2f");
+    ImGui::PopItemWidth();
+    ImGui::Separator();
+    ImGui::Text("Control points (%zu)", points.size());
+    ImGui::PushItemWidth(dp(380));
+    for (size_t i = 0; i < points.size(); ++i) {
+        ImGui::PushID(static_cast<int>(i));
+        double xyz[3] = {points[i].easting, points[i].northing, points[i].rl};
+        char label[64];
+        std::snprintf(label, sizeof label, "%zu: (%.0f, %.0f) px", i + 1, points[i].px, points[i].py);
+        if (ImGui::InputScalarN(label, ImGuiDataType_Double, xyz, 3, nullptr, nullptr, "%.3f")) {
+            points[i].easting = xyz[0];
+            points[i].northing = xyz[1];
+            points[i].rl = xyz[2];
+        }
+        ImGui::PopID();
+    }
+    ImGui::PopItemWidth();
+    if (touch_button(ui.adding_points ? "Tap the photo..." : "Add control point", dp(260))) ui.adding_points = true;
+    ImGui::SameLine();
+    if (touch_button("Remove last", -1) && !points.empty()) points.pop_back();
+    if (touch_button("Apply and save", -1)) report(ui, session.apply_georef());
+    if (const auto& result = session.georef_result())
+        ImGui::Text("Placed: RMS %.4f m, %lld redundant control points", result->rms,
+                    static_cast<long long>(result->redundancy));
+    else
+        ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(kDoubtfulColour), "Not placed yet");
+    ImGui::EndChild();
+}
+
+}  // namespace contour::tablet

@@ -1,0 +1,232 @@
+// The 3D screens: Normals (lines with their normals; tap a segment to pin or
+// flip it; doubtful nodes and suggested pins highlighted), Model (the mesh,
+// update with progress and cancel) and Export.
+#include "screens.hpp"
+#include "theme.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace contour::tablet {
+
+namespace {
+
+struct Viewport {
+    float left, top, width, height;
+};
+
+ScreenPoint project(const Ui& ui, const Viewport& v, const double* p)
+{
+    return ui.view.project(p[0], p[1], p[2], v.left, v.top, v.width, v.height, ui.session.scene().radius);
+}
+
+void draw_mesh(const Ui& ui, const Viewport& v, ImDrawList* draw)
+{
+    const Scene& scene = ui.session.scene();
+    const size_t count = scene.triangles.size() / 3;
+    struct Face {
+        float depth;
+        ImVec2 a, b, c;
+        ImU32 colour;
+    };
+    std::vector<Face> faces;
+    faces.reserve(count);
+    for (size_t t = 0; t < count; ++t) {
+        const double* p[3];
+        for (size_t k = 0; k < 3; ++k) p[k] = &scene.vertices[3 * scene.triangles[3 * t + k]];
+        double e1[3], e2[3];
+        for (int k = 0; k < 3; ++k) {
+            e1[k] = p[1][k] - p[0][k];
+            e2[k] = p[2][k] - p[0][k];
+        }
+        double n[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
+        const double length = std::hypot(n[0], n[1], n[2]);
+        if (!(length > 0)) continue;
+        const double facing = ui.view.towards_viewer(n[0] / length, n[1] / length, n[2] / length);
+        // Two-sided light, so an open or inside-out surface still reads.
+        const double light = 0.25 + 0.75 * std::fabs(facing);
+        const ScreenPoint a = project(ui, v, p[0]), b = project(ui, v, p[1]), c = project(ui, v, p[2]);
+        faces.push_back({(a.depth + b.depth + c.depth) / 3, {a.x, a.y}, {b.x, b.y}, {c.x, c.y},
+                         IM_COL32(static_cast<int>(230 * light), static_cast<int>(120 * light), static_cast<int>(40 * light), 255)});
+    }
+    // Painter's order: farthest first.
+    std::sort(faces.begin(), faces.end(), [](const Face& x, const Face& y) { return x.depth > y.depth; });
+    for (const Face& f : faces) draw->AddTriangleFilled(f.a, f.b, f.c, f.colour);
+}
+
+// The model polyline segment nearest a screen point, within a touch target.
+std::pair<int64_t, int32_t> pick_segment(const Ui& ui, const Viewport& v, ImVec2 tap)
+{
+    std::pair<int64_t, int32_t> best{-1, -1};
+    float best_distance = dp(kTouchTargetDp) / 2;
+    for (const SceneLine& line : ui.session.scene().lines)
+        for (size_t i = 0; i + 5 < line.xyz.size(); i += 3) {
+            const ScreenPoint a = project(ui, v, &line.xyz[i]), b = project(ui, v, &line.xyz[i + 3]);
+            const float dx = b.x - a.x, dy = b.y - a.y, l2 = dx * dx + dy * dy;
+            const float f = l2 > 0 ? std::clamp(((tap.x - a.x) * dx + (tap.y - a.y) * dy) / l2, 0.0f, 1.0f) : 0.0f;
+            const float d = std::hypot(tap.x - a.x - f * dx, tap.y - a.y - f * dy);
+            if (d < best_distance) {
+                best_distance = d;
+                best = {line.polyline_id, static_cast<int32_t>(i / 3)};
+            }
+        }
+    return best;
+}
+
+void progress_bar(Ui& ui)
+{
+    ModelWorker& worker = ui.session.worker();
+    if (worker.state() == ModelWorker::State::running) {
+        char label[64];
+        std::snprintf(label, sizeof label, "%s %.0f%%", worker.stage().c_str(), 100 * worker.fraction());
+        ImGui::ProgressBar(static_cast<float>(worker.fraction()), ImVec2(dp(300), dp(kTouchTargetDp)), label);
+        ImGui::SameLine();
+        if (touch_button("Cancel", dp(160))) worker.cancel();
+    } else if (touch_button("Update model", dp(300))) {
+        report(ui, ui.session.start_update());
+    }
+}
+
+}  // namespace
+
+void draw_scene(Ui& ui, ImVec2 size, bool mesh, bool normals)
+{
+    const ImVec2 top_left = ImGui::GetCursorScreenPos();
+    ImGui::InvisibleButton("scene", ImVec2(std::max(size.x, 1.0f), std::max(size.y, 1.0f)));
+    const Viewport v{top_left.x, top_left.y, size.x, size.y};
+    const ImGuiIO& io = ImGui::GetIO();
+    if (ImGui::IsItemActive() && (io.MouseDelta.x != 0 || io.MouseDelta.y != 0)) ui.view.orbit(io.MouseDelta.x, io.MouseDelta.y);
+    if (ImGui::IsItemHovered() || ui.gesture.zoom != 1.0f) {
+        ui.view.pinch(ui.gesture.zoom);
+        ui.view.pan_x += ui.gesture.pan_x;
+        ui.view.pan_y += ui.gesture.pan_y;
+    }
+    ImDrawList* draw = ImGui::GetWindowDrawList();
+    draw->PushClipRect(top_left, ImVec2(top_left.x + size.x, top_left.y + size.y), true);
+    draw->AddRectFilled(top_left, ImVec2(top_left.x + size.x, top_left.y + size.y), IM_COL32(12, 12, 24, 255));
+    const Scene& scene = ui.session.scene();
+    if (mesh) draw_mesh(ui, v, draw);
+    const double tick = 0.06 * scene.radius;
+    for (const SceneLine& line : scene.lines) {
+        std::vector<ImVec2> points;
+        for (size_t i = 0; i + 2 < line.xyz.size(); i += 3) {
+            const ScreenPoint p = project(ui, v, &line.xyz[i]);
+            points.push_back({p.x, p.y});
+            if (normals && line.normals.size() == line.xyz.size()) {
+                double tip[3];
+                for (size_t k = 0; k < 3; ++k) tip[k] = line.xyz[i + k] + tick * line.normals[i + k];
+                const ScreenPoint q = project(ui, v, tip);
+                draw->AddLine({p.x, p.y}, {q.x, q.y}, IM_COL32(255, 255, 255, 200), dp(1.5f));
+            }
+        }
+        draw->AddPolyline(points.data(), static_cast<int>(points.size()), kContactColour, ImDrawFlags_None, dp(mesh ? 2 : 3));
+    }
+    if (normals) {
+        for (const ct_node& node : scene.nodes) {
+            const double p[3] = {node.x, node.y, node.z};
+            const ScreenPoint s = project(ui, v, p);
+            // Doubtful nodes (a poor plane fit) in red: where a pin helps.
+            draw->AddCircleFilled({s.x, s.y}, dp(node.reliability < 0.5 ? 10 : 6),
+                                  node.reliability < 0.5 ? kDoubtfulColour : IM_COL32(120, 255, 120, 255));
+        }
+        for (const ct_pin_suggestion& suggestion : scene.suggestions)
+            for (const SceneLine& line : scene.lines) {
+                const size_t i = 3 * static_cast<size_t>(suggestion.segment);
+                if (line.polyline_id != suggestion.polyline_id || i + 5 >= line.xyz.size()) continue;
+                const ScreenPoint a = project(ui, v, &line.xyz[i]), b = project(ui, v, &line.xyz[i + 3]);
+                draw->AddLine({a.x, a.y}, {b.x, b.y}, kSuggestedColour, dp(8));
+            }
+        if (ui.picked_polyline >= 0)
+            for (const SceneLine& line : scene.lines) {
+                const size_t i = 3 * static_cast<size_t>(ui.picked_segment);
+                if (line.polyline_id != ui.picked_polyline || i + 5 >= line.xyz.size()) continue;
+                const ScreenPoint a = project(ui, v, &line.xyz[i]), b = project(ui, v, &line.xyz[i + 3]);
+                draw->AddLine({a.x, a.y}, {b.x, b.y}, kPinnedColour, dp(10));
+            }
+        // A tap, not an orbit drag, picks a segment.
+        if (ImGui::IsItemDeactivated() && io.MouseDragMaxDistanceSqr[0] < dp(10) * dp(10)) {
+            const auto [polyline, segment] = pick_segment(ui, v, io.MousePos);
+            ui.picked_polyline = polyline;
+            ui.picked_segment = segment;
+        }
+    }
+    if (scene.vertices.empty() && scene.lines.empty())
+        draw->AddText(ImVec2(top_left.x + dp(20), top_left.y + dp(20)), IM_COL32_WHITE, "No model yet: Update model");
+    draw->PopClipRect();
+}
+
+void draw_normals(Ui& ui)
+{
+    Session& session = ui.session;
+    const float side = dp(340);
+    const ImVec2 avail = ImGui::GetContentRegionAvail();
+    draw_scene(ui, ImVec2(avail.x - side - ImGui::GetStyle().ItemSpacing.x, avail.y), false, true);
+    ImGui::SameLine();
+    ImGui::BeginChild("normal_tools", ImVec2(0, 0), true);
+    progress_bar(ui);
+    ImGui::Text("%zu nodes, %zu suggested pins", session.scene().nodes.size(), session.scene().suggestions.size());
+    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(kDoubtfulColour), "red: doubtful node");
+    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(kSuggestedColour), "magenta: suggested pin");
+    ImGui::Separator();
+    if (ui.picked_polyline >= 0) {
+        ImGui::Text("Polyline %lld, segment %d", static_cast<long long>(ui.picked_polyline), ui.picked_segment);
+        if (touch_button("Pin as shown", -1)) report(ui, session.pin_segment(ui.picked_polyline, ui.picked_segment, false));
+        if (touch_button("Flip and pin", -1)) report(ui, session.pin_segment(ui.picked_polyline, ui.picked_segment, true));
+    } else {
+        ImGui::TextWrapped("Tap a segment to pin or flip its normal.");
+    }
+    if (touch_button("Pin the best suggestion", -1)) report(ui, session.pin_suggested());
+    auto pins = session.store().pins();
+    ImGui::Text("%zu pins saved", pins.ok() ? pins->size() : 0);
+    ImGui::EndChild();
+}
+
+void draw_model(Ui& ui)
+{
+    Session& session = ui.session;
+    const float side = dp(340);
+    const ImVec2 avail = ImGui::GetContentRegionAvail();
+    draw_scene(ui, ImVec2(avail.x - side - ImGui::GetStyle().ItemSpacing.x, avail.y), true, false);
+    ImGui::SameLine();
+    ImGui::BeginChild("model_tools", ImVec2(0, 0), true);
+    progress_bar(ui);
+    ImGui::Text("%zu triangles", session.scene().triangles.size() / 3);
+    if (touch_button("Reset view", -1)) ui.view = OrbitView{};
+    ImGui::Separator();
+    ImGui::TextUnformatted("Model history");
+    auto versions = session.store().model_versions();
+    if (versions.ok())
+        for (auto it = versions->rbegin(); it != versions->rend(); ++it) {
+            char label[96];
+            std::snprintf(label, sizeof label, "v%lld  %.19s%s", static_cast<long long>(it->id), it->created_at.c_str(),
+                          it->id == session.scene().version ? "  (shown)" : "");
+            if (touch_button(label, -1)) report(ui, session.restore_version(it->id));
+        }
+    ImGui::EndChild();
+}
+
+void draw_export(Ui& ui)
+{
+    Session& session = ui.session;
+    ImGui::Text("Model version %lld: %zu triangles", static_cast<long long>(session.scene().version),
+                session.scene().triangles.size() / 3);
+    ImGui::PushItemWidth(dp(700));
+    ImGui::InputText("File", ui.export_path, sizeof ui.export_path);
+    ImGui::PopItemWidth();
+    static const char* const formats[] = {".ply", ".obj", ".stl", ".dxf", ".dtm"};
+    for (const char* format : formats) {
+        ImGui::SameLine();
+        if (touch_button(format, dp(90))) {
+            std::string path = ui.export_path;
+            const size_t dot = path.find_last_of('.');
+            path = (dot == std::string::npos ? path : path.substr(0, dot)) + format;
+            std::snprintf(ui.export_path, sizeof ui.export_path, "%s", path.c_str());
+        }
+    }
+    if (touch_button("Export", dp(300))) report(ui, session.export_mesh(ui.export_path));
+    const ImVec2 avail = ImGui::GetContentRegionAvail();
+    draw_scene(ui, avail, true, false);
+}
+
+}  // namespace contour::tablet
