@@ -21,11 +21,4 @@ if(CGAL_FOUND)
 else()
   message(STATUS "CGAL not found: tools/bench/poisson_compare is not built (Debian: libcgal-dev)")
 endif()
-
-# The shape and sanity of table1's JSON on the smallest case (not its timings).
-if(CONTOUR_BUILD_TESTS)
-  add_test(NAME bench.table1.SmallestCase
-           COMMAND ${CMAKE_COMMAND} -DTABLE1=$<TARGET_FILE:table1> -DCASE=paper_bent_lens
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_table1.cmake)
-  set_tests_properties(bench.table1.SmallestCase PROPERTIES TIMEOUT 600)
-endif()
+# The test of table1's JSON (bench.*) is added in tests/bench, where testing is enabled.

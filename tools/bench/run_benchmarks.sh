@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# Regenerates docs/BENCHMARKS.md: builds the benchmarks (Release), runs every
-# bench_* program with JSON output, and writes the tables with the machine and
-# commit that produced them.
+# Regenerates docs/BENCHMARKS.md and its figures (docs/bench/*.png): builds the
+# benchmarks (Release), runs every bench_* program with JSON output, then table1
+# (the paper's Table 1 on the synthetic cases) and, where CGAL was found,
+# poisson_compare (PCA + MST + Poisson on the same cases), and writes the tables
+# and plots with the machine and commit that produced them.
 #   bash tools/bench/run_benchmarks.sh [BUILD_DIR]
 # Run it on a quiet machine: figures from a loaded one say so (load average).
 set -euo pipefail
@@ -18,5 +20,11 @@ for bench in "$build"/tools/bench/bench_*; do
     "$bench" --benchmark_format=json --benchmark_out="$results/$name.json" --benchmark_out_format=json \
         --benchmark_repetitions=3 --benchmark_report_aggregates_only=true >/dev/null
 done
+echo "running table1" >&2
+"$build/tools/bench/table1" >"$results/table1.json"
+if [ -x "$build/tools/bench/poisson_compare" ]; then
+    echo "running poisson_compare" >&2
+    "$build/tools/bench/poisson_compare" >"$results/poisson_compare.json"
+fi
 python3 "$root/tools/bench/report.py" "$results" "$root" > "$root/docs/BENCHMARKS.md"
-echo "wrote docs/BENCHMARKS.md" >&2
+echo "wrote docs/BENCHMARKS.md and docs/bench/" >&2
