@@ -1,7 +1,12 @@
 # tablet_app.*: the field-tablet app's store, input handling and scripted sessions.
 contour_add_gtest(tablet_app_tests PREFIX tablet_app.
   SOURCES
+    input_and_script_test.cpp
     project_store_test.cpp
+    scripted_app_test.cpp
     session_script_test.cpp
     store_crash_test.cpp
   LIBS contour_tablet_logic)
+# The scripted-mode tests run the app itself.
+add_dependencies(tablet_app_tests contour_tablet)
+target_compile_definitions(tablet_app_tests PRIVATE CONTOUR_TABLET_APP="$<TARGET_FILE:contour_tablet>")
