@@ -137,12 +137,22 @@ void draw_scene(Ui& ui, ImVec2 size, bool mesh, bool normals)
                 const ScreenPoint a = project(ui, v, &line.xyz[i]), b = project(ui, v, &line.xyz[i + 3]);
                 draw->AddLine({a.x, a.y}, {b.x, b.y}, kSuggestedColour, dp(8));
             }
+        // Pins saved in the project, in green (a handful of rows: read each frame).
+        if (auto pins = ui.session.store().pins(); pins.ok())
+            for (const Pin& pin : *pins)
+                for (const SceneLine& line : scene.lines) {
+                    const size_t i = 3 * static_cast<size_t>(pin.segment);
+                    if (line.polyline_id != pin.sketch_id * kLineIdsPerSketch + pin.line_id || i + 5 >= line.xyz.size())
+                        continue;
+                    const ScreenPoint a = project(ui, v, &line.xyz[i]), b = project(ui, v, &line.xyz[i + 3]);
+                    draw->AddLine({a.x, a.y}, {b.x, b.y}, kPinnedColour, dp(8));
+                }
         if (ui.picked_polyline >= 0)
             for (const SceneLine& line : scene.lines) {
                 const size_t i = 3 * static_cast<size_t>(ui.picked_segment);
                 if (line.polyline_id != ui.picked_polyline || i + 5 >= line.xyz.size()) continue;
                 const ScreenPoint a = project(ui, v, &line.xyz[i]), b = project(ui, v, &line.xyz[i + 3]);
-                draw->AddLine({a.x, a.y}, {b.x, b.y}, kPinnedColour, dp(10));
+                draw->AddLine({a.x, a.y}, {b.x, b.y}, IM_COL32_WHITE, dp(10));
             }
         // A tap, not an orbit drag, picks a segment.
         if (ImGui::IsItemDeactivated() && io.MouseDragMaxDistanceSqr[0] < dp(10) * dp(10)) {
@@ -168,6 +178,7 @@ void draw_normals(Ui& ui)
     ImGui::Text("%zu nodes, %zu suggested pins", session.scene().nodes.size(), session.scene().suggestions.size());
     ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(kDoubtfulColour), "red: doubtful node");
     ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(kSuggestedColour), "magenta: suggested pin");
+    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(kPinnedColour), "green: pinned segment");
     ImGui::Separator();
     if (ui.picked_polyline >= 0) {
         ImGui::Text("Polyline %lld, segment %d", static_cast<long long>(ui.picked_polyline), ui.picked_segment);
