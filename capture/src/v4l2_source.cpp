@@ -159,6 +159,7 @@ public:
     Result<std::optional<Frame>> next_frame(std::chrono::milliseconds timeout) override
     {
         if (!streaming_) return Status::error(Errc::invalid_argument, path_ + ": next_frame before start");
+        if (!requeue_error_.ok()) return requeue_error_;
         const auto deadline = std::chrono::steady_clock::now() + timeout;
         while (true) {
             const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline -
@@ -186,8 +187,14 @@ public:
                 return Status::error(Errc::device, path_ + ": the driver returned unknown buffer " +
                                                        std::to_string(buf.index));
             Result<Frame> frame = copy_frame(buf);
-            if (xioctl(VIDIOC_QBUF, &buf) < 0) return device_error("QBUF");
-            if ((buf.flags & V4L2_BUF_FLAG_ERROR) != 0) continue;  // the driver flagged it corrupt: skip
+            const bool corrupt = (buf.flags & V4L2_BUF_FLAG_ERROR) != 0;
+            if (xioctl(VIDIOC_QBUF, &buf) < 0) {
+                // The frame in hand is good: deliver it, report the failure on the next call.
+                requeue_error_ = errno == ENODEV ? Status::error(Errc::device, path_ + ": the device was unplugged")
+                                                 : device_error("QBUF");
+                if (!frame.ok() || corrupt) return requeue_error_;
+            }
+            if (corrupt) continue;  // the driver flagged it: skip
             if (!frame.ok()) return frame.status();
             return std::optional<Frame>(std::move(frame).value());
         }
@@ -204,6 +211,7 @@ public:
             if (xioctl(VIDIOC_STREAMOFF, &type) < 0 && errno != ENODEV) status = device_error("STREAMOFF");
             streaming_ = false;
         }
+        requeue_error_ = Status();
         release_buffers();
         return status;
     }
@@ -326,6 +334,7 @@ private:
     bool configured_ = false;
     bool requested_ = false;
     bool streaming_ = false;
+    Status requeue_error_;  // a buffer could not be requeued: the stream is broken
     std::vector<MappedBuffer> buffers_;
 };
 

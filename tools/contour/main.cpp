@@ -2,6 +2,9 @@
 //
 // Each subcommand is a public contract documented by its --help; keep the
 // options and file formats exactly as the issues define them.
+#ifdef CONTOUR_WITH_CAPTURE
+#include "capture_command.hpp"
+#endif
 #include "georef_command.hpp"
 #include "model_command.hpp"
 #include "vectorize_command.hpp"
@@ -19,6 +22,7 @@ const char kUsage[] =
     "usage: contour <command> [options]\n"
     "\n"
     "commands:\n"
+    "  capture      one still from a camera or sim:DIR to an image file\n"
     "  georef       a sketch's pixel polylines to mine-grid 3D (LINES.csv + SKETCH.json -> P.csv)\n"
     "  model        polylines (and pins) to an oriented orebody mesh\n"
     "  vectorize    a photographed sketch to pixel polylines (IMG -> LINES.csv)\n"
@@ -41,6 +45,9 @@ int main(int argc, char** argv)
         std::printf("contour %s\n", contour::version_string());
         return 0;
     }
+#ifdef CONTOUR_WITH_CAPTURE
+    if (command == "capture") return contour::cli::run_capture_command(args);
+#endif
     if (command == "georef") return contour::cli::run_georef_command(args);
     if (command == "model") return contour::cli::run_model_command(args);
     if (command == "vectorize") return contour::cli::run_vectorize_command(args);
