@@ -7,6 +7,7 @@ contour_add_gtest(model_tests PREFIX model.
     kd_tree_test.cpp
     partition_test.cpp
     rbf_model_test.cpp
+    rbf_terms_test.cpp
     rbf_updates_test.cpp
     shared_data_test.cpp
   LIBS contour_core contour_test_support)

@@ -6,10 +6,13 @@
 #include "contour/mesh/mesh_distance.hpp"
 #include "contour/mesh/vertex_normals.hpp"
 
+#include "../parallel_jobs.hpp"
+
 #include <meshoptimizer.h>
 
-#include <cfloat>
 #include <algorithm>
+#include <array>
+#include <cfloat>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -45,14 +48,20 @@ Mesh compact(const Mesh& mesh, const std::vector<unsigned int>& indices)
 // The symmetric distance between the input and a simplification of it. The input is dense, so
 // its vertices and edge midpoints sample it; the simplified triangles are large, so they are
 // sampled as densely as the input's edges. Beyond `limit` (0: none) the first distance found
-// above it is returned: that run is rejected whatever its maximum.
+// above it is returned: that run is rejected whatever its maximum. The two directions are
+// independent and measured side by side.
 Result<double> measured_distance(const Mesh& original, const Mesh& simplified, double original_edge, double limit)
 {
     const double stop = limit > 0 ? limit : std::numeric_limits<double>::infinity();
-    CT_ASSIGN_OR_RETURN(const double forward, max_surface_distance(original, simplified, DistanceOptions{2, 0}, stop));
-    if (forward > stop) return forward;
-    CT_ASSIGN_OR_RETURN(const double backward,
-                        max_surface_distance(simplified, original, DistanceOptions{2, original_edge}, stop));
+    std::array<Result<double>, 2> directions{0.0, 0.0};
+    detail::run_parallel_jobs(2, 0, [&](size_t direction) {
+        directions[direction] = direction == 0
+                                    ? max_surface_distance(original, simplified, DistanceOptions{2, 0}, stop)
+                                    : max_surface_distance(simplified, original, DistanceOptions{2, original_edge}, stop);
+        return true;
+    });
+    CT_ASSIGN_OR_RETURN(const double forward, std::move(directions[0]));
+    CT_ASSIGN_OR_RETURN(const double backward, std::move(directions[1]));
     return std::max(forward, backward);
 }
 

@@ -34,9 +34,15 @@ struct RbfTerms {
     }
 };
 
-// out[i] = f(x[i], y[i], z[i]) for i < count.
+// out[i] = f(x[i], y[i], z[i]) for i < count. Four lanes wide where the CPU has AVX, else two
+// (SSE2, NEON): the same values bit for bit either way.
 void evaluate_terms(const RbfTerms& terms, const double* x, const double* y, const double* z, size_t count,
                     double* out);
+
+// For tests of that claim: whether evaluate_terms takes the AVX path here, and the other path.
+bool evaluation_uses_avx();
+void evaluate_terms_without_avx(const RbfTerms& terms, const double* x, const double* y, const double* z, size_t count,
+                                double* out);
 
 double evaluate_terms(const RbfTerms& terms, const Vec3& point);
 
