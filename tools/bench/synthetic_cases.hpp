@@ -40,9 +40,10 @@ struct TruthError {
     double hausdorff_percent = 0;
 };
 
-// Distances are sampled on both surfaces every 1/150 of the data's diagonal (the models' own
-// cell), which keeps a case to seconds; a maximum may read up to about that much low.
-inline constexpr double distance_sampling_fraction = 1.0 / 150.0;
+// Distances are sampled on both surfaces every 1/100 of the data's diagonal (the models' cell
+// is 1/150): a model on wrong normals has parts far from any surface, whose samples search far,
+// and this keeps a case to seconds. A maximum may read up to about that much low.
+inline constexpr double distance_sampling_fraction = 1.0 / 100.0;
 
 class TruthReference {
 public:
