@@ -1,4 +1,8 @@
 # The field-tablet app (issue 10): Dear ImGui 1.86 + SDL2 + OpenGL 3.3 over the C ABI.
+if(NOT TARGET contour_capture)
+  message(STATUS "tablet_app/: needs the camera layer (CONTOUR_BUILD_CAPTURE=ON); not built")
+  return()
+endif()
 # Debian's libimgui-dev ships a static libimgui.a with the SDL2 and OpenGL3
 # backends compiled in and an imgui.pc, but no CMake config: pkg-config it.
 find_package(PkgConfig REQUIRED)
@@ -11,6 +15,7 @@ find_package(OpenGL REQUIRED COMPONENTS OpenGL)
 # script, touch handling. Tested without a display.
 find_package(Threads REQUIRED)
 add_library(contour_tablet_logic STATIC
+    src/camera_feed.cpp
     src/demo_sketches.cpp
     src/model_worker.cpp
     src/orbit_view.cpp
@@ -20,11 +25,11 @@ add_library(contour_tablet_logic STATIC
     src/script_runner.cpp
     src/session.cpp
     src/sqlite_db.cpp
-    src/still_source.cpp
 )
 target_include_directories(contour_tablet_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-# The core only for Status/Result and the atomic file writer; all geology goes through the C ABI.
-target_link_libraries(contour_tablet_logic PUBLIC contour_capi contour_core PkgConfig::CONTOUR_SQLITE
+# The core only for Status/Result and the atomic file writer, capture/ for the camera;
+# all geology goes through the C ABI.
+target_link_libraries(contour_tablet_logic PUBLIC contour_capi contour_capture contour_core PkgConfig::CONTOUR_SQLITE
                                            PkgConfig::CONTOUR_IMGUI Threads::Threads)
 target_compile_options(contour_tablet_logic PRIVATE -fno-exceptions)
 contour_enable_warnings(contour_tablet_logic)

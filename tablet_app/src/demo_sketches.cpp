@@ -143,7 +143,8 @@ Status write_demo(const std::string& dir)
     std::filesystem::create_directories(std::filesystem::path(dir) / "photos", ec);
     if (ec) return Status::error(Errc::io, "creating " + dir + "/photos: " + ec.message());
     std::string script = "# A whole field session over the demo photos (contour_tablet --script).\n";
-    script += "camera " + (std::filesystem::path(dir) / "photos").string() + "\n";
+    // The simulated camera plays the photos in name order: face_1, face_2, face_3, left_rib, right_rib.
+    script += "camera sim:" + (std::filesystem::path(dir) / "photos").string() + "\n";
     script += "station L1000-XC03 " + number(kStation[0]) + " " + number(kStation[1]) + " " + number(kStation[2]) + "\n";
     bool first = true;
     for (const DemoSketch& sketch : kSketches) {
@@ -159,8 +160,9 @@ Status write_demo(const std::string& dir)
         const std::string photo = std::string(sketch.name) + ".png";
         CT_RETURN_IF_ERROR(page.write_png((std::filesystem::path(dir) / "photos" / photo).string()));
 
-        if (first) script += "screen Capture\nscreenshot\n";
-        script += "snap " + photo + "\n";
+        if (first) script += "screen Capture\n";
+        script += "snap\n";
+        if (first) script += "screenshot\n";
         if (first) script += "screen Crop\n";
         script += "crop 10 10 1190 10 1190 890 10 890\n";
         if (first) script += "screenshot\nscreen Vectorize\n";

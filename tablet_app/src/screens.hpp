@@ -23,7 +23,6 @@ struct Ui {
     Gesture gesture;        // this frame's two-finger pinch and pan
     bool poll_in_draw = true;  // the scripted mode polls the worker itself
     // Screen-local state that is not worth saving.
-    size_t preview = 0;
     int dragged_corner = -1;
     std::array<double, 8> crop_draft{};
     std::string line_action = "delete";

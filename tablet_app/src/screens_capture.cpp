@@ -1,42 +1,13 @@
-// Capture (live preview of the still source, snap) and Crop (drag four corners).
+// Capture (live preview of the camera, snap) and Crop (drag four corners).
 #include "screens.hpp"
 #include "theme.hpp"
 
-#include <stb_image.h>
-
 #include <algorithm>
+#include <chrono>
 
 #include <cmath>
 
 namespace contour::tablet {
-
-namespace {
-
-struct Preview {
-    std::string path;
-    int width = 0, height = 0;
-    std::vector<uint8_t> rgba;
-    uint64_t generation = 0;
-};
-
-// The preview is decoded once per file, not every frame.
-const Preview& preview_of(const std::string& path)
-{
-    static Preview cached;
-    if (cached.path == path) return cached;
-    cached.path = path;
-    cached.rgba.clear();
-    int channels = 0;
-    stbi_uc* pixels = stbi_load(path.c_str(), &cached.width, &cached.height, &channels, 4);
-    if (pixels != nullptr) {
-        cached.rgba.assign(pixels, pixels + static_cast<size_t>(cached.width) * static_cast<size_t>(cached.height) * 4);
-        stbi_image_free(pixels);
-    }
-    ++cached.generation;
-    return cached;
-}
-
-}  // namespace
 
 void draw_capture(Ui& ui)
 {
@@ -44,28 +15,24 @@ void draw_capture(Ui& ui)
     const ImVec2 avail = ImGui::GetContentRegionAvail();
     const float side = dp(320);
     ImGui::BeginChild("preview", ImVec2(avail.x - side, 0));
-    const StillSource* camera = session.camera();
-    if (camera == nullptr || camera->files().empty()) {
-        ImGui::TextWrapped("No camera. Start with --camera DIR (photos in DIR stand in for the camera).");
+    CameraFeed* camera = session.camera();
+    if (camera == nullptr) {
+        ImGui::TextWrapped("No camera. Start with --camera /dev/videoN, libcamera:ID or sim:DIR.");
     } else {
-        ui.preview %= camera->files().size();
-        const std::string& name = camera->files()[ui.preview];
-        const Preview& preview = preview_of(*camera->path_of(name));
-        ImGui::Text("Live preview: %s (%zu of %zu)", name.c_str(), ui.preview + 1, camera->files().size());
-        if (!preview.rgba.empty()) {
+        // Live: take whatever frame is ready, never wait (the scripted mode takes frames itself).
+        if (ui.poll_in_draw) report(ui, camera->poll(std::chrono::milliseconds(0)).status());
+        ImGui::Text("Live: %s, frame %llu", camera->name().c_str(), static_cast<unsigned long long>(camera->sequence()));
+        if (camera->has_frame()) {
             const ImVec2 region = ImGui::GetContentRegionAvail();
-            const float scale = std::min(region.x / static_cast<float>(preview.width),
-                                         (region.y - dp(60)) / static_cast<float>(preview.height));
-            ImGui::Image(ui.textures.get("preview", preview.generation, preview.width, preview.height, preview.rgba),
-                         ImVec2(scale * static_cast<float>(preview.width), scale * static_cast<float>(preview.height)));
+            const float scale = std::min(region.x / static_cast<float>(camera->width()),
+                                         (region.y - dp(70)) / static_cast<float>(camera->height()));
+            ImGui::Image(ui.textures.get("preview", camera->sequence(), camera->width(), camera->height(), camera->rgba()),
+                         ImVec2(scale * static_cast<float>(camera->width()), scale * static_cast<float>(camera->height())));
         }
-        if (touch_button("< Previous", dp(160))) ui.preview = (ui.preview + camera->files().size() - 1) % camera->files().size();
-        ImGui::SameLine();
-        if (touch_button("Next >", dp(160))) ui.preview = (ui.preview + 1) % camera->files().size();
-        ImGui::SameLine();
-        if (touch_button("SNAP", dp(240))) {
-            report(ui, session.snap(name));
-            if (session.message.rfind("saved", 0) == 0) report(ui, session.set_screen("Crop"));
+        if (touch_button("SNAP", dp(320))) {
+            const Status status = session.snap(false);
+            report(ui, status);
+            if (status.ok()) report(ui, session.set_screen("Crop"));
         }
     }
     ImGui::EndChild();

@@ -8,10 +8,10 @@ namespace contour::tablet {
 const std::vector<ScriptCommandSpec>& script_commands()
 {
     static const std::vector<ScriptCommandSpec> commands = {
-        {"camera", 1, "camera DIR: still photos in DIR stand in for the camera"},
+        {"camera", 1, "camera SPEC: /dev/videoN, libcamera:ID or sim:DIR"},
         {"screen", 1, "screen NAME: Capture, Crop, Vectorize, Georeference, Normals, Model, Export"},
         {"screenshot", 0, "screenshot: writes NN_<screen>.png into the screenshot directory"},
-        {"snap", 1, "snap FILE: takes FILE (in the camera folder) as the next sketch photo"},
+        {"snap", 0, "snap: saves the camera's next frame as a new sketch"},
         {"crop", 8, "crop x1 y1 ... x4 y4: the drawing's corners, TL TR BR BL"},
         {"vectorize", 0, "vectorize: lines from the cropped photo"},
         {"tap_line", 3, "tap_line X Y ACTION: ACTION is delete, contact, drift_outline or split"},

@@ -28,7 +28,7 @@ Status run(Session& session, const ScriptCommand& c, ScriptHooks& hooks)
     if (name == "camera") return session.set_camera(c.words[0]);
     if (name == "screen") return session.set_screen(c.words[0]);
     if (name == "screenshot") return hooks.screenshot(session.screen());
-    if (name == "snap") return session.snap(c.words[0]);
+    if (name == "snap") return session.snap(true);
     if (name == "select_sketch") {
         CT_RETURN_IF_ERROR(need_numbers(c, 1));
         return session.select_sketch(static_cast<int64_t>(n[0]));

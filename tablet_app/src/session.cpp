@@ -97,22 +97,26 @@ Status Session::set_screen(const std::string& name)
     return Status::success();
 }
 
-Status Session::set_camera(const std::string& dir)
+Status Session::set_camera(const std::string& spec)
 {
-    CT_ASSIGN_OR_RETURN(StillSource source, StillSource::open(dir));
-    camera_ = std::move(source);
+    camera_.reset();
+    CT_ASSIGN_OR_RETURN(CameraFeed feed, CameraFeed::open(spec));
+    camera_ = std::move(feed);
     return Status::success();
 }
 
-Status Session::snap(const std::string& file_name)
+Status Session::snap(bool wait_for_next)
 {
-    if (!camera_) return Status::error(Errc::invalid_argument, "no camera: choose a photo folder first");
-    CT_ASSIGN_OR_RETURN(const std::string path, camera_->path_of(file_name));
-    CT_ASSIGN_OR_RETURN(const std::vector<uint8_t> bytes, read_bytes(path));
-    std::string extension = std::filesystem::path(path).extension().string();
-    CT_ASSIGN_OR_RETURN(const int64_t id, store_.add_sketch(bytes, extension));
+    if (!camera_) return Status::error(Errc::invalid_argument, "no camera: start with --camera");
+    if (wait_for_next || !camera_->has_frame()) {
+        CT_ASSIGN_OR_RETURN(const bool arrived, camera_->poll(std::chrono::milliseconds(3000)));
+        if (!arrived) return Status::error(Errc::device, camera_->name() + ": no frame within 3 s");
+    }
+    CT_ASSIGN_OR_RETURN(const std::vector<uint8_t> png, camera_->latest_png());
+    CT_ASSIGN_OR_RETURN(const int64_t id, store_.add_sketch(png, ".png"));
     CT_RETURN_IF_ERROR(select_sketch(id));
-    message = "saved sketch " + std::to_string(id) + " (" + file_name + ")";
+    message = "saved sketch " + std::to_string(id) + " (frame " + std::to_string(camera_->sequence()) + " of " +
+              camera_->name() + ")";
     return Status::success();
 }
 

@@ -8,7 +8,7 @@
 #include "contour/status.hpp"
 #include "model_worker.hpp"
 #include "project_store.hpp"
-#include "still_source.hpp"
+#include "camera_feed.hpp"
 
 #include <array>
 #include <cstdint>
@@ -55,9 +55,11 @@ public:
     static const std::vector<std::string>& screen_names();
 
     // Capture
-    Status set_camera(const std::string& dir);
-    const StillSource* camera() const { return camera_ ? &*camera_ : nullptr; }
-    Status snap(const std::string& file_name);
+    // "/dev/videoN", "libcamera:ID" or "sim:DIR".
+    Status set_camera(const std::string& spec);
+    CameraFeed* camera() { return camera_ ? &*camera_ : nullptr; }
+    // Saves the frame on the preview as a new sketch; wait_for_next: a frame that arrives after the call.
+    Status snap(bool wait_for_next);
     Status select_sketch(int64_t sketch_id);
     int64_t sketch_id() const { return sketch_id_; }
     const Photo& photo() const { return photo_; }
@@ -108,7 +110,7 @@ private:
 
     ProjectStore store_;
     std::string screen_ = "Capture";
-    std::optional<StillSource> camera_;
+    std::optional<CameraFeed> camera_;
     int64_t sketch_id_ = 0;
     Photo photo_;
     std::array<double, 8> corners_{};

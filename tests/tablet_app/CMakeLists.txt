@@ -1,4 +1,7 @@
 # tablet_app.*: the field-tablet app's store, input handling and scripted sessions.
+if(NOT TARGET contour_tablet)
+  return()  # CONTOUR_BUILD_APP or CONTOUR_BUILD_CAPTURE is off
+endif()
 contour_add_gtest(tablet_app_tests PREFIX tablet_app.
   SOURCES
     input_and_script_test.cpp
