@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 #include <random>
+#include <string>
 #include <stdexcept>
 
 namespace contour::sketchsim {
@@ -234,6 +235,18 @@ Vec2 apply(const cv::Matx33d& h, const Vec2& p)
     return {q[0] / q[2], q[1] / q[2]};
 }
 
+Page blank_page(const SketchOptions& o)
+{
+    Page page;
+    page.s = std::min(o.width, o.height);
+    page.thickness = std::max(2, static_cast<int>(std::lround(page.s * (o.pencil ? 0.0019 : 0.0027))));
+    page.ink = cv::Mat::zeros(o.height, o.width, CV_8U);
+    page.keep_out = cv::Mat::zeros(o.height, o.width, CV_8U);
+    return page;
+}
+
+SimulatedSketch photograph(Rng& rng, Page& page, const SketchOptions& o);
+
 }  // namespace
 
 SketchOptions varied_sketch_options(uint64_t seed, int32_t width, int32_t height)
@@ -264,11 +277,7 @@ SimulatedSketch generate_sketch(const SketchOptions& o)
 {
     if (o.width < 64 || o.height < 64) throw std::invalid_argument("sketchsim: a page needs at least 64 x 64 pixels");
     Rng rng(o.seed);
-    Page page;
-    page.s = std::min(o.width, o.height);
-    page.thickness = std::max(2, static_cast<int>(std::lround(page.s * (o.pencil ? 0.0019 : 0.0027))));
-    page.ink = cv::Mat::zeros(o.height, o.width, CV_8U);
-    page.keep_out = cv::Mat::zeros(o.height, o.width, CV_8U);
+    Page page = blank_page(o);
 
     if (o.face_outline) {
         const double half_w = uniform(rng, 0.18, 0.26) * o.width, wall_h = uniform(rng, 0.3, 0.4) * o.height;
@@ -278,6 +287,42 @@ SimulatedSketch generate_sketch(const SketchOptions& o)
     for (int k = 0; k < free_contacts; ++k) draw_free_contact(rng, page);
     if (o.hatching) draw_hatching(rng, page);
     if (o.scale_bar) draw_scale_bar(rng, page);
+    return photograph(rng, page, o);
+}
+
+Result<SimulatedSketch> render_given_lines(std::span<const Polyline2> lines, const SketchOptions& o)
+{
+    if (o.width < 64 || o.height < 64)
+        return Status::error(Errc::invalid_argument, "sketchsim: a page needs at least 64 x 64 pixels");
+    for (const Polyline2& line : lines) {
+        if (line.points.size() < 2)
+            return Status::error(Errc::invalid_argument,
+                                 "sketchsim: line " + std::to_string(line.id) + " has fewer than two points");
+        for (const Vec2& p : line.points)
+            if (!p.allFinite() || std::abs(p.x()) > kMaxImageSide || std::abs(p.y()) > kMaxImageSide)
+                return Status::error(Errc::invalid_argument,
+                                     "sketchsim: line " + std::to_string(line.id) + " has a point off any page");
+    }
+    try {
+        Rng rng(o.seed);
+        // Paper texture and noise come from OpenCV's thread RNG: seed it too, so a seed is a photo.
+        cv::theRNG() = cv::RNG(o.seed);
+        Page page = blank_page(o);
+        for (const Polyline2& line : lines) draw_line(page, line.points, line.closed, line.kind);
+        SimulatedSketch sketch = photograph(rng, page, o);
+        // The given ids, not the drawing order.
+        for (size_t k = 0; k < lines.size(); ++k) sketch.lines[k].id = lines[k].id;
+        return sketch;
+    } catch (const std::exception& e) {  // OpenCV reports by throwing; the caller gets a Status
+        return Status::error(Errc::internal, std::string("sketchsim: ") + e.what());
+    }
+}
+
+namespace {
+
+// Labels, dirt, then the page on paper and photographed.
+SimulatedSketch photograph(Rng& rng, Page& page, const SketchOptions& o)
+{
     static const char* const kLabels[] = {"Qtz-Py", "HW 35/047", "FW",       "Ore",      "Sh 12",
                                           "Bx",     "Po+Cpy",    "Qtz-Carb", "FW 40/052"};
     for (int k = 0; k < o.labels; ++k)
@@ -417,8 +462,12 @@ SimulatedSketch generate_sketch(const SketchOptions& o)
         sketch.labels.push_back(box);
     }
     sketch.page_corners = corners;
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) sketch.page_to_photo(r, c) = h(r, c);
     sketch.stroke_width = page.thickness;
     return sketch;
 }
+
+}  // namespace
 
 }  // namespace contour::sketchsim

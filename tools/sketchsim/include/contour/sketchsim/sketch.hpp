@@ -9,9 +9,11 @@
 
 #include "contour/image.hpp"
 #include "contour/polyline.hpp"
+#include "contour/status.hpp"
 
 #include <array>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -51,10 +53,21 @@ struct SimulatedSketch {
     std::vector<Polyline2> lines;  // ground-truth centre lines, kind set
     std::vector<LabelBox> labels;
     std::array<Vec2, 4> page_corners{};  // the drawing's corners in the photo, TL, TR, BR, BL
+    Eigen::Matrix3d page_to_photo = Eigen::Matrix3d::Identity();  // homography, page pixels to photo pixels
     double stroke_width = 0.0;           // page pixels
 };
 
 // Throws std::invalid_argument for sizes below 64 pixels (a tool, not the core).
 SimulatedSketch generate_sketch(const SketchOptions& options);
+
+// Draws exactly the given lines (page pixels, kind set, ids kept) instead of
+// random ones, then labels and dirt where no line runs, and photographs the
+// page as generate_sketch does; face_outline, hatching and scale_bar are not
+// used. The same options give the same photo (OpenCV's RNG is reseeded from
+// options.seed). The returned lines are the given ones in photo pixels, in their order.
+// Errors (no throw): Errc::invalid_argument for a page below 64 pixels, a line
+// of fewer than two points or a point that is not finite or off any page;
+// Errc::internal if OpenCV fails.
+Result<SimulatedSketch> render_given_lines(std::span<const Polyline2> lines, const SketchOptions& options);
 
 }  // namespace contour::sketchsim

@@ -1,0 +1,31 @@
+// Which georeferenced lines are geological contacts: the vectorizer does not
+// know what a line is, but the drift's outline runs through the surveyed pegs
+// at the window's corners, so a line that stays on that polygon is outline.
+#pragma once
+
+#include "contour/georef/georeference.hpp"
+#include "contour/polyline.hpp"
+
+#include <span>
+#include <vector>
+
+namespace contour::demo {
+
+struct OutlineFilterOptions {
+    double tolerance_m = 0.12;        // a vertex this close to the pegs' polygon lies on the outline
+    double outline_share = 0.7;       // lines with at least this share of their length on it are outline
+    double min_contact_length_m = 0.4;  // shorter remnants (a corner's stub) are dropped as well
+};
+
+struct FilteredLines {
+    std::vector<Polyline3> contacts;  // kind set to contact; an open line back at its start becomes closed
+    int32_t outline = 0;              // lines dropped as outline
+    int32_t stubs = 0;                // dropped as too short
+};
+
+// `lines` are the sketch's georeferenced lines, `placement` its place_sketch
+// result with the pegs as control points.
+FilteredLines keep_contacts(std::span<const Polyline3> lines, const georef::SketchDescription& sketch,
+                            const georef::GeorefResult& placement, const OutlineFilterOptions& options = {});
+
+}  // namespace contour::demo
