@@ -82,7 +82,7 @@ deps)
     ;;
 demo)
     install_dependencies
-    build "$root/build" -DCMAKE_BUILD_TYPE=Release -- contour make_sections
+    build "$root/build" -DCMAKE_BUILD_TYPE=Release -- contour contour_demo_cli
     bash "$root/tools/demo/run_demo.sh" "$root/build" "$root/demo-output"
     ;;
 test)
