@@ -347,6 +347,7 @@ int FakeV4l2Device::poll(struct pollfd* fds, nfds_t count, int)
         return -1;
     }
     fds[0].revents = 0;
+    if (faults_.unplug_in_poll >= 0 && frames_delivered >= faults_.unplug_in_poll) gone_ = true;
     if (unplugged()) fds[0].revents = POLLERR | POLLHUP;
     else if (!streaming_ || queue_.empty()) fds[0].revents = POLLERR;  // what vb2 says with nothing queued
     else if (!faults_.never_ready) fds[0].revents = POLLIN | POLLRDNORM;

@@ -25,6 +25,7 @@ struct FakeFaults {
     int32_t eagain_before_frame = 0; // DQBUF says EAGAIN this many times before each frame
     bool never_ready = false;        // poll() always times out
     int32_t unplug_after = -1;       // after this many frames: POLLERR, and ENODEV from every ioctl
+    int32_t unplug_in_poll = -1;     // the same, but while poll() waits for frame N (the requeue before it works)
     int32_t short_frame = -1;        // this frame's bytesused is half what it should be
     int32_t row_padding = 0;         // bytes added to every row (bytesperline > width * bpp)
 };
@@ -57,7 +58,10 @@ private:
         bool queued = false;
         int32_t mappings = 0;
     };
-    bool unplugged() const { return faults_.unplug_after >= 0 && frames_delivered >= faults_.unplug_after; }
+    bool unplugged() const
+    {
+        return gone_ || (faults_.unplug_after >= 0 && frames_delivered >= faults_.unplug_after);
+    }
     const FakeFormat* find_format(uint32_t fourcc) const;
     void set_format(uint32_t fourcc, uint32_t width, uint32_t height);
     void fill(Buffer& buffer, uint32_t& bytesused);
@@ -70,6 +74,7 @@ private:
     std::vector<Buffer> buffers_;
     std::deque<uint32_t> queue_;  // queued buffer indexes, in order
     bool streaming_ = false;
+    bool gone_ = false;  // unplugged during a poll
     uint32_t sequence_ = 0;
     int64_t start_ns_ = 0;
     int32_t eagain_left_ = 0;

@@ -210,6 +210,22 @@ TEST(V4l2, UnplugMidStreamIsADeviceErrorAndLeaksNothing)
     expect_nothing_leaked(device);
 }
 
+TEST(V4l2, UnplugWhileWaitingIsReportedFromDqbuf)
+{
+    FakeFaults faults;
+    faults.unplug_in_poll = 1;
+    FakeV4l2Device device(FakeV4l2Device::webcam_formats(), faults);
+    {
+        std::unique_ptr<FrameSource> source = started(device, FrameFormat::nv12, {320, 240});
+        ASSERT_TRUE(source->next_frame(1000ms).ok());
+        Result<std::optional<Frame>> frame = source->next_frame(1000ms);
+        ASSERT_FALSE(frame.ok());
+        EXPECT_EQ(frame.status().code(), Errc::device);
+        EXPECT_NE(frame.status().message().find("unplugged"), std::string::npos) << frame.status().message();
+    }
+    expect_nothing_leaked(device);
+}
+
 TEST(V4l2, ShortFrameIsAnErrorAndTheStreamGoesOn)
 {
     FakeFaults faults;
