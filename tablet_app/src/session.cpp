@@ -83,7 +83,9 @@ Result<std::unique_ptr<Session>> Session::open(const std::string& project_path)
     CT_ASSIGN_OR_RETURN(const std::string sketch, session->store_.state("sketch"));
     if (const std::optional<int64_t> id = parse_id(sketch)) CT_RETURN_IF_ERROR(session->select_sketch(*id));
     CT_ASSIGN_OR_RETURN(const std::string version, session->store_.state("model_version"));
-    if (const std::optional<int64_t> id = parse_id(version)) CT_RETURN_IF_ERROR(session->restore_version(*id));
+    // A missing mesh file costs the 3D view, not the project: say so and open.
+    if (const std::optional<int64_t> id = parse_id(version))
+        if (const Status shown = session->restore_version(*id); !shown.ok()) session->message = shown.to_string();
     return session;
 }
 

@@ -87,7 +87,12 @@ TEST_P(ScriptedApp, EveryScreenIsDrawnAndTheSessionIsSaved)
     const fs::path dir = contour::testing::scratch_dir("tablet_app_" + tag);
     ASSERT_TRUE(contour::tablet::write_demo(dir.string()).ok());
     const fs::path shots = dir / "shots";
-    const std::string command = "LIBGL_ALWAYS_SOFTWARE=1 xvfb-run -a -s '-screen 0 " + tag + "x24' " +
+    // Under LeakSanitizer the X11 and Mesa libraries' own allocations are suppressed, not the app's.
+    const char* lsan = std::getenv("LSAN_OPTIONS");
+    const std::string lsan_options = std::string(lsan != nullptr ? lsan : "") + ":suppressions=" + CONTOUR_SOURCE_DIR +
+                                     "/tests/tablet_app/lsan_suppressions.txt:print_suppressions=0";
+    const std::string command = "LSAN_OPTIONS='" + lsan_options + "' LIBGL_ALWAYS_SOFTWARE=1 xvfb-run -a -s '-screen 0 " +
+                                tag + "x24' " +
                                 std::string(CONTOUR_TABLET_APP) + " --project " + (dir / "P.db").string() +
                                 " --script " + (dir / "session.script").string() + " --screenshot-dir " +
                                 shots.string() + " --size " + tag + " --scale " + std::to_string(size.scale) + " 2> " +
