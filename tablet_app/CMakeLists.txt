@@ -25,12 +25,13 @@ add_library(contour_tablet_logic STATIC
     src/script_runner.cpp
     src/session.cpp
     src/sqlite_db.cpp
+    src/touch_input.cpp
 )
 target_include_directories(contour_tablet_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # The core only for Status/Result and the atomic file writer, capture/ for the camera;
 # all geology goes through the C ABI.
 target_link_libraries(contour_tablet_logic PUBLIC contour_capi contour_capture contour_core PkgConfig::CONTOUR_SQLITE
-                                           PkgConfig::CONTOUR_IMGUI Threads::Threads)
+                                           PkgConfig::CONTOUR_IMGUI PkgConfig::CONTOUR_SDL2 Threads::Threads)
 target_compile_options(contour_tablet_logic PRIVATE -fno-exceptions)
 contour_enable_warnings(contour_tablet_logic)
 
@@ -51,7 +52,6 @@ add_executable(contour_tablet
     src/screens_sketch.cpp
     src/screenshot.cpp
     src/theme.cpp
-    src/touch_input.cpp
 )
 target_link_libraries(contour_tablet PRIVATE contour_tablet_logic PkgConfig::CONTOUR_IMGUI PkgConfig::CONTOUR_SDL2
                                              OpenGL::GL ${CMAKE_DL_LIBS})

@@ -1,11 +1,15 @@
-// Touch pacing for ImGui 1.86, the script parser and the 3D view's camera.
+// Touch for ImGui 1.86 (pacing, SDL finger events, gestures), the script parser and the 3D view's camera.
 #include "orbit_view.hpp"
 #include "pointer_pacer.hpp"
 #include "script.hpp"
+#include "touch_input.hpp"
+
+#include <imgui.h>
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 using namespace contour::tablet;
 using Kind = PointerEvent::Kind;
@@ -93,4 +97,70 @@ TEST(OrbitView, ProjectsTheCentreToTheMiddleAndOrbitsAboutTheVertical)
     EXPECT_EQ(view.zoom, 50);
     view.orbit(0, 1e6);
     EXPECT_EQ(view.pitch_deg, 89);
+}
+
+namespace {
+
+SDL_Event finger(Uint32 type, SDL_FingerID id, float x, float y)
+{
+    SDL_Event event{};
+    event.type = type;
+    event.tfinger.fingerId = id;
+    event.tfinger.x = x;
+    event.tfinger.y = y;
+    return event;
+}
+
+// ImGui's pointer over the next frames, as TouchInput sets it after the backend's frame.
+std::vector<bool> pointer_frames(TouchInput& touch, int frames)
+{
+    std::vector<bool> down;
+    for (int i = 0; i < frames; ++i) {
+        touch.apply_to_imgui();
+        down.push_back(ImGui::GetIO().MouseDown[0]);
+    }
+    return down;
+}
+
+class TouchInputTest : public ::testing::Test {
+protected:
+    void SetUp() override { ImGui::CreateContext(); }
+    void TearDown() override { ImGui::DestroyContext(); }
+};
+
+}  // namespace
+
+TEST_F(TouchInputTest, AQuickTapIsOneClickAtTheFingersPlace)
+{
+    TouchInput touch;
+    EXPECT_TRUE(touch.handle(finger(SDL_FINGERDOWN, 1, 0.5f, 0.25f), 1280, 800));
+    EXPECT_TRUE(touch.handle(finger(SDL_FINGERUP, 1, 0.5f, 0.25f), 1280, 800));
+    // SDL's own mouse copy of the touch is dropped, not a second click.
+    SDL_Event synthetic{};
+    synthetic.type = SDL_MOUSEBUTTONDOWN;
+    synthetic.button.which = SDL_TOUCH_MOUSEID;
+    synthetic.button.button = SDL_BUTTON_LEFT;
+    EXPECT_TRUE(touch.handle(synthetic, 1280, 800));
+    EXPECT_EQ(pointer_frames(touch, 4), (std::vector<bool>{false, true, false, false}));
+    EXPECT_FLOAT_EQ(ImGui::GetIO().MousePos.x, 640);
+    EXPECT_FLOAT_EQ(ImGui::GetIO().MousePos.y, 200);
+}
+
+TEST_F(TouchInputTest, TwoFingersPinchAndPanInsteadOfClicking)
+{
+    TouchInput touch;
+    touch.handle(finger(SDL_FINGERDOWN, 1, 0.4f, 0.5f), 1000, 1000);
+    touch.handle(finger(SDL_FINGERDOWN, 2, 0.6f, 0.5f), 1000, 1000);
+    EXPECT_TRUE(touch.two_fingers());
+    (void)touch.take_gesture();
+    // Spread to twice the distance and move the centre 100 px right.
+    touch.handle(finger(SDL_FINGERMOTION, 1, 0.4f, 0.5f), 1000, 1000);
+    touch.handle(finger(SDL_FINGERMOTION, 2, 0.8f, 0.5f), 1000, 1000);
+    const Gesture gesture = touch.take_gesture();
+    EXPECT_FLOAT_EQ(gesture.zoom, 2.0f);
+    EXPECT_FLOAT_EQ(gesture.pan_x, 100.0f);
+    EXPECT_FLOAT_EQ(gesture.pan_y, 0.0f);
+    // The first finger's press was released when the second came down: nothing stays pressed.
+    const std::vector<bool> frames = pointer_frames(touch, 5);
+    EXPECT_FALSE(frames.back());
 }
