@@ -27,6 +27,9 @@ ALL_PREFIXES='core|io|normals|model|mesh|georef|vectorize|synth|pipeline|capi|ca
 # and the programs those tests run.
 CI_PREFIXES='core|io|model|capi'
 CI_TARGETS='contour_capi capi_smoke core_tests io_tests model_tests capi_model_tests'
+# The model suites that solve whole bodies take 0.5-3.5 minutes each under
+# qemu: CI leaves them to the full run.
+CI_EXCLUDED='^model\.(RbfModel|RbfUpdates|Solvers/RbfUpdates|Solvers/RbfModelVariants)\.'
 # What qemu-user cannot do here, each with its reason in docs/ARM.md: start
 # another arm64 program (no binfmt_misc), or load the arm64 library into the
 # build machine's Python; the ABI baseline describes the x86-64 library.
@@ -129,11 +132,12 @@ build_targets() {
     say "built ${*:-everything} in $build"
 }
 
+# run_tests PREFIXES [EXTRA_EXCLUDED]
 run_tests() {
-    local prefixes=$1
+    local prefixes=$1 excluded=$EXCLUDED${2:+|$2}
     say "testing ^($prefixes)\\. under qemu-aarch64"
     (cd "$build" && ctest --output-on-failure --parallel "$jobs" --timeout 1800 \
-        --tests-regex "^($prefixes)\\." --exclude-regex "$EXCLUDED")
+        --tests-regex "^($prefixes)\\." --exclude-regex "$excluded")
 }
 
 # The same model on both machines: `contour model` of the x86-64 build and of
@@ -177,7 +181,7 @@ ci)
     configure
     # shellcheck disable=SC2086  # one word per target
     build_targets $CI_TARGETS
-    run_tests "$CI_PREFIXES"
+    run_tests "$CI_PREFIXES" "$CI_EXCLUDED"
     ;;
 *)
     sed -n '2,9p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//' >&2
