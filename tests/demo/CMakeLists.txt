@@ -4,6 +4,7 @@ contour_add_gtest(demo_tests PREFIX demo.
   SOURCES
     drift_sketch_test.cpp
     field_run_test.cpp
+    isolated_contacts_test.cpp
     given_lines_test.cpp
     mesh_render_test.cpp
     outline_filter_test.cpp

@@ -4,8 +4,8 @@
 #include "contour/sketchsim/sketch.hpp"
 #include "contour/vectorize/vectorize.hpp"
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include <cmath>
 #include <vector>

@@ -24,7 +24,9 @@ int64_t lit_pixels(const Image& image, int32_t x_from, int32_t x_to)
     int64_t count = 0;
     for (int32_t y = 0; y < image.height(); ++y)
         for (int32_t x = x_from; x < x_to; ++x)
-            if (image.data()[static_cast<size_t>(y) * static_cast<size_t>(image.stride()) + 3 * static_cast<size_t>(x) + 2] > 45) ++count;
+            if (image.data()[static_cast<size_t>(y) * static_cast<size_t>(image.stride()) + 3 * static_cast<size_t>(x) +
+                             2] > 45)
+                ++count;
     return count;
 }
 

@@ -41,10 +41,10 @@ TEST(OutlineFilter, OutlineOutContactsInTailsTrimmed)
 {
     const Face f = face();
     const std::vector<Polyline3> lines = {
-        line_through(f, {{-2.5, 0.0}, {-2.5, 1.2}, {-2.5, 3.0}}, 1),              // the left wall, between junctions
-        line_through(f, {{-2.5, 1.2}, {0.0, 1.6}, {2.5, 2.0}}, 2),                // a contact wall to wall
-        line_through(f, {{-2.5, 3.0}, {0.0, 3.4}, {2.5, 3.8}, {2.5, 4.6}}, 3),    // traced on up the right wall
-        line_through(f, {{1.0, 4.0}, {1.2, 4.1}}, 4),                             // a stub
+        line_through(f, {{-2.5, 0.0}, {-2.5, 1.2}, {-2.5, 3.0}}, 1),            // the left wall, between junctions
+        line_through(f, {{-2.5, 1.2}, {0.0, 1.6}, {2.5, 2.0}}, 2),              // a contact wall to wall
+        line_through(f, {{-2.5, 3.0}, {0.0, 3.4}, {2.5, 3.8}, {2.5, 4.6}}, 3),  // traced on up the right wall
+        line_through(f, {{1.0, 4.0}, {1.2, 4.1}}, 4),                           // a stub
     };
     const demo::FilteredLines kept = demo::keep_contacts(lines, f.sketch, f.placement);
     EXPECT_EQ(kept.outline, 1);

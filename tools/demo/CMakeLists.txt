@@ -8,6 +8,7 @@ contour_enable_warnings(make_sections)
 add_library(contour_demo STATIC
     src/drift_sketch.cpp
     src/field_run.cpp
+    src/isolated_contacts.cpp
     src/mesh_render.cpp
     src/outline_filter.cpp
     src/sketch_json_writer.cpp

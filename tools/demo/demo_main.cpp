@@ -27,9 +27,10 @@ using namespace contour;
 
 int usage()
 {
-    std::fputs("usage: contour_demo photos --out DIR [--body NAME] [--drifts N] [--seed S]\n"
-               "       contour_demo run --photos DIR --out DIR [--truth NAME] [--pins N]\n",
-               stderr);
+    std::fputs(
+        "usage: contour_demo photos --out DIR [--body NAME] [--drifts N] [--seed S]\n"
+        "       contour_demo run --photos DIR --out DIR [--truth NAME] [--pins N]\n",
+        stderr);
     return 2;
 }
 
@@ -60,11 +61,16 @@ int photos(int argc, char** argv)
     for (int i = 2; i + 1 < argc; i += 2) {
         const std::string_view name = argv[i];
         int64_t value = 0;
-        if (name == "--out") out = argv[i + 1];
-        else if (name == "--body") body_name = argv[i + 1];
-        else if (name == "--drifts" && parse_int(argv[i + 1], value)) options.max_drifts = static_cast<int32_t>(value);
-        else if (name == "--seed" && parse_int(argv[i + 1], value)) options.seed = static_cast<uint64_t>(value);
-        else return usage();
+        if (name == "--out")
+            out = argv[i + 1];
+        else if (name == "--body")
+            body_name = argv[i + 1];
+        else if (name == "--drifts" && parse_int(argv[i + 1], value))
+            options.max_drifts = static_cast<int32_t>(value);
+        else if (name == "--seed" && parse_int(argv[i + 1], value))
+            options.seed = static_cast<uint64_t>(value);
+        else
+            return usage();
     }
     if (out.empty() || argc % 2 != 0) return usage();
     const std::unique_ptr<synth::Body> body = body_named(body_name);
@@ -81,9 +87,10 @@ int photos(int argc, char** argv)
 void print_summary(const demo::FieldRunResult& r, const MeshReport& mesh)
 {
     const demo::StageTimes& t = r.seconds;
-    std::printf("sketches          %d photos: %d traced lines, %d drift-outline and %d stub lines set aside, "
-                "%d text regions\n",
-                r.sketches, r.traced_lines, r.outline_lines, r.stub_lines, r.text_regions);
+    std::printf(
+        "sketches          %d photos: %d traced lines; set aside: %d drift outline, %d stubs, %d isolated; "
+        "%d text regions\n",
+        r.sketches, r.traced_lines, r.outline_lines, r.stub_lines, r.isolated_lines, r.text_regions);
     std::printf("contacts          %zu polylines, %lld vertices (P.csv)\n", r.contacts.size(),
                 static_cast<long long>(r.contact_vertices));
     std::printf("normals           %d intersection nodes, %d pieces, %d graph components\n", r.normal_stats.nodes,
@@ -93,9 +100,10 @@ void print_summary(const demo::FieldRunResult& r, const MeshReport& mesh)
     std::printf("mesh              %lld vertices, %lld triangles, %s, %.0f m^3, cell %.2f m\n",
                 static_cast<long long>(mesh.vertices), static_cast<long long>(mesh.triangles),
                 mesh.watertight() ? "watertight" : "NOT watertight", mesh.signed_volume, r.cell_size);
-    std::printf("time (s)          vectorize %.2f  georef %.3f  pins %.3f  normals %.3f  solve %.2f  mesh %.2f  "
-                "remesh %.2f  write %.2f  render %.2f\n",
-                t.vectorize, t.georef, t.pins, t.normals, t.solve, t.mesh, t.remesh, t.write, t.render);
+    std::printf(
+        "time (s)          vectorize %.2f  georef %.3f  pins %.3f  normals %.3f  solve %.2f  mesh %.2f  "
+        "remesh %.2f  write %.2f  render %.2f\n",
+        t.vectorize, t.georef, t.pins, t.normals, t.solve, t.mesh, t.remesh, t.write, t.render);
 }
 
 int run(int argc, char** argv)
@@ -105,11 +113,16 @@ int run(int argc, char** argv)
     for (int i = 2; i + 1 < argc; i += 2) {
         const std::string_view name = argv[i];
         int64_t value = 0;
-        if (name == "--photos") options.photos_dir = argv[i + 1];
-        else if (name == "--out") options.out_dir = argv[i + 1];
-        else if (name == "--truth") truth_name = argv[i + 1];
-        else if (name == "--pins" && parse_int(argv[i + 1], value)) options.max_pins = static_cast<int32_t>(value);
-        else return usage();
+        if (name == "--photos")
+            options.photos_dir = argv[i + 1];
+        else if (name == "--out")
+            options.out_dir = argv[i + 1];
+        else if (name == "--truth")
+            truth_name = argv[i + 1];
+        else if (name == "--pins" && parse_int(argv[i + 1], value))
+            options.max_pins = static_cast<int32_t>(value);
+        else
+            return usage();
     }
     if (options.photos_dir.empty() || options.out_dir.empty() || argc % 2 != 0) return usage();
     std::unique_ptr<synth::Body> truth;
@@ -127,13 +140,15 @@ int run(int argc, char** argv)
     if (!mesh.ok()) return fail(mesh.status());
     print_summary(*result, *mesh);
     if (truth) {
-        const Result<demo::TruthError> error = demo::error_against_truth(result->mesh, *truth, result->cell_size, result->contacts);
+        const Result<demo::TruthError> error =
+            demo::error_against_truth(result->mesh, *truth, result->cell_size, result->contacts);
         if (!error.ok()) return fail(error.status());
-        std::printf("vs true surface   model to truth RMS %.2f m, max %.2f m; truth to model RMS %.2f m, max %.2f m\n"
-                    "                  (over the %.0f %% of the true surface within 10 m of a contact); body diagonal "
-                    "%.0f m\n",
-                    error->model_rms, error->model_max, error->truth_rms, error->truth_max, 100.0 * error->covered_share,
-                    error->body_diagonal);
+        std::printf(
+            "vs true surface   model to truth RMS %.2f m, max %.2f m; truth to model RMS %.2f m, max %.2f m\n"
+            "                  (over the %.0f %% of the true surface within 10 m of a contact); body diagonal "
+            "%.0f m\n",
+            error->model_rms, error->model_max, error->truth_rms, error->truth_max, 100.0 * error->covered_share,
+            error->body_diagonal);
     }
     std::printf("files            ");
     for (const std::string& f : result->files) std::printf(" %s", f.c_str());

@@ -13,10 +13,14 @@ namespace {
 georef::SketchKind sketch_kind_of(synth::DriftSurface surface)
 {
     switch (surface) {
-    case synth::DriftSurface::left_rib: return georef::SketchKind::left_rib;
-    case synth::DriftSurface::right_rib: return georef::SketchKind::right_rib;
-    case synth::DriftSurface::back: return georef::SketchKind::back;
-    case synth::DriftSurface::face: return georef::SketchKind::face;
+        case synth::DriftSurface::left_rib:
+            return georef::SketchKind::left_rib;
+        case synth::DriftSurface::right_rib:
+            return georef::SketchKind::right_rib;
+        case synth::DriftSurface::back:
+            return georef::SketchKind::back;
+        case synth::DriftSurface::face:
+            return georef::SketchKind::face;
     }
     return georef::SketchKind::unknown;
 }
@@ -40,10 +44,14 @@ Vec3 station_point(const synth::DriftWindow& window, const synth::DriftLayout& l
     const Vec3& o = window.plane.origin;
     const double half_width = 0.5 * layout.drift_width, half_height = 0.5 * layout.drift_height;
     switch (window.surface) {
-    case synth::DriftSurface::left_rib: return o - half_width * left - half_height * up;
-    case synth::DriftSurface::right_rib: return o + half_width * left - half_height * up;
-    case synth::DriftSurface::back: return o - layout.drift_height * up;
-    case synth::DriftSurface::face: return o - half_height * up - face_distance * along;
+        case synth::DriftSurface::left_rib:
+            return o - half_width * left - half_height * up;
+        case synth::DriftSurface::right_rib:
+            return o + half_width * left - half_height * up;
+        case synth::DriftSurface::back:
+            return o - layout.drift_height * up;
+        case synth::DriftSurface::face:
+            return o - half_height * up - face_distance * along;
     }
     return o;
 }
@@ -81,8 +89,8 @@ Result<DriftSketch> drift_sketch(const synth::DriftWindow& window, std::span<con
         high = high.cwiseMax(st);
     }
     const Vec2 centre = 0.5 * (low + high);
-    const double metres_per_pixel =
-        std::max((high.x() - low.x()) / (options.fill * options.width), (high.y() - low.y()) / (options.fill * options.height));
+    const double metres_per_pixel = std::max((high.x() - low.x()) / (options.fill * options.width),
+                                             (high.y() - low.y()) / (options.fill * options.height));
     const auto to_page = [&](const Vec3& p) {
         const Vec2 st = frame.to_sketch(p) - centre;
         return Vec2(0.5 * (options.width - 1) + st.x() / metres_per_pixel,

@@ -1,7 +1,8 @@
 #include "contour/demo/field_run.hpp"
 
-#include "contour/demo/mesh_render.hpp"
 #include "contour/atomic_file.hpp"
+#include "contour/demo/isolated_contacts.hpp"
+#include "contour/demo/mesh_render.hpp"
 #include "contour/demo/outline_filter.hpp"
 #include "contour/demo/sketch_photos.hpp"
 #include "contour/georef/sketch_json.hpp"
@@ -66,10 +67,7 @@ Status read_sketch(const std::string& json_path, FieldRunResult& run)
     run.seconds.georef += since(start);
     run.outline_lines += kept.outline;
     run.stub_lines += kept.stubs;
-    for (Polyline3& line : kept.contacts) {
-        run.contact_vertices += static_cast<int64_t>(line.points.size());
-        run.contacts.push_back(std::move(line));
-    }
+    for (Polyline3& line : kept.contacts) run.contacts.push_back(std::move(line));
     ++run.sketches;
     return Status::success();
 }
@@ -94,7 +92,8 @@ Status answer_suggestions(const FieldRunOptions& options, FieldRunResult& run)
         const auto seg = static_cast<size_t>(fresh->segment);
         const Vec3 middle = 0.5 * (line.points[seg] + line.points[(seg + 1) % line.points.size()]);
         const bool agrees = options.geologist(middle, fresh->current_normal);
-        const SegmentPin pin{fresh->polyline_id, fresh->segment, agrees ? fresh->current_normal : -fresh->current_normal};
+        const SegmentPin pin{fresh->polyline_id, fresh->segment,
+                             agrees ? fresh->current_normal : -fresh->current_normal};
         CT_RETURN_IF_ERROR(estimator.pin(pin));
         run.pins.push_back(pin);
         if (!agrees) ++run.pins_flipped;
@@ -110,6 +109,9 @@ Result<FieldRunResult> run_field_pipeline(const FieldRunOptions& options)
     CT_ASSIGN_OR_RETURN(const std::vector<std::string> sketches, sketch_descriptions(options.photos_dir));
     FieldRunResult run;
     for (const std::string& path : sketches) CT_RETURN_IF_ERROR(read_sketch(path, run));
+    run.isolated_lines = remove_isolated_short_contacts(run.contacts);
+    run.contact_vertices = 0;
+    for (const Polyline3& line : run.contacts) run.contact_vertices += static_cast<int64_t>(line.points.size());
     if (run.contacts.empty())
         return Status::error(Errc::degenerate, "no contact lines in " + std::to_string(sketches.size()) + " sketches");
     CT_RETURN_IF_ERROR(answer_suggestions(options, run));

@@ -63,7 +63,8 @@ void draw_view(const Mesh& mesh, const View& view, const Panel& panel, Image& im
         const double area = (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
         if (area == 0.0) continue;
         const int x_from = std::max(panel.x0, static_cast<int>(std::floor(std::min({a.x(), b.x(), c.x()}))));
-        const int x_to = std::min(panel.x0 + panel.width - 1, static_cast<int>(std::ceil(std::max({a.x(), b.x(), c.x()}))));
+        const int x_to =
+            std::min(panel.x0 + panel.width - 1, static_cast<int>(std::ceil(std::max({a.x(), b.x(), c.x()}))));
         const int y_from = std::max(0, static_cast<int>(std::floor(std::min({a.y(), b.y(), c.y()}))));
         const int y_to = std::min(panel.height - 1, static_cast<int>(std::ceil(std::max({a.y(), b.y(), c.y()}))));
         for (int y = y_from; y <= y_to; ++y) {
@@ -78,7 +79,8 @@ void draw_view(const Mesh& mesh, const View& view, const Panel& panel, Image& im
                 if (z <= depth[at]) continue;
                 depth[at] = z;
                 uint8_t* px = image.row(y) + 3 * x;
-                for (int ch = 0; ch < 3; ++ch) px[ch] = static_cast<uint8_t>(std::clamp(colour[ch] * shade, 0.0, 255.0));
+                for (int ch = 0; ch < 3; ++ch)
+                    px[ch] = static_cast<uint8_t>(std::clamp(colour[ch] * shade, 0.0, 255.0));
             }
         }
     }
@@ -94,7 +96,8 @@ Result<Image> render_mesh(const Mesh& mesh, int32_t width, int32_t height)
         return Status::error(Errc::invalid_argument, "render: image size out of range");
     for (const auto& t : mesh.triangles)
         for (const uint32_t v : t)
-            if (v >= mesh.vertices.size()) return Status::error(Errc::invalid_argument, "render: triangle index out of range");
+            if (v >= mesh.vertices.size())
+                return Status::error(Errc::invalid_argument, "render: triangle index out of range");
     Eigen::AlignedBox3d box;
     for (const Eigen::Vector3d& v : mesh.vertices) box.extend(v);
     if (!(box.diagonal().norm() > 0.0) || !box.diagonal().allFinite())

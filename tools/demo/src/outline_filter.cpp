@@ -57,8 +57,7 @@ FilteredLines keep_contacts(std::span<const Polyline3> lines, const georef::Sket
         for (size_t k = 0; k < line.segment_count(); ++k) {
             const Vec3& a = line.points[k];
             const Vec3& b = line.points[(k + 1) % n];
-            if (pegs.size() >= 2 &&
-                distance_to_polygon(placement.frame.to_sketch(a), pegs) <= options.tolerance_m &&
+            if (pegs.size() >= 2 && distance_to_polygon(placement.frame.to_sketch(a), pegs) <= options.tolerance_m &&
                 distance_to_polygon(placement.frame.to_sketch(b), pegs) <= options.tolerance_m)
                 on_outline += (b - a).norm();
         }

@@ -69,10 +69,10 @@ Result<std::string> format_sketch_json(const georef::SketchDescription& s)
     add({"  \"sketch_id\": ", std::to_string(s.sketch_id), ",\n"});
     add({"  \"station\": ", quoted(s.station), ",\n"});
     add({"  \"kind\": \"", georef::sketch_kind_name(s.kind), "\",\n"});
-    add({"  \"drift\": {\"station_point\": ", triple(s.drift.station), ", \"azimuth_deg\": ",
-         number(s.drift.azimuth_deg), ", \"plunge_deg\": ", number(s.drift.plunge_deg), ", \"face_distance\": ",
-         number(s.drift.face_distance), ", \"width\": ", number(s.drift.width), ", \"height\": ",
-         number(s.drift.height), "},\n"});
+    add({"  \"drift\": {\"station_point\": ", triple(s.drift.station),
+         ", \"azimuth_deg\": ", number(s.drift.azimuth_deg), ", \"plunge_deg\": ", number(s.drift.plunge_deg),
+         ", \"face_distance\": ", number(s.drift.face_distance), ", \"width\": ", number(s.drift.width),
+         ", \"height\": ", number(s.drift.height), "},\n"});
     add({"  \"fit\": \"", georef::fit_model_name(s.fit), "\",\n"});
     add({"  \"control_points\": [\n"});
     for (size_t k = 0; k < s.control_points.size(); ++k) {

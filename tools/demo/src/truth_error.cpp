@@ -16,8 +16,7 @@ namespace {
 // the data when a vertex in one of the 27 cells around it is that close.
 class NearData {
 public:
-    NearData(std::span<const Polyline3> contacts, double reach, const Vec3& origin)
-        : reach_(reach), origin_(origin)
+    NearData(std::span<const Polyline3> contacts, double reach, const Vec3& origin) : reach_(reach), origin_(origin)
     {
         for (const Polyline3& line : contacts)
             for (const Vec3& p : line.points) cells_[key(cell_of(p))].push_back(p);
@@ -38,10 +37,7 @@ public:
     }
 
 private:
-    Eigen::Vector3i cell_of(const Vec3& p) const
-    {
-        return ((p - origin_) / reach_).array().floor().cast<int>();
-    }
+    Eigen::Vector3i cell_of(const Vec3& p) const { return ((p - origin_) / reach_).array().floor().cast<int>(); }
     static int64_t key(const Eigen::Vector3i& c)
     {
         return (static_cast<int64_t>(c.x()) * 73856093) ^ (static_cast<int64_t>(c.y()) * 19349663) ^

@@ -1,7 +1,8 @@
 // The field pipeline on a folder of photographed sketches, as the tablet runs
 // it: every photo vectorized, georeferenced by its SKETCH.json, the drift
-// outline set aside, all sketches' contacts merged, normals estimated, the
-// suggested pins answered, the model built, meshed, written and pictured.
+// outline set aside, all sketches' contacts merged (isolated short ones set
+// aside), normals estimated, the suggested pins answered, the model built,
+// meshed, written and pictured.
 // It reads only the photos, their SKETCH.json and page corners.
 #pragma once
 
@@ -21,10 +22,10 @@ namespace contour::demo {
 using OreSideAnswer = std::function<bool(const Vec3& point, const Vec3& normal)>;
 
 struct FieldRunOptions {
-    std::string photos_dir;  // sketch_NNN.jpg, .json (SKETCH.json) and .corners.csv (the page in the photo)
-    std::string out_dir;     // P.csv, PINS.csv, N.csv, orebody.ply, orebody.obj, orebody.png
-    int32_t max_pins = 4;    // suggestions answered, best first (the paper pins 2-4 segments)
-    OreSideAnswer geologist; // empty: no pins
+    std::string photos_dir;   // sketch_NNN.jpg, .json (SKETCH.json) and .corners.csv (the page in the photo)
+    std::string out_dir;      // P.csv, PINS.csv, N.csv, orebody.ply, orebody.obj, orebody.png
+    int32_t max_pins = 4;     // suggestions answered, best first (the paper pins 2-4 segments)
+    OreSideAnswer geologist;  // empty: no pins
     ModelPipelineOptions model;
 };
 
@@ -34,15 +35,16 @@ struct StageTimes {
 
 struct FieldRunResult {
     int32_t sketches = 0;
-    int32_t traced_lines = 0;   // polylines out of the vectorizer
-    int32_t outline_lines = 0;  // set aside as drift outline
-    int32_t stub_lines = 0;     // set aside as too short
+    int32_t traced_lines = 0;    // polylines out of the vectorizer
+    int32_t outline_lines = 0;   // set aside as drift outline
+    int32_t stub_lines = 0;      // set aside as too short
+    int32_t isolated_lines = 0;  // short contacts meeting no other, set aside (isolated_contacts.hpp)
     int32_t text_regions = 0;
     std::vector<Polyline3> contacts;  // merged, mine grid (what P.csv holds)
     int64_t contact_vertices = 0;
-    NormalStats normal_stats;   // of the final, pinned estimate
+    NormalStats normal_stats;  // of the final, pinned estimate
     std::vector<SegmentPin> pins;
-    int32_t pins_flipped = 0;   // answers that reversed the estimate
+    int32_t pins_flipped = 0;  // answers that reversed the estimate
     Mesh mesh;
     double cell_size = 0.0;
     StageTimes seconds;

@@ -12,8 +12,8 @@
 namespace contour::demo {
 
 struct OutlineFilterOptions {
-    double tolerance_m = 0.12;        // a vertex this close to the pegs' polygon lies on the outline
-    double outline_share = 0.7;       // lines with at least this share of their length on it are outline
+    double tolerance_m = 0.12;          // a vertex this close to the pegs' polygon lies on the outline
+    double outline_share = 0.7;         // lines with at least this share of their length on it are outline
     double min_contact_length_m = 0.4;  // shorter remnants (a corner's stub) are dropped as well
 };
 
