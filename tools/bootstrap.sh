@@ -2,7 +2,7 @@
 # One-command set-up on a fresh Debian 12 (bookworm) machine, as root.
 #
 #   bash tools/bootstrap.sh demo   install dependencies, build, run the main job on the bundled demo
-#   bash tools/bootstrap.sh test   install dependencies, build, run every test (plain and ASan+UBSan)
+#   bash tools/bootstrap.sh test   install dependencies, build, run every test (plain, ASan+UBSan, arm64 under qemu)
 #   bash tools/bootstrap.sh deps   install dependencies only
 #
 # Idempotent: packages already installed are not touched, builds are incremental
@@ -102,7 +102,9 @@ test)
         -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DCONTOUR_BUILD_FUZZERS=ON
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
         run_tests "$root/build-asan" --exclude-regex '^package\.|^pipeline\.Bodies/(Pipeline|ModelOnTrueNormals)\.'
-    say "all tests passed (plain and ASan+UBSan builds)"
+    # arm64: cross-built and run under qemu, the CI subset (docs/ARM.md: which tests, how long).
+    bash "$root/tools/build_arm64.sh" ci
+    say "all tests passed (plain, ASan+UBSan and arm64 builds)"
     ;;
 *)
     sed -n '2,9p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//' >&2
