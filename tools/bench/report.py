@@ -141,7 +141,7 @@ def print_table1(table1):
           "without pins (median of 5), T_de the re-estimation after the pins (the paper's \"normal dynamic "
           "estimation\": the N_se incremental pins, median of 4), then the model + mesh stage (RBF solve, "
           "marching cubes at 1/150 of the diagonal, remeshing) and T_to the whole pipeline with the pins "
-          "(medians of 3). Hausdorff: between the model on the pinned normals and the model on the paper's "
+          "(medians of 3); all wall times. Hausdorff: between the model on the pinned normals and the model on the paper's "
           "\"standard PCA\" normals (`NormalMethod::standard_pca`), whole meshes, in % of the data's "
           "bounding-box diagonal (Min: the nearest vertex of either to the other surface). Pins: the top "
           "three suggestions in turn (the middle of the longest unpinned arc where nothing is suggested), "
@@ -183,7 +183,10 @@ def print_poisson(poisson, table1):
           "spacing (6 neighbours); points the tree leaves unoriented stay out of the surface, as CGAL's example "
           "does. Measured exactly as ours: normals within 15 degrees / outward over every vertex, surface "
           "error against the truth where the data reach, % of the diagonal; time of the three steps, one run. "
-          "Ours: the pinned pipeline of the table above (T_to, median of 3).\n")
+          "Ours: the pinned pipeline of the table above (T_to, median of 3). `mst_orient_normals` seeds the whole "
+          "cloud's sign at the point of largest z, pointed up, so a body can come out entirely inward (within 15 "
+          "degrees near 0); Poisson's surface then still lies near the points. Where the tree flips only part of "
+          "a cloud, the surface folds.\n")
     ours = {c["name"]: c for c in (table1 or {}).get("cases", [])}
     print("| case | points | normals: ours | CGAL (unoriented) | surface RMS / Hausdorff %: ours | CGAL | "
           "time s: ours | CGAL (PCA + MST + Poisson) |")
@@ -195,8 +198,9 @@ def print_poisson(poisson, table1):
         ours_surface = f"{mine['rms_pct']:.2f} / {mine['hausdorff_pct']:.2f}" if mine else "-"
         ours_time = f"{o['T_to_s']:.2f}" if o else "-"
         if "failed" in c:
-            print(f"| {c['name']} | {c['points']:,} | {ours_normals} | failed: {c['failed']} | {ours_surface} | - | "
-                  f"{ours_time} | - |")
+            oriented = f"{c['within_15_deg']:.3f} / {c['outward']:.3f} ({c['unoriented']}); " if "outward" in c else ""
+            print(f"| {c['name']} | {c['points']:,} | {ours_normals} | {oriented}Poisson failed: {c['failed']} | "
+                  f"{ours_surface} | - | {ours_time} | - |")
             continue
         print(f"| {c['name']} | {c['points']:,} | {ours_normals} | {c['within_15_deg']:.3f} / {c['outward']:.3f} "
               f"({c['unoriented']}) | {ours_surface} | {c['rms_pct']:.2f} / {c['hausdorff_pct']:.2f} | {ours_time} | "
@@ -249,6 +253,10 @@ def main():
         print_table1(table1)
     if poisson:
         print_poisson(poisson, table1)
+        missing = [c["name"] for c in table1["cases"] if c["name"] not in {p["name"] for p in poisson["cases"]}] \
+            if table1 else []
+        if missing:
+            print(f"Not compared with CGAL in this run: {', '.join(missing)}.\n")
     else:
         print("(CGAL was not found when this was built: no comparison with PCA + MST + Poisson.)\n")
     if plots:

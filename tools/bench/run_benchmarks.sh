@@ -26,5 +26,8 @@ if [ -x "$build/tools/bench/poisson_compare" ]; then
     echo "running poisson_compare" >&2
     "$build/tools/bench/poisson_compare" >"$results/poisson_compare.json"
 fi
-python3 "$root/tools/bench/report.py" "$results" "$root" > "$root/docs/BENCHMARKS.md"
+# Debian's python3, which python3-matplotlib belongs to (a python3 earlier on PATH may lack it).
+python=/usr/bin/python3
+[ -x "$python" ] || python=python3
+"$python" "$root/tools/bench/report.py" "$results" "$root" > "$root/docs/BENCHMARKS.md"
 echo "wrote docs/BENCHMARKS.md and docs/bench/" >&2

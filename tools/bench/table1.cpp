@@ -27,10 +27,14 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <iterator>
+#include <limits>
+#include <memory>
 #include <string>
 #include <unordered_map>
 #include <vector>
