@@ -21,9 +21,12 @@
 #include <CGAL/property_map.h>
 #include <CGAL/version_macros.h>
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <exception>
+#include <iterator>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -122,6 +125,17 @@ std::string json_number(double v)
     return buffer;
 }
 
+// A JSON string of one line: CGAL's messages span several lines and may quote.
+std::string json_string(const std::string& text)
+{
+    std::string out = "\"";
+    for (const char ch : text) {
+        if (ch == '"' || ch == '\\') out += '\\';
+        out += static_cast<unsigned char>(ch) < 0x20 ? ' ' : ch;
+    }
+    return out + "\"";
+}
+
 Result<std::string> run_case(const std::string& name)
 {
     CT_ASSIGN_OR_RETURN(const SyntheticCase c, make_synthetic_case(name));
@@ -135,20 +149,22 @@ Result<std::string> run_case(const std::string& name)
     Reconstruction r;
     const Status status = reconstruct(points, box.center(), r);
     std::string json = "{\"name\": \"" + c.name + "\", \"points\": " + std::to_string(points.size());
-    if (!status.ok()) return json + ", \"failed\": \"" + status.message() + "\"}";
-
+    // The normals are oriented before the Poisson step can fail: report them either way.
     std::vector<std::vector<Vec3>> per_line;
-    size_t next = 0;
-    for (const Polyline3& line : c.lines) {
-        per_line.emplace_back(r.normals.begin() + static_cast<std::ptrdiff_t>(next),
-                              r.normals.begin() + static_cast<std::ptrdiff_t>(next + line.points.size()));
-        next += line.points.size();
+    if (r.normals.size() == points.size()) {
+        size_t next = 0;
+        for (const Polyline3& line : c.lines) {
+            per_line.emplace_back(r.normals.begin() + static_cast<std::ptrdiff_t>(next),
+                                  r.normals.begin() + static_cast<std::ptrdiff_t>(next + line.points.size()));
+            next += line.points.size();
+        }
+        json += ", \"unoriented\": " + std::to_string(r.unoriented);
+        json += ", \"within_15_deg\": " + json_number(share_within(c, per_line, 15.0)) +
+                ", \"outward\": " + json_number(share_within(c, per_line, 90.0));
     }
+    if (!status.ok()) return json + ", \"failed\": " + json_string(status.message()) + "}";
     CT_ASSIGN_OR_RETURN(const TruthReference truth, TruthReference::create(c));
     CT_ASSIGN_OR_RETURN(const TruthError error, truth.error_of(r.mesh));
-    json += ", \"unoriented\": " + std::to_string(r.unoriented);
-    json += ", \"within_15_deg\": " + json_number(share_within(c, per_line, 15.0)) +
-            ", \"outward\": " + json_number(share_within(c, per_line, 90.0));
     json += ", \"rms_pct\": " + json_number(error.rms_percent) +
             ", \"hausdorff_pct\": " + json_number(error.hausdorff_percent);
     json += ", \"triangles\": " + std::to_string(r.mesh.triangles.size());
