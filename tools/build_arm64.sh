@@ -27,9 +27,9 @@ ALL_PREFIXES='core|io|normals|model|mesh|georef|vectorize|synth|pipeline|capi|ca
 # and the programs those tests run.
 CI_PREFIXES='core|io|model|capi'
 CI_TARGETS='contour_capi capi_smoke core_tests io_tests model_tests capi_model_tests'
-# The model suites that solve whole bodies take 0.5-3.5 minutes each under
+# The model suites that solve whole bodies (and the shared data) take 0.5-3.5 minutes each under
 # qemu: CI leaves them to the full run.
-CI_EXCLUDED='^model\.(RbfModel|RbfUpdates|Solvers/RbfUpdates|Solvers/RbfModelVariants)\.'
+CI_EXCLUDED='^model\.(RbfModel|RbfUpdates|Solvers/RbfUpdates|Solvers/RbfModelVariants|Files/OrexData)\.'
 # What qemu-user cannot do here, each with its reason in docs/ARM.md: start
 # another arm64 program (no binfmt_misc), or load the arm64 library into the
 # build machine's Python; the ABI baseline describes the x86-64 library.
