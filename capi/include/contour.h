@@ -85,10 +85,13 @@ typedef struct ct_model_options {
     double cell_size;               /* marching-cubes cell, metres; 0: cell_fraction of the diagonal */
     double cell_fraction;           /* default 1/150 */
     double simplify_error_fraction; /* remeshing error as a fraction of the cell; 0: no simplification */
+    /* Added after the first release: a caller whose struct_size ends before it gets 0. */
+    int32_t threads;                /* threads ct_model_update may use; 0: every hardware thread.
+                                       The results do not depend on it. */
 } ct_model_options;
 
 #define CT_MODEL_OPTIONS_INIT \
-    { sizeof(ct_model_options), CT_NORMALS_IMPROVED, CT_SURFACE_CLOSED_BODY, 0.0, 0.0, 1.0 / 150.0, 0.25 }
+    { sizeof(ct_model_options), CT_NORMALS_IMPROVED, CT_SURFACE_CLOSED_BODY, 0.0, 0.0, 1.0 / 150.0, 0.25, 0 }
 
 /* Fills *options with the defaults (as CT_MODEL_OPTIONS_INIT). */
 CT_API int ct_model_options_init(ct_model_options *options);

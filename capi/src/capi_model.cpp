@@ -38,12 +38,14 @@ Status to_pipeline_options(const ct_model_options& in, contour::ModelPipelineOpt
     if (!(std::isfinite(in.cell_fraction) && in.cell_fraction > 0.0 && in.cell_fraction <= 1.0))
         return invalid("cell_fraction must be in (0, 1]");
     if (!non_negative(in.simplify_error_fraction)) return invalid("simplify_error_fraction must be finite and >= 0");
+    if (in.threads < 0 || in.threads > 1024) return invalid("threads must be in [0, 1024] (0: every hardware thread)");
     out.normals.method = static_cast<contour::NormalMethod>(in.normal_method);
     out.normals.surface = static_cast<contour::SurfaceKind>(in.surface);
     out.normals.crossing_tolerance = in.crossing_tolerance;
     out.cell_size = in.cell_size;
     out.cell_fraction = in.cell_fraction;
     out.simplify_error_fraction = in.simplify_error_fraction;
+    out.model.solve.threads = static_cast<unsigned>(in.threads);
     return Status::success();
 }
 

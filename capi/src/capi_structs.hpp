@@ -16,6 +16,9 @@ namespace contour::capi {
 // The smallest size a struct ever had: the first published one.
 template <class T>
 inline constexpr size_t kFirstSize = sizeof(T);
+// Structs that grew since: the size of their first published version.
+template <>
+inline constexpr size_t kFirstSize<ct_model_options> = offsetof(ct_model_options, threads);
 
 // Reads a caller's input struct over the defaults.
 template <class T>

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -305,6 +306,56 @@ TEST(ModelApi, BadArgumentsAreRefusedWithAMessage)
     ct_mesh_free(nullptr);
     ct_model_free(nullptr);
     EXPECT_NE(ct_last_error(), nullptr);
+}
+
+// The mesh of `lines` built with `threads` threads: its vertices, then its triangle indices.
+std::pair<std::vector<double>, std::vector<uint32_t>> mesh_with_threads(const std::vector<contour::Polyline3>& lines,
+                                                                       int32_t threads)
+{
+    ct_model_options options = CT_MODEL_OPTIONS_INIT;
+    options.cell_fraction = 1.0 / 50.0;
+    options.threads = threads;
+    ct_model* raw = nullptr;
+    EXPECT_EQ(ct_model_create(&options, &raw), CT_OK) << ct_last_error();
+    ModelPtr model(raw);
+    add_all(model.get(), lines);
+    EXPECT_EQ(ct_model_update(model.get(), nullptr, nullptr), CT_OK) << ct_last_error();
+    ct_mesh* mesh = nullptr;
+    EXPECT_EQ(ct_model_mesh(model.get(), &mesh), CT_OK);
+    size_t vertices = 0, triangles = 0;
+    EXPECT_EQ(ct_mesh_counts(mesh, &vertices, &triangles), CT_OK);
+    std::vector<double> xyz(3 * vertices);
+    std::vector<uint32_t> indices(3 * triangles);
+    EXPECT_EQ(ct_mesh_vertices(mesh, xyz.data(), xyz.size()), CT_OK);
+    EXPECT_EQ(ct_mesh_triangles(mesh, indices.data(), indices.size()), CT_OK);
+    ct_mesh_free(mesh);
+    return {xyz, indices};
+}
+
+TEST(ModelApi, TheThreadCountChangesNothingInTheMesh)
+{
+    const auto lines = lens_sections();
+    const auto one = mesh_with_threads(lines, 1);
+    ASSERT_FALSE(one.second.empty());
+    EXPECT_EQ(mesh_with_threads(lines, 3), one);
+    EXPECT_EQ(mesh_with_threads(lines, 0), one);
+
+    ct_model_options options = CT_MODEL_OPTIONS_INIT;
+    options.threads = -1;
+    ct_model* raw = nullptr;
+    EXPECT_EQ(ct_model_create(&options, &raw), CT_EINVAL);
+    EXPECT_NE(std::string(ct_last_error()).find("threads"), std::string::npos);
+}
+
+TEST(ModelApi, AnOlderCallersSmallerStructIsAccepted)
+{
+    // A caller built against the first header knows nothing of `threads`: its struct ends before it.
+    ct_model_options options = CT_MODEL_OPTIONS_INIT;
+    options.struct_size = static_cast<uint32_t>(offsetof(ct_model_options, threads));
+    options.threads = -7;  // beyond the caller's struct: never read
+    ct_model* raw = nullptr;
+    ASSERT_EQ(ct_model_create(&options, &raw), CT_OK) << ct_last_error();
+    ct_model_free(raw);
 }
 
 TEST(ModelApi, ANewerCallersLargerStructIsAccepted)

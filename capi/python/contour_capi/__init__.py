@@ -36,7 +36,8 @@ class ContourError(Exception):
 class _ModelOptions(ctypes.Structure):
     _fields_ = [("struct_size", ctypes.c_uint32), ("normal_method", ctypes.c_int32), ("surface", ctypes.c_int32),
                 ("crossing_tolerance", ctypes.c_double), ("cell_size", ctypes.c_double),
-                ("cell_fraction", ctypes.c_double), ("simplify_error_fraction", ctypes.c_double)]
+                ("cell_fraction", ctypes.c_double), ("simplify_error_fraction", ctypes.c_double),
+                ("threads", ctypes.c_int32)]
 
 
 class _ModelStats(ctypes.Structure):
@@ -280,12 +281,13 @@ class Model:
     """Polylines, pins and the orebody model built from them (ct_model)."""
 
     def __init__(self, normal_method=NORMALS_IMPROVED, surface=SURFACE_CLOSED_BODY, crossing_tolerance=0.0,
-                 cell_size=0.0, cell_fraction=1.0 / 150.0, simplify_error_fraction=0.25):
+                 cell_size=0.0, cell_fraction=1.0 / 150.0, simplify_error_fraction=0.25, threads=0):
         options = _ModelOptions()
         _check(_lib().ct_model_options_init(ctypes.byref(options)))
         options.normal_method, options.surface = normal_method, surface
         options.crossing_tolerance, options.cell_size = crossing_tolerance, cell_size
         options.cell_fraction, options.simplify_error_fraction = cell_fraction, simplify_error_fraction
+        options.threads = threads
         self._handle = ctypes.c_void_p()
         _check(_lib().ct_model_create(ctypes.byref(options), ctypes.byref(self._handle)))
 

@@ -50,11 +50,12 @@ Mesh compact(const Mesh& mesh, const std::vector<unsigned int>& indices)
 // sampled as densely as the input's edges. Beyond `limit` (0: none) the first distance found
 // above it is returned: that run is rejected whatever its maximum. The two directions are
 // independent and measured side by side.
-Result<double> measured_distance(const Mesh& original, const Mesh& simplified, double original_edge, double limit)
+Result<double> measured_distance(const Mesh& original, const Mesh& simplified, double original_edge, double limit,
+                                 unsigned threads)
 {
     const double stop = limit > 0 ? limit : std::numeric_limits<double>::infinity();
     std::array<Result<double>, 2> directions{0.0, 0.0};
-    detail::run_parallel_jobs(2, 0, [&](size_t direction) {
+    detail::run_parallel_jobs(2, threads, [&](size_t direction) {
         directions[direction] = direction == 0
                                     ? max_surface_distance(original, simplified, DistanceOptions{2, 0}, stop)
                                     : max_surface_distance(simplified, original, DistanceOptions{2, original_edge}, stop);
@@ -134,7 +135,7 @@ Result<Mesh> simplify_mesh(const Mesh& mesh, const SimplifyOptions& options, Sim
             local.topology_kept = acceptable;
         }
         if (acceptable) {
-            CT_ASSIGN_OR_RETURN(local.measured_error, measured_distance(mesh, out, edge, options.max_error));
+            CT_ASSIGN_OR_RETURN(local.measured_error, measured_distance(mesh, out, edge, options.max_error, options.threads));
             acceptable = options.max_error == 0 || local.measured_error <= options.max_error;
         }
         if (acceptable) return finish(std::move(out));

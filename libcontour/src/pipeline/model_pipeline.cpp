@@ -83,6 +83,7 @@ Result<ModelPipelineResult> run_model_pipeline(const std::vector<Polyline3>& pol
     if (!report(options, "remesh", 0.0)) return cancelled("remesh");
     RemeshOptions remesh_options;
     remesh_options.simplify.max_error = options.simplify_error_fraction * out.cell_size;
+    remesh_options.simplify.threads = options.model.solve.threads;
     if (options.simplify_error_fraction > 0.0) {
         CT_ASSIGN_OR_RETURN(out.mesh, remesh(raw, remesh_options, &out.simplify));
     } else {

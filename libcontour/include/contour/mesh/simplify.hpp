@@ -17,6 +17,8 @@ struct SimplifyOptions {
     size_t target_triangles = 0;
     // Keep the vertices of open borders in place. A closed mesh has no border.
     bool lock_border = false;
+    // Threads for measuring the result's distance (0: every hardware thread).
+    unsigned threads = 0;
 };
 
 struct SimplifyStats {
