@@ -283,6 +283,27 @@ typedef struct ct_georef_report {
 CT_API int ct_model_add_sketch(ct_model *model, const ct_sketch *sketch, const char *description,
                                ct_georef_report *report);
 
+/* One control point after the fit of a sketch's placement (ct_georef_residuals). */
+typedef struct ct_georef_residual {
+    int32_t index;    /* the point's 0-based position in the description's control_points;
+                         -1: the surveyed reference point of a scale placement */
+    double in_plane;  /* metres between where the fit maps the point's pixel and the surveyed
+                         point, in the sketch's plane (0 for a scale's reference) */
+    double off_plane; /* metres, signed: the surveyed point's distance from the sketch's plane */
+} ct_georef_residual;
+
+/* Fits the placement of a sketch `description` (SKETCH.json text, as for
+ * ct_model_add_sketch) without lines or a model, and reports each control
+ * point's residual in the description's order; the rms of their in_plane
+ * values is ct_georef_report.rms. A scale placement reports its surveyed
+ * reference point (index -1), or nothing when its reference is in sketch
+ * metres. count/capacity (in residuals) as for the model's buffers:
+ * residuals may be NULL with capacity 0 to ask for the count, which is the
+ * number of control points. Errors as ct_model_add_sketch's placement:
+ * CT_EPARSE for the text, CT_EINVAL or CT_EDEGENERATE for the points. */
+CT_API int ct_georef_residuals(const char *description, ct_georef_residual *residuals, size_t capacity,
+                               size_t *count);
+
 #ifdef __cplusplus
 }
 #endif

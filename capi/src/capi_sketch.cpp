@@ -73,6 +73,15 @@ Status fill_count(size_t n, const void* buffer, size_t capacity, size_t* count, 
     return Status::success();
 }
 
+// The SKETCH.json text of ct_model_add_sketch and ct_georef_residuals (not NULL).
+contour::Result<contour::georef::SketchDescription> parse_description(const char* description)
+{
+    const size_t length = strnlen(description, kMaxDescriptionBytes + 1);
+    if (length > kMaxDescriptionBytes)
+        return Status::error(Errc::out_of_memory, "the sketch description is larger than 1 MiB");
+    return contour::georef::parse_sketch_json(std::string_view(description, length), "sketch description");
+}
+
 }  // namespace
 
 extern "C" {
@@ -196,10 +205,7 @@ int ct_model_add_sketch(ct_model* model, const ct_sketch* sketch, const char* de
         return report(invalid("model, sketch and description must not be NULL"));
     if (out != nullptr && out->struct_size < sizeof(uint32_t))
         return report(invalid("report.struct_size is not set; use CT_GEOREF_REPORT_INIT"));
-    const size_t length = strnlen(description, kMaxDescriptionBytes + 1);
-    if (length > kMaxDescriptionBytes)
-        return report(Status::error(Errc::out_of_memory, "the sketch description is larger than 1 MiB"));
-    auto parsed = contour::georef::parse_sketch_json(std::string_view(description, length), "sketch description");
+    auto parsed = parse_description(description);
     if (!parsed.ok()) return report(parsed.status());
     auto placed = contour::georef::georeference(*parsed, sketch->lines);
     if (!placed.ok()) return report(placed.status());
@@ -229,6 +235,27 @@ int ct_model_add_sketch(ct_model* model, const ct_sketch* sketch, const char* de
         r.redundancy = placed->redundancy;
         r.rms = placed->rms;
         return report(contour::capi::write_versioned(r, out, "report"));
+    }
+    return report(Status::success());
+}
+
+int ct_georef_residuals(const char* description, ct_georef_residual* residuals, size_t capacity, size_t* count)
+{
+    if (description == nullptr) return report(invalid("description is NULL"));
+    if (count == nullptr) return report(invalid("count is NULL"));
+    *count = 0;
+    auto parsed = parse_description(description);
+    if (!parsed.ok()) return report(parsed.status());
+    auto placed = contour::georef::place_sketch(*parsed);
+    if (!placed.ok()) return report(placed.status());
+    const Status room = fill_count(placed->residuals.size(), residuals, capacity, count, "residuals");
+    if (!room.ok() || residuals == nullptr) return report(room);
+    // place_sketch gives one residual per control point, in order, or the scale's surveyed reference alone.
+    const bool by_scale = parsed->scale.has_value();
+    for (size_t i = 0; i < placed->residuals.size(); ++i) {
+        residuals[i].index = by_scale ? -1 : static_cast<int32_t>(i);
+        residuals[i].in_plane = placed->residuals[i].in_plane;
+        residuals[i].off_plane = placed->residuals[i].off_plane;
     }
     return report(Status::success());
 }

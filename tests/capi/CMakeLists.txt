@@ -17,6 +17,7 @@ add_test(NAME capi.smoke_from_c COMMAND capi_smoke)
 # shared library (the core is linked too, only for test data and file helpers).
 contour_add_gtest(capi_model_tests PREFIX capi.
   SOURCES
+    georef_residuals_test.cpp
     model_api_test.cpp
     sketch_api_test.cpp
     ../normals/ellipsoid_sections.cpp

@@ -70,6 +70,10 @@ class _GeorefReport(ctypes.Structure):
                 ("polylines_replaced", ctypes.c_int32), ("redundancy", ctypes.c_int32), ("rms", ctypes.c_double)]
 
 
+class _GeorefResidual(ctypes.Structure):
+    _fields_ = [("index", ctypes.c_int32), ("in_plane", ctypes.c_double), ("off_plane", ctypes.c_double)]
+
+
 PIXELS_GRAY8, PIXELS_BGR8, PIXELS_RGB8, PIXELS_BGRA8 = 1, 2, 3, 4
 _CHANNELS = {PIXELS_GRAY8: 1, PIXELS_BGR8: 3, PIXELS_RGB8: 3, PIXELS_BGRA8: 4}
 
@@ -112,6 +116,7 @@ def _declare(lib):
         "ct_sketch_line": (i, [p, sz, ctypes.POINTER(i64), ctypes.POINTER(dbl), sz, psz]),
         "ct_sketch_text_regions": (i, [p, ctypes.POINTER(dbl), sz, psz]),
         "ct_model_add_sketch": (i, [p, p, ctypes.c_char_p, ctypes.POINTER(_GeorefReport)]),
+        "ct_georef_residuals": (i, [ctypes.c_char_p, ctypes.POINTER(_GeorefResidual), sz, psz]),
     }
     for name, (restype, argtypes) in signatures.items():
         function = getattr(lib, name)
@@ -192,6 +197,18 @@ class Mesh:
 
     def save(self, path):
         _check(_lib().ct_mesh_save(self._handle, os.fsencode(path)))
+
+
+def georef_residuals(description):
+    """Fits a SKETCH.json description's placement (text) without lines or a model:
+    [{"index", "in_plane", "off_plane"}, ...], one per control point in order, metres
+    (index -1: a scale placement's surveyed reference)."""
+    text = description.encode()
+
+    def convert(buffer, k):
+        r = buffer[k]
+        return {"index": r.index, "in_plane": r.in_plane, "off_plane": r.off_plane}
+    return _read_counted(lambda b, c, n: _lib().ct_georef_residuals(text, b, c, n), _GeorefResidual, convert)
 
 
 def _vectorize_options(crop, corners):

@@ -48,5 +48,29 @@ class SketchTest(unittest.TestCase):
             self.assertEqual(raised.exception.code, ct.EPARSE)
 
 
+    def test_each_control_point_has_its_residual(self):
+        # A face 10 m north of the station, 100 px a metre; peg 3 (index 2) mistyped 0.2 m high.
+        pegs = [(300, 500), (700, 500), (700, 200), (300, 200)]
+        points = [[520012.4 + (x - 500) / 100, 6700041.8, 1000.0 + (600 - y) / 100] for x, y in pegs]
+        points[2][2] += 0.2
+        description = """{"sketch_id": 7, "station": "L1000-XC03", "kind": "face",
+ "drift": {"station_point": [520012.4, 6700031.8, 1000.0], "azimuth_deg": 0, "face_distance": 10},
+ "control_points": [%s]}""" % ", ".join(
+            '{"pixel": [%d, %d], "point": [%.17g, %.17g, %.17g]}' % (x, y, *p) for (x, y), p in zip(pegs, points))
+        residuals = ct.georef_residuals(description)
+        self.assertEqual([r["index"] for r in residuals], [0, 1, 2, 3])
+        worst = max(residuals, key=lambda r: r["in_plane"])
+        self.assertEqual(worst["index"], 2)
+        self.assertTrue(all(abs(r["off_plane"]) < 1e-9 for r in residuals))
+        with ct.Sketch() as sketch, ct.Model() as model:
+            sketch.add_line(1, [(300, 400), (700, 300)])
+            report = model.add_sketch(sketch, description)
+        rms = math.sqrt(sum(r["in_plane"] ** 2 for r in residuals) / len(residuals))
+        self.assertAlmostEqual(report["rms"], rms, places=12)
+        with self.assertRaises(ct.ContourError) as raised:
+            ct.georef_residuals('{"sketch_id": 1,}')
+        self.assertEqual(raised.exception.code, ct.EPARSE)
+
+
 if __name__ == "__main__":
     unittest.main()
