@@ -6,6 +6,7 @@ contour_add_gtest(mesh_tests PREFIX mesh.
     mesh_checks_test.cpp
     mesh_file_test.cpp
     remesh_test.cpp
+    simplify_retry_test.cpp
   LIBS contour_core)
-# cube_polygonizer_test reaches an internal header of the module.
+# cube_polygonizer_test and simplify_retry_test reach internal headers of the module.
 target_include_directories(mesh_tests PRIVATE ${PROJECT_SOURCE_DIR}/libcontour/src)

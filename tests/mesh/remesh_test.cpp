@@ -189,9 +189,10 @@ TEST(Simplify, TriangleBudgetIsMet)
     EXPECT_EQ(simplify_mesh(full, options).status().code(), Errc::invalid_argument);
 }
 
-// meshoptimizer 0.18 leaves non-manifold edges on this gyroid at most budgets (measured: 10
-// of 18 budgets from 90 % down to 50 triangles). simplify_mesh checks every run and retries
-// tighter, so what it returns is closed and keeps the topology, even short of the budget.
+// meshoptimizer 0.18 leaves non-manifold edges on this gyroid at some budgets (on x86-64: 10 of
+// 18 budgets from 90 % down to 50 triangles; on arm64 its collapses differ). Whatever it does,
+// simplify_mesh returns a closed mesh of the input's topology, even short of the budget. That
+// the retries work is tested with a simplifier that misbehaves on demand (simplify_retry_test.cpp).
 TEST(Simplify, NeverReturnsABrokenClosedMesh)
 {
     const testing::GyroidField gyroid(Vec3(0, 0, 0), Vec3(20, 20, 20), 0.5);
@@ -199,7 +200,6 @@ TEST(Simplify, NeverReturnsABrokenClosedMesh)
     mc.cell_size = gyroid.bounds().diagonal().norm() / 40;
     const Mesh full = marching_cubes(gyroid, mc).value();
     const int64_t euler = check_mesh(full)->euler_characteristic;
-    int retried = 0;
     for (size_t budget : {4500u, 2000u, 500u}) {
         SimplifyOptions options;
         options.target_triangles = budget;
@@ -211,9 +211,8 @@ TEST(Simplify, NeverReturnsABrokenClosedMesh)
         EXPECT_TRUE(r->outward()) << "budget " << budget << ", " << stats.attempts << " runs";
         EXPECT_EQ(r->euler_characteristic, euler) << "budget " << budget;
         EXPECT_LT(simple->triangles.size(), full.triangles.size()) << "budget " << budget;
-        retried += stats.attempts > 1 ? 1 : 0;
+        EXPECT_TRUE(stats.topology_kept) << "budget " << budget;
     }
-    EXPECT_GT(retried, 0) << "no budget exercised the retry (meshoptimizer changed?)";
 }
 
 TEST(Remesh, WeldsSimplifiesAndSmoothsASoup)

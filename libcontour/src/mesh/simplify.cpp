@@ -1,5 +1,7 @@
 #include "contour/mesh/simplify.hpp"
 
+#include "simplify_runs.hpp"
+
 #include "contour/polyline.hpp"
 
 #include "contour/mesh/mesh_checks.hpp"
@@ -76,7 +78,20 @@ double mean_edge_length(const Mesh& mesh)
 
 }  // namespace
 
-Result<Mesh> simplify_mesh(const Mesh& mesh, const SimplifyOptions& options, SimplifyStats* stats)
+namespace detail {
+
+IndexSimplifier meshoptimizer_simplifier()
+{
+    return [](unsigned int* destination, const unsigned int* indices, size_t index_count, const float* positions,
+              size_t vertex_count, size_t target_index_count, float target_error, unsigned int options,
+              float* result_error) {
+        return meshopt_simplify(destination, indices, index_count, positions, vertex_count, 3 * sizeof(float),
+                                target_index_count, target_error, options, result_error);
+    };
+}
+
+Result<Mesh> simplify_mesh_with(const Mesh& mesh, const SimplifyOptions& options, SimplifyStats* stats,
+                                const IndexSimplifier& simplifier)
 {
     CT_RETURN_IF_ERROR(validate_mesh(mesh));
     if (!std::isfinite(options.max_error) || options.max_error < 0)
@@ -118,20 +133,22 @@ Result<Mesh> simplify_mesh(const Mesh& mesh, const SimplifyOptions& options, Sim
     const double edge = std::max(mean_edge_length(mesh), 1e-9);
     const unsigned int flags = options.lock_border ? static_cast<unsigned int>(meshopt_SimplifyLockBorder) : 0u;
 
+    // Every run is checked, not only trusted: meshoptimizer's collapses differ between platforms
+    // (its float arithmetic is compiled with fused multiply-add on arm64); what is returned must not.
     std::vector<unsigned int> simplified(indices.size());
     for (int attempt = 1; attempt <= max_attempts; ++attempt) {
         local.attempts = attempt;
         float achieved = 0;
-        const size_t count = meshopt_simplify(simplified.data(), indices.data(), indices.size(), positions.data(),
-                                              mesh.vertices.size(), 3 * sizeof(float), target_indices, relative_error,
-                                              flags, &achieved);
+        const size_t count = simplifier(simplified.data(), indices.data(), indices.size(), positions.data(),
+                                        mesh.vertices.size(), target_indices, relative_error, flags, &achieved);
         Mesh out = compact(mesh, std::vector<unsigned int>(simplified.begin(), simplified.begin() + static_cast<std::ptrdiff_t>(count)));
         local.estimated_error = static_cast<double>(achieved) * scale;
 
         bool acceptable = true;
         if (closed_manifold) {
             CT_ASSIGN_OR_RETURN(const MeshReport after, check_mesh(out));
-            acceptable = after.watertight() && after.manifold();
+            acceptable =
+                after.watertight() && after.manifold() && after.euler_characteristic == before.euler_characteristic;
             local.topology_kept = acceptable;
         }
         if (acceptable) {
@@ -148,6 +165,13 @@ Result<Mesh> simplify_mesh(const Mesh& mesh, const SimplifyOptions& options, Sim
     local.measured_error = 0;
     local.topology_kept = true;
     return finish(mesh);
+}
+
+}  // namespace detail
+
+Result<Mesh> simplify_mesh(const Mesh& mesh, const SimplifyOptions& options, SimplifyStats* stats)
+{
+    return detail::simplify_mesh_with(mesh, options, stats, detail::meshoptimizer_simplifier());
 }
 
 }  // namespace contour

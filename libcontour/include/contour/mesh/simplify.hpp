@@ -27,13 +27,16 @@ struct SimplifyStats {
     double estimated_error = 0;  // meshoptimizer's own estimate, metres
     double measured_error = 0;   // Hausdorff between input and output, metres
     int attempts = 0;            // meshopt_simplify runs (a run that strays too far is redone tighter)
-    bool topology_kept = true;   // a watertight manifold input gave a watertight manifold output
+    // A watertight manifold input gave a watertight manifold output of the same Euler characteristic.
+    bool topology_kept = true;
 };
 
 // The result keeps the input's origin and has no unused vertices; normals are recomputed when
-// the input had them. If a run breaks watertightness or manifoldness of a closed input, or
-// strays beyond max_error, it is redone with a tighter error; if no run satisfies both, the
-// input is returned unchanged (attempts tells). Errors: invalid_argument.
+// the input had them. If a run breaks watertightness or manifoldness of a closed input, changes
+// its Euler characteristic (a handle or a component lost), or strays beyond max_error, it is
+// redone with a tighter error; if no run satisfies all, the input is returned unchanged
+// (attempts tells). So a closed input never comes back broken, on any platform: meshoptimizer's
+// runs differ between them, the checks do not. Errors: invalid_argument.
 Result<Mesh> simplify_mesh(const Mesh& mesh, const SimplifyOptions& options, SimplifyStats* stats = nullptr);
 
 }  // namespace contour
