@@ -19,12 +19,10 @@ int preference(capture::FrameFormat format)
     }
 }
 
-}  // namespace
+// Room for a still and two previews: the UI shows the newest, older previews are dropped.
+constexpr size_t kQueuedFrames = 3;
 
-CameraFeed::~CameraFeed()
-{
-    if (source_) (void)source_->stop();
-}
+}  // namespace
 
 Result<CameraFeed> CameraFeed::open(const std::string& spec)
 {
@@ -41,14 +39,51 @@ Result<CameraFeed> CameraFeed::open(const std::string& spec)
     if (!best->sizes.empty()) wanted.size = best->sizes.back();
     CT_RETURN_IF_ERROR(source->configure(wanted).status());
     CT_RETURN_IF_ERROR(source->start());
-    return CameraFeed(std::move(source));
+    CameraFeed feed(source->name(), std::make_unique<capture::FrameQueue>(kQueuedFrames));
+    feed.thread_ = std::make_unique<capture::CaptureThread>(std::move(source), *feed.queue_);
+    return feed;
+}
+
+Status CameraFeed::ended()
+{
+    const Status status = thread_->stop();
+    return status.ok() ? Status::error(Errc::device, name_ + ": the camera stopped") : status;
 }
 
 Result<bool> CameraFeed::poll(std::chrono::milliseconds timeout)
 {
-    CT_ASSIGN_OR_RETURN(const std::optional<capture::Frame> frame, source_->next_frame(timeout));
-    if (!frame) return false;
-    CT_ASSIGN_OR_RETURN(const Image bgr, capture::frame_to_bgr(*frame));
+    std::optional<capture::Frame> newest = queue_->pop(timeout);
+    if (!newest) {
+        if (!thread_->running()) return ended();
+        return false;
+    }
+    // Older frames are stale by now: show only the newest.
+    while (std::optional<capture::Frame> next = queue_->pop(std::chrono::milliseconds(0))) newest = std::move(next);
+    CT_RETURN_IF_ERROR(show(*newest));
+    return true;
+}
+
+Status CameraFeed::take_still(std::chrono::milliseconds timeout)
+{
+    thread_->request_still();
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    for (;;) {
+        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+        if (left.count() <= 0) break;
+        std::optional<capture::Frame> frame = queue_->pop(left);
+        if (!frame) {
+            if (!thread_->running()) return ended();
+            continue;
+        }
+        if (frame->role == capture::StreamRole::still) return show(*frame);
+    }
+    CT_RETURN_IF_ERROR(thread_->take_still_error());
+    return Status::error(Errc::device, name_ + ": no still within " + std::to_string(timeout.count()) + " ms");
+}
+
+Status CameraFeed::show(const capture::Frame& frame)
+{
+    CT_ASSIGN_OR_RETURN(const Image bgr, capture::frame_to_bgr(frame));
     width_ = bgr.width();
     height_ = bgr.height();
     const size_t pixels = static_cast<size_t>(width_) * static_cast<size_t>(height_);
@@ -66,7 +101,7 @@ Result<bool> CameraFeed::poll(std::chrono::milliseconds timeout)
         }
     }
     ++sequence_;
-    return true;
+    return Status::success();
 }
 
 Result<std::vector<uint8_t>> CameraFeed::latest_png() const

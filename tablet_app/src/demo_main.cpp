@@ -14,6 +14,6 @@ int main(int argc, char** argv)
         std::fprintf(stderr, "contour_tablet_demo: %s\n", status.to_string().c_str());
         return 1;
     }
-    std::printf("wrote %s/photos/*.png and %s/session.script\n", argv[1], argv[1]);
+    std::printf("wrote %s/photos/*.png, %s/views/*/ and %s/session.script\n", argv[1], argv[1], argv[1]);
     return 0;
 }

@@ -20,6 +20,7 @@ constexpr double kFloorRow = 780.0;  // the drift floor's image row (t = 0)
 constexpr double kStation[3] = {520012.4, 6700031.8, 1000.0};
 constexpr double kOreCentre[3] = {0.0, 12.0, 2.5};  // metres from the station: E, N, RL
 constexpr double kOreSemi[3] = {3.0, 6.0, 2.0};
+constexpr double kPeg3Error = 0.015;  // metres
 
 struct DemoSketch {
     const char* name;
@@ -143,8 +144,6 @@ Status write_demo(const std::string& dir)
     std::filesystem::create_directories(std::filesystem::path(dir) / "photos", ec);
     if (ec) return Status::error(Errc::io, "creating " + dir + "/photos: " + ec.message());
     std::string script = "# A whole field session over the demo photos (contour_tablet --script).\n";
-    // The simulated camera plays the photos in name order: face_1, face_2, face_3, left_rib, right_rib.
-    script += "camera sim:" + (std::filesystem::path(dir) / "photos").string() + "\n";
     script += "station L1000-XC03 " + number(kStation[0]) + " " + number(kStation[1]) + " " + number(kStation[2]) + "\n";
     bool first = true;
     for (const DemoSketch& sketch : kSketches) {
@@ -159,9 +158,15 @@ Status write_demo(const std::string& dir)
         page.segment(250, kFloorRow + 40, 950, kFloorRow + 40);
         const std::string photo = std::string(sketch.name) + ".png";
         CT_RETURN_IF_ERROR(page.write_png((std::filesystem::path(dir) / "photos" / photo).string()));
+        // photos/ plays all five in turn (the interactive demo); views/NAME/ is the camera held over
+        // one sketch, so that the session snaps each sketch whenever its capture thread's frame comes.
+        const std::filesystem::path view = std::filesystem::path(dir) / "views" / sketch.name;
+        std::filesystem::create_directories(view, ec);
+        if (ec) return Status::error(Errc::io, "creating " + view.string() + ": " + ec.message());
+        CT_RETURN_IF_ERROR(page.write_png((view / photo).string()));
 
         if (first) script += "screen Capture\n";
-        script += "snap\n";
+        script += "camera sim:" + view.string() + "\nsnap\n";
         if (first) script += "screenshot\n";
         if (first) script += "screen Crop\n";
         script += "crop 10 10 1190 10 1190 890 10 890\n";
@@ -170,9 +175,12 @@ Status write_demo(const std::string& dir)
         if (first) script += "screenshot\nscreen Georeference\n";
         script += std::string("georef L1000-XC03 ") + sketch.kind + " 0 0 " + number(sketch.face_distance) + " 5 5\n";
         const double pegs[4][2] = {{150, 120}, {1050, 120}, {1050, 860}, {150, 860}};
-        for (const auto& peg : pegs) {
+        for (size_t k = 0; k < 4; ++k) {
+            const auto& peg = pegs[k];
             double grid[3];
             to_grid(sketch, peg[0], peg[1], grid);
+            // Peg 3's RL is read 15 mm high, as a tape in a dark drift gives: the residuals point at it.
+            if (k == 2) grid[2] += kPeg3Error;
             script += "control_point " + number(peg[0]) + " " + number(peg[1]) + " " + number(grid[0]) + " " +
                       number(grid[1]) + " " + number(grid[2]) + "\n";
         }
@@ -183,7 +191,8 @@ Status write_demo(const std::string& dir)
     script += "screen Model\nupdate_cancel\nupdate\norbit 35 25 1\nscreenshot\n";
     // Polyline 10001: line 1 of sketch 1, the first face's ore outline.
     script += "screen Normals\npin_segment 10001 5\nscreenshot\n";
-    script += "screen Model\nupdate\n";
+    // The second update is timed: the view draws the first model's mesh meanwhile.
+    script += "screen Model\nupdate_timed " + (std::filesystem::path(dir) / "update_frames.json").string() + "\n";
     script += "screen Export\nexport " + (std::filesystem::path(dir) / "orebody.ply").string() + "\nscreenshot\n";
     return write_file_atomically((std::filesystem::path(dir) / "session.script").string(), script);
 }

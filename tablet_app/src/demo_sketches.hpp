@@ -1,6 +1,7 @@
 // The demo project's inputs: photos of face and rib sketches of one small
 // ellipsoidal orebody beside a drift, the control points the geologist would
-// read off the survey pegs, and the script of a whole session over them.
+// read off the survey pegs (one of each sketch's four read 15 mm high), and
+// the script of a whole session over them.
 // Used by README's demo and by the scripted-session test.
 #pragma once
 
@@ -10,7 +11,8 @@
 
 namespace contour::tablet {
 
-// Writes DIR/photos/*.png and DIR/session.script (screenshots of every screen).
+// Writes DIR/photos/*.png (all five, for --camera sim:DIR/photos), DIR/views/NAME/NAME.png
+// (the camera held over one sketch) and DIR/session.script (screenshots of every screen).
 Status write_demo(const std::string& dir);
 
 }  // namespace contour::tablet

@@ -188,6 +188,11 @@ int run(const Options& options)
         }
         (*session)->worker().cancel();
         (*session)->worker().wait();
+        // The last keystrokes of the Georeference form, before the window goes.
+        if (const contour::Status saved = (*session)->save_georef_draft(); !saved.ok()) {
+            std::fprintf(stderr, "contour_tablet: %s\n", saved.to_string().c_str());
+            exit_code = 1;
+        }
     }
     ImGui_ImplOpenGL3_Shutdown();
     ImGui_ImplSDL2_Shutdown();

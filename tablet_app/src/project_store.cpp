@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <iterator>
 #include <system_error>
 
 namespace contour::tablet {
@@ -13,7 +14,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Version 1. A later version adds an upgrade step from each older user_version.
+// Version 1; kUpgrades below bring it to kProjectSchemaVersion, for new and old projects alike.
 constexpr const char* kSchema = R"sql(
 CREATE TABLE stations(
   id INTEGER PRIMARY KEY,
@@ -53,6 +54,34 @@ CREATE TABLE model_versions(
   mesh_path TEXT NOT NULL, polylines INTEGER NOT NULL, triangles INTEGER NOT NULL, note TEXT NOT NULL);
 CREATE TABLE app_state(key TEXT PRIMARY KEY, value TEXT NOT NULL);
 )sql";
+
+// kUpgrades[i] takes user_version i + 1 to i + 2.
+constexpr const char* kUpgrades[] = {
+    // 2: the Georeference form saved as it is typed; points: px, py, E, N, RL per control point.
+    R"sql(
+CREATE TABLE georef_drafts(
+  sketch_id INTEGER PRIMARY KEY REFERENCES sketches(id) ON DELETE CASCADE,
+  station_id INTEGER NOT NULL,
+  kind TEXT NOT NULL, fit TEXT NOT NULL,
+  azimuth_deg REAL NOT NULL, plunge_deg REAL NOT NULL,
+  face_distance REAL NOT NULL, width REAL NOT NULL, height REAL NOT NULL,
+  points BLOB);
+)sql",
+};
+static_assert(std::size(kUpgrades) == kProjectSchemaVersion - 1);
+
+// Runs each upgrade from `version` on, each with its user_version in one transaction.
+Status upgrade(SqliteDb& db, int64_t version)
+{
+    for (; version < kProjectSchemaVersion; ++version) {
+        SqliteTransaction tx(db);
+        CT_RETURN_IF_ERROR(tx.begin());
+        CT_RETURN_IF_ERROR(db.exec(kUpgrades[version - 1]));
+        CT_RETURN_IF_ERROR(db.exec("PRAGMA user_version=" + std::to_string(version + 1)));
+        CT_RETURN_IF_ERROR(tx.commit());
+    }
+    return Status::success();
+}
 
 Status refuse(const std::string& path, const std::string& why)
 {
@@ -99,8 +128,9 @@ Result<ProjectStore> ProjectStore::open(const std::string& db_path)
         CT_RETURN_IF_ERROR(tx.begin());
         CT_RETURN_IF_ERROR(db.exec(kSchema));
         CT_RETURN_IF_ERROR(db.exec("PRAGMA application_id=" + std::to_string(kProjectApplicationId)));
-        CT_RETURN_IF_ERROR(db.exec("PRAGMA user_version=" + std::to_string(kProjectSchemaVersion)));
+        CT_RETURN_IF_ERROR(db.exec("PRAGMA user_version=1"));
         CT_RETURN_IF_ERROR(tx.commit());
+        CT_RETURN_IF_ERROR(upgrade(db, 1));
     } else {
         CT_ASSIGN_OR_RETURN(const int64_t version, db.query_int("PRAGMA user_version"));
         if (version > kProjectSchemaVersion)
@@ -113,6 +143,7 @@ Result<ProjectStore> ProjectStore::open(const std::string& db_path)
         if (!row.ok()) return refuse(db_path, "the database is damaged (" + row.status().message() + ")");
         if (*row && check.column_text(0) != "ok")
             return refuse(db_path, "the database is damaged (" + check.column_text(0) + ")");
+        CT_RETURN_IF_ERROR(upgrade(db, version).with_context("upgrading " + db_path));
     }
     const std::string files_dir = db_path + ".files";
     fs::create_directories(files_dir, ec);
@@ -365,6 +396,45 @@ Result<std::vector<ControlPoint>> ProjectStore::control_points(int64_t sketch_id
         out.push_back({stmt.column_double(0), stmt.column_double(1), stmt.column_double(2), stmt.column_double(3),
                        stmt.column_double(4)});
     }
+}
+
+Status ProjectStore::save_georef_draft(int64_t sketch_id, const GeorefDraft& draft)
+{
+    std::vector<double> points;
+    for (const ControlPoint& p : draft.points) points.insert(points.end(), {p.px, p.py, p.easting, p.northing, p.rl});
+    const Georef& g = draft.georef;
+    CT_ASSIGN_OR_RETURN(SqliteStatement stmt,
+                        db_.prepare("INSERT OR REPLACE INTO georef_drafts(sketch_id, station_id, kind, fit, azimuth_deg, "
+                                    "plunge_deg, face_distance, width, height, points) VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"));
+    return stmt.bind(1, sketch_id).bind(2, g.station_id).bind(3, g.kind).bind(4, g.fit).bind(5, g.azimuth_deg)
+        .bind(6, g.plunge_deg).bind(7, g.face_distance).bind(8, g.width).bind(9, g.height).bind_blob(10, points)
+        .run();
+}
+
+Result<std::optional<GeorefDraft>> ProjectStore::georef_draft(int64_t sketch_id)
+{
+    CT_ASSIGN_OR_RETURN(SqliteStatement stmt,
+                        db_.prepare("SELECT station_id, kind, fit, azimuth_deg, plunge_deg, face_distance, width, "
+                                    "height, points FROM georef_drafts WHERE sketch_id = ?"));
+    stmt.bind(1, sketch_id);
+    CT_ASSIGN_OR_RETURN(const bool row, stmt.step());
+    if (!row) return std::optional<GeorefDraft>();
+    GeorefDraft draft;
+    Georef& g = draft.georef;
+    g.station_id = stmt.column_int(0);
+    g.kind = stmt.column_text(1);
+    g.fit = stmt.column_text(2);
+    g.azimuth_deg = stmt.column_double(3);
+    g.plunge_deg = stmt.column_double(4);
+    g.face_distance = stmt.column_double(5);
+    g.width = stmt.column_double(6);
+    g.height = stmt.column_double(7);
+    const std::vector<double> points = stmt.column_doubles(8);
+    if (points.size() % 5 != 0) return Status::error(Errc::parse, "sketch " + std::to_string(sketch_id) +
+                                                                       ": the saved control points are damaged");
+    for (size_t i = 0; i < points.size(); i += 5)
+        draft.points.push_back({points[i], points[i + 1], points[i + 2], points[i + 3], points[i + 4]});
+    return std::optional<GeorefDraft>(std::move(draft));
 }
 
 Status ProjectStore::set_georef_result(int64_t sketch_id, const GeorefResult& result)

@@ -17,8 +17,8 @@ namespace contour::tablet {
 
 // PRAGMA application_id of a project file: "CTAB".
 inline constexpr int64_t kProjectApplicationId = 0x43544142;
-// PRAGMA user_version: the schema this code reads and writes.
-inline constexpr int64_t kProjectSchemaVersion = 1;
+// PRAGMA user_version: the schema this code reads and writes (2 added georef_drafts).
+inline constexpr int64_t kProjectSchemaVersion = 2;
 
 struct Station {
     int64_t id = 0;
@@ -46,16 +46,25 @@ struct Georef {
     std::string kind = "face";  // face, left_rib, right_rib, back, floor
     double azimuth_deg = 0, plunge_deg = 0, face_distance = 0, width = 5, height = 5;
     std::string fit = "similarity";
+    friend bool operator==(const Georef&, const Georef&) = default;
 };
 
 struct ControlPoint {
     double px = 0, py = 0;           // photo pixels
     double easting = 0, northing = 0, rl = 0;
+    friend bool operator==(const ControlPoint&, const ControlPoint&) = default;
 };
 
 struct GeorefResult {
     double rms = 0;
     int64_t redundancy = 0;
+};
+
+// The Georeference form as typed, saved before it is applied (the last Apply is in georefs).
+struct GeorefDraft {
+    Georef georef;  // station_id 0: none chosen yet
+    std::vector<ControlPoint> points;
+    friend bool operator==(const GeorefDraft&, const GeorefDraft&) = default;
 };
 
 struct Pin {
@@ -104,6 +113,9 @@ public:
     Status save_georef(int64_t sketch_id, const Georef& georef, const std::vector<ControlPoint>& points);
     Result<std::optional<Georef>> georef(int64_t sketch_id);
     Result<std::vector<ControlPoint>> control_points(int64_t sketch_id);
+    // The form as typed: replaced whole by each save, kept when applied.
+    Status save_georef_draft(int64_t sketch_id, const GeorefDraft& draft);
+    Result<std::optional<GeorefDraft>> georef_draft(int64_t sketch_id);
     Status set_georef_result(int64_t sketch_id, const GeorefResult& result);
     Result<std::optional<GeorefResult>> georef_result(int64_t sketch_id);
 

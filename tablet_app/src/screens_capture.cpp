@@ -19,8 +19,8 @@ void draw_capture(Ui& ui)
     if (camera == nullptr) {
         ImGui::TextWrapped("No camera. Start with --camera /dev/videoN, libcamera:ID or sim:DIR.");
     } else {
-        // Live: take whatever frame is ready, never wait (the scripted mode takes frames itself).
-        if (ui.poll_in_draw) report(ui, camera->poll(std::chrono::milliseconds(0)).status());
+        // Live: the newest frame the capture thread queued, if any; the UI never waits for the camera.
+        report(ui, camera->poll(std::chrono::milliseconds(0)).status());
         ImGui::Text("Live: %s, frame %llu", camera->name().c_str(), static_cast<unsigned long long>(camera->sequence()));
         if (camera->has_frame()) {
             const ImVec2 region = ImGui::GetContentRegionAvail();

@@ -2,6 +2,7 @@
 #include "theme.hpp"
 
 #include <algorithm>
+#include <chrono>
 
 namespace contour::tablet {
 
@@ -38,6 +39,7 @@ void draw_ui(Ui& ui)
 {
     Session& session = ui.session;
     if (ui.poll_in_draw) report(ui, session.poll_update());
+    report(ui, session.save_georef_draft_if_due(std::chrono::steady_clock::now()));
     const ImGuiIO& io = ImGui::GetIO();
     ImGui::SetNextWindowPos(ImVec2(0, 0));
     ImGui::SetNextWindowSize(io.DisplaySize);

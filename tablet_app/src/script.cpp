@@ -21,6 +21,7 @@ const std::vector<ScriptCommandSpec>& script_commands()
         {"control_point", 5, "control_point PX PY E N RL"},
         {"apply_georef", 0, "apply_georef: fits and saves the sketch's placement"},
         {"update", 0, "update: rebuilds the model on the worker thread and waits for it"},
+        {"update_timed", 1, "update_timed FILE: update, writing the frame times drawn meanwhile to FILE (JSON)"},
         {"update_cancel", 0, "update_cancel: starts an update and cancels it at its first progress report"},
         {"pin_suggested", 0, "pin_suggested: pins the best suggested segment as estimated"},
         {"pin_segment", 2, "pin_segment POLYLINE SEGMENT: pins the segment's normal as estimated"},

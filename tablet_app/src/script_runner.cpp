@@ -1,5 +1,11 @@
 #include "script_runner.hpp"
 
+#include "frame_times.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <thread>
+
 namespace contour::tablet {
 
 namespace {
@@ -12,10 +18,26 @@ Status need_numbers(const ScriptCommand& command, size_t count)
     return Status::success();
 }
 
-// Waits for the worker, drawing frames so the progress shows; then adopts the result.
-Status finish_update(Session& session, ScriptHooks& hooks)
+// The display's refresh: the interactive app swaps with vsync, so a waiting
+// script draws no faster and leaves the cores to the worker as the app would.
+constexpr std::chrono::microseconds kFrameBudget{16667};
+
+// Waits for the worker, drawing frames so the progress shows (timed into
+// `times` when given); then adopts the result.
+Status finish_update(Session& session, ScriptHooks& hooks, FrameTimes* times = nullptr)
 {
-    while (session.worker().state() == ModelWorker::State::running) hooks.frame();
+    using Clock = FrameTimes::Clock;
+    const Clock::time_point started = Clock::now();
+    Clock::time_point next = started;
+    while (session.worker().state() == ModelWorker::State::running) {
+        const Clock::time_point start = Clock::now();
+        hooks.frame();
+        const Clock::time_point end = Clock::now();
+        if (times != nullptr) times->add(start, end);
+        next = std::max(next + kFrameBudget, end);
+        std::this_thread::sleep_until(next);
+    }
+    if (times != nullptr) times->set_update(started, Clock::now());
     const Status status = session.poll_update();
     hooks.frame();
     return status;
@@ -64,17 +86,26 @@ Status run(Session& session, const ScriptCommand& c, ScriptHooks& hooks)
         g.width = n[3];
         g.height = n[4];
         session.points_draft().clear();
-        return Status::success();
+        // Typed, then a pause: the form is saved as the debounce would.
+        session.georef_edited(std::chrono::steady_clock::now());
+        return session.save_georef_draft();
     }
     if (name == "control_point") {
         CT_RETURN_IF_ERROR(need_numbers(c, 5));
         session.points_draft().push_back({n[0], n[1], n[2], n[3], n[4]});
-        return Status::success();
+        session.georef_edited(std::chrono::steady_clock::now());
+        return session.save_georef_draft();
     }
     if (name == "apply_georef") return session.apply_georef();
     if (name == "update") {
         CT_RETURN_IF_ERROR(session.start_update());
         return finish_update(session, hooks);
+    }
+    if (name == "update_timed") {
+        FrameTimes times;
+        CT_RETURN_IF_ERROR(session.start_update());
+        CT_RETURN_IF_ERROR(finish_update(session, hooks, &times));
+        return times.write(c.words[0]);
     }
     if (name == "update_cancel") {
         session.worker().cancel_at_first_progress();

@@ -94,6 +94,7 @@ Status Session::set_screen(const std::string& name)
     const auto& names = screen_names();
     if (std::find(names.begin(), names.end(), name) == names.end())
         return Status::error(Errc::invalid_argument, "no screen named '" + name + "'");
+    CT_RETURN_IF_ERROR(save_georef_draft());
     CT_RETURN_IF_ERROR(store_.set_state("screen", name));
     screen_ = name;
     return Status::success();
@@ -101,19 +102,16 @@ Status Session::set_screen(const std::string& name)
 
 Status Session::set_camera(const std::string& spec)
 {
-    camera_.reset();
+    camera_.reset();  // one camera at a time: the old one is closed before the new one opens
     CT_ASSIGN_OR_RETURN(CameraFeed feed, CameraFeed::open(spec));
-    camera_ = std::move(feed);
+    camera_.emplace(std::move(feed));
     return Status::success();
 }
 
 Status Session::snap(bool wait_for_next)
 {
     if (!camera_) return Status::error(Errc::invalid_argument, "no camera: start with --camera");
-    if (wait_for_next || !camera_->has_frame()) {
-        CT_ASSIGN_OR_RETURN(const bool arrived, camera_->poll(std::chrono::milliseconds(3000)));
-        if (!arrived) return Status::error(Errc::device, camera_->name() + ": no frame within 3 s");
-    }
+    if (wait_for_next || !camera_->has_frame()) CT_RETURN_IF_ERROR(camera_->take_still(std::chrono::milliseconds(3000)));
     CT_ASSIGN_OR_RETURN(const std::vector<uint8_t> png, camera_->latest_png());
     CT_ASSIGN_OR_RETURN(const int64_t id, store_.add_sketch(png, ".png"));
     CT_RETURN_IF_ERROR(select_sketch(id));
@@ -127,6 +125,7 @@ Status Session::select_sketch(int64_t sketch_id)
     CT_ASSIGN_OR_RETURN(const std::vector<StoredSketch> all, store_.sketches());
     for (const StoredSketch& sketch : all) {
         if (sketch.id != sketch_id) continue;
+        CT_RETURN_IF_ERROR(save_georef_draft());  // the form of the sketch being left
         sketch_id_ = sketch_id;
         CT_RETURN_IF_ERROR(store_.set_state("sketch", std::to_string(sketch_id)));
         CT_RETURN_IF_ERROR(load_sketch());
@@ -155,9 +154,53 @@ Status Session::load_sketch()
     corners_ = sketch->corners.value_or(std::array<double, 8>{0, 0, w, 0, w, h, 0, h});
     CT_ASSIGN_OR_RETURN(lines_, store_.lines(sketch_id_));
     CT_ASSIGN_OR_RETURN(const std::optional<Georef> georef, store_.georef(sketch_id_));
-    georef_ = georef.value_or(Georef{});
-    CT_ASSIGN_OR_RETURN(points_, store_.control_points(sketch_id_));
+    applied_.reset();
+    if (georef) {
+        CT_ASSIGN_OR_RETURN(std::vector<ControlPoint> points, store_.control_points(sketch_id_));
+        applied_ = GeorefDraft{*georef, std::move(points)};
+    }
+    // The form as last typed, else as last applied.
+    CT_ASSIGN_OR_RETURN(const std::optional<GeorefDraft> draft, store_.georef_draft(sketch_id_));
+    draft_ = draft ? *draft : applied_.value_or(GeorefDraft{});
+    draft_edited_ = false;
     CT_ASSIGN_OR_RETURN(georef_result_, store_.georef_result(sketch_id_));
+    residuals_.clear();
+    // Residuals are refitted, not stored: a fit that no longer holds costs the list, not the sketch.
+    if (georef_result_)
+        if (const Status fitted = fit_residuals(); !fitted.ok()) message = fitted.to_string();
+    return Status::success();
+}
+
+Status Session::fit_residuals()
+{
+    residuals_.clear();
+    CT_ASSIGN_OR_RETURN(const std::string json, description(sketch_id_));
+    size_t count = 0;
+    if (ct_georef_residuals(json.c_str(), nullptr, 0, &count) != CT_OK) return capi_error("fitting the control points");
+    std::vector<ct_georef_residual> residuals(count);
+    if (ct_georef_residuals(json.c_str(), residuals.data(), residuals.size(), &count) != CT_OK)
+        return capi_error("fitting the control points");
+    residuals_ = std::move(residuals);
+    return Status::success();
+}
+
+void Session::georef_edited(std::chrono::steady_clock::time_point now)
+{
+    draft_edited_ = true;
+    draft_edited_at_ = now;
+}
+
+Status Session::save_georef_draft_if_due(std::chrono::steady_clock::time_point now)
+{
+    if (!draft_edited_ || now - draft_edited_at_ < kGeorefSaveDelay) return Status::success();
+    return save_georef_draft();
+}
+
+Status Session::save_georef_draft()
+{
+    if (!draft_edited_ || sketch_id_ == 0) return Status::success();
+    CT_RETURN_IF_ERROR(store_.save_georef_draft(sketch_id_, draft_));
+    draft_edited_ = false;
     return Status::success();
 }
 
@@ -260,8 +303,9 @@ Status Session::join_near(double x1, double y1, double x2, double y2)
 Status Session::save_station(const Station& station)
 {
     CT_ASSIGN_OR_RETURN(const int64_t id, store_.add_station(station));
-    georef_.station_id = id;
-    return Status::success();
+    draft_.georef.station_id = id;
+    draft_edited_ = true;
+    return save_georef_draft();
 }
 
 Result<int64_t> Session::station_id(const std::string& name)
@@ -304,7 +348,12 @@ Result<std::string> Session::description(int64_t sketch_id)
 Status Session::apply_georef()
 {
     if (sketch_id_ == 0) return Status::error(Errc::invalid_argument, "no sketch: snap a photo first");
-    CT_RETURN_IF_ERROR(store_.save_georef(sketch_id_, georef_, points_));
+    CT_RETURN_IF_ERROR(save_georef_draft());
+    CT_RETURN_IF_ERROR(store_.save_georef(sketch_id_, draft_.georef, draft_.points));
+    // The stored placement is now the draft, unplaced until the fit below holds.
+    applied_ = draft_;
+    georef_result_.reset();
+    residuals_.clear();
     CT_ASSIGN_OR_RETURN(const std::string json, description(sketch_id_));
     // A scratch model tells whether the placement holds and what its residual is.
     ct_model* raw_model = nullptr;
@@ -320,16 +369,20 @@ Status Session::apply_georef()
             (void)ct_sketch_add_line(sketch.get(), line.line_id, line.xy.data(), line.xy.size() / 2, 0);
     ct_georef_report report = CT_GEOREF_REPORT_INIT;
     if (ct_model_add_sketch(model.get(), sketch.get(), json.c_str(), &report) != CT_OK) {
-        georef_result_.reset();
         Status failure = capi_error("georeferencing sketch " + std::to_string(sketch_id_));
         message = failure.message();
         return failure;
     }
+    CT_RETURN_IF_ERROR(fit_residuals());
+    CT_RETURN_IF_ERROR(store_.set_georef_result(sketch_id_, GeorefResult{report.rms, report.redundancy}));
     georef_result_ = GeorefResult{report.rms, report.redundancy};
-    CT_RETURN_IF_ERROR(store_.set_georef_result(sketch_id_, *georef_result_));
-    char text[160];
-    std::snprintf(text, sizeof text, "georeferenced: %d polylines, RMS %.4f m, %d redundant control points",
-                  report.polylines_added, report.rms, report.redundancy);
+    char text[200];
+    const auto worst = std::max_element(residuals_.begin(), residuals_.end(), [](const auto& a, const auto& b) {
+        return a.in_plane < b.in_plane;
+    });
+    std::snprintf(text, sizeof text, "georeferenced: %d polylines, RMS %.4f m, %d redundant; worst point %d: %.4f m",
+                  report.polylines_added, report.rms, report.redundancy,
+                  worst != residuals_.end() ? worst->index + 1 : 0, worst != residuals_.end() ? worst->in_plane : 0.0);
     message = text;
     return Status::success();
 }

@@ -11,6 +11,7 @@
 #include "camera_feed.hpp"
 
 #include <array>
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -21,6 +22,8 @@ namespace contour::tablet {
 
 // Model polyline ids: sketch_id * kLineIdsPerSketch + line id within the sketch.
 inline constexpr int64_t kLineIdsPerSketch = 10000;
+// A Georeference edit is saved once the form has rested this long: one commit per pause, not per key.
+inline constexpr std::chrono::milliseconds kGeorefSaveDelay{400};
 
 struct Photo {
     int width = 0, height = 0;
@@ -58,7 +61,7 @@ public:
     // "/dev/videoN", "libcamera:ID" or "sim:DIR".
     Status set_camera(const std::string& spec);
     CameraFeed* camera() { return camera_ ? &*camera_ : nullptr; }
-    // Saves the frame on the preview as a new sketch; wait_for_next: a frame that arrives after the call.
+    // Saves the frame on the preview as a new sketch; wait_for_next: a still taken after the call.
     Status snap(bool wait_for_next);
     Status select_sketch(int64_t sketch_id);
     int64_t sketch_id() const { return sketch_id_; }
@@ -77,13 +80,25 @@ public:
     Status tap_line(double x, double y, const std::string& action);
     Status join_near(double x1, double y1, double x2, double y2);
 
-    // Georeference
-    Georef& georef_draft() { return georef_; }
-    std::vector<ControlPoint>& points_draft() { return points_; }
+    // Georeference. The form is a draft: edit it, call georef_edited(), and it is
+    // saved once typing pauses for kGeorefSaveDelay; Apply saves it at once and fits.
+    Georef& georef_draft() { return draft_.georef; }
+    std::vector<ControlPoint>& points_draft() { return draft_.points; }
+    void georef_edited(std::chrono::steady_clock::time_point now);
+    // Saves an edited draft once it has rested kGeorefSaveDelay (the UI calls it every frame).
+    Status save_georef_draft_if_due(std::chrono::steady_clock::time_point now);
+    // Saves an edited draft now (before Apply, another sketch, another screen, quitting).
+    Status save_georef_draft();
+    // False while an edit is not in the store yet: the form says so.
+    bool georef_draft_saved() const { return !draft_edited_; }
+    // The draft is what the shown placement (result and residuals) was fitted to.
+    bool georef_draft_applied() const { return applied_ && *applied_ == draft_; }
     Status save_station(const Station& station);
     Result<int64_t> station_id(const std::string& name);
     Status apply_georef();
     const std::optional<GeorefResult>& georef_result() const { return georef_result_; }
+    // Each control point's residual in the last applied placement, in order (ct_georef_residuals).
+    const std::vector<ct_georef_residual>& georef_residuals() const { return residuals_; }
 
     // Model and normals
     Status start_update();
@@ -104,6 +119,8 @@ private:
     explicit Session(ProjectStore store) : store_(std::move(store)) {}
     Status load_sketch();
     Result<std::string> description(int64_t sketch_id);
+    // The residuals of the sketch's applied placement.
+    Status fit_residuals();
     Result<ModelInput> model_input();
     Status adopt(ModelHandle model);
     Status load_mesh(const std::string& path, int64_t version);
@@ -115,9 +132,12 @@ private:
     Photo photo_;
     std::array<double, 8> corners_{};
     std::vector<StoredLine> lines_;
-    Georef georef_;
-    std::vector<ControlPoint> points_;
+    GeorefDraft draft_;
+    bool draft_edited_ = false;  // changed since it was last saved
+    std::chrono::steady_clock::time_point draft_edited_at_;
+    std::optional<GeorefDraft> applied_;  // what georefs and control_points hold
     std::optional<GeorefResult> georef_result_;
+    std::vector<ct_georef_residual> residuals_;
     ModelWorker worker_;
     ModelHandle model_;
     Scene scene_;

@@ -4,6 +4,7 @@ if(NOT TARGET contour_tablet)
 endif()
 contour_add_gtest(tablet_app_tests PREFIX tablet_app.
   SOURCES
+    camera_feed_test.cpp
     input_and_script_test.cpp
     project_store_test.cpp
     scripted_app_test.cpp

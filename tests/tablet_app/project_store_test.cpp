@@ -217,3 +217,61 @@ TEST(ProjectStore, AProjectFromANewerVersionIsRefused)
     EXPECT_EQ(store.status().code(), Errc::unsupported);
     EXPECT_NE(store.status().message().find("newer version"), std::string::npos);
 }
+
+TEST(ProjectStore, TheGeorefFormAsTypedIsKeptApartFromTheAppliedPlacement)
+{
+    const std::string path = db_in("draft");
+    {
+        auto store = ProjectStore::open(path);
+        ASSERT_TRUE(store.ok());
+        auto sketch = store->add_sketch(std::vector<uint8_t>{0}, ".png");
+        ASSERT_TRUE(sketch.ok());
+        EXPECT_FALSE(store->georef_draft(*sketch)->has_value());
+        GeorefDraft draft;  // no station chosen yet, no control points: still worth keeping
+        draft.georef.azimuth_deg = 31.5;
+        ASSERT_TRUE(store->save_georef_draft(*sketch, draft).ok());
+        draft.georef.kind = "left_rib";
+        draft.points = {{10, 20, 520000.5, 6700000.25, 1001}, {30, 40, 520001.5, 6700001.25, 1002}};
+        ASSERT_TRUE(store->save_georef_draft(*sketch, draft).ok());  // replaces the first
+    }
+    auto store = ProjectStore::open(path);
+    ASSERT_TRUE(store.ok());
+    auto draft = store->georef_draft(1);
+    ASSERT_TRUE(draft.ok() && draft->has_value()) << draft.status().to_string();
+    EXPECT_EQ((*draft)->georef.station_id, 0);
+    EXPECT_EQ((*draft)->georef.azimuth_deg, 31.5);
+    EXPECT_EQ((*draft)->georef.kind, "left_rib");
+    ASSERT_EQ((*draft)->points.size(), 2u);
+    EXPECT_EQ((*draft)->points[1], (ControlPoint{30, 40, 520001.5, 6700001.25, 1002}));
+    // A draft is not a placement.
+    EXPECT_FALSE(store->georef(1)->has_value());
+    EXPECT_TRUE(store->control_points(1)->empty());
+}
+
+TEST(ProjectStore, AVersionOneProjectIsUpgradedInPlace)
+{
+    const std::string path = db_in("upgrade");
+    {
+        auto store = ProjectStore::open(path);
+        ASSERT_TRUE(store.ok());
+        ASSERT_TRUE(store->add_station({0, "S1", 1, 2, 3}).ok());
+    }
+    // What a version 1 app wrote: no georef_drafts table.
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+    ASSERT_EQ(sqlite3_exec(db, "DROP TABLE georef_drafts; PRAGMA user_version=1", nullptr, nullptr, nullptr), SQLITE_OK);
+    sqlite3_close(db);
+    auto store = ProjectStore::open(path);
+    ASSERT_TRUE(store.ok()) << store.status().to_string();
+    EXPECT_EQ(store->stations()->size(), 1u);
+    auto sketch = store->add_sketch(std::vector<uint8_t>{0}, ".png");
+    ASSERT_TRUE(sketch.ok());
+    ASSERT_TRUE(store->save_georef_draft(*sketch, GeorefDraft{}).ok());
+    ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+    sqlite3_stmt* stmt = nullptr;
+    ASSERT_EQ(sqlite3_prepare_v2(db, "PRAGMA user_version", -1, &stmt, nullptr), SQLITE_OK);
+    ASSERT_EQ(sqlite3_step(stmt), SQLITE_ROW);
+    EXPECT_EQ(sqlite3_column_int64(stmt, 0), kProjectSchemaVersion);
+    sqlite3_finalize(stmt);
+    sqlite3_close(db);
+}

@@ -9,6 +9,7 @@
 #include <sqlite3.h>
 #include <stb_image.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -146,8 +147,9 @@ TEST_P(ScriptedApp, EveryScreenIsDrawnAndTheSessionIsSaved)
     // Vectorize: the contact in yellow, the drift floor marked as an outline in cyan.
     EXPECT_GT(content("03_Vectorize.png", [](const uint8_t* p) { return near(p, 255, 220, 0, 30); }), 1000u);
     EXPECT_GT(content("03_Vectorize.png", [](const uint8_t* p) { return near(p, 0, 200, 255, 30); }), 300u);
-    // Georeference: four red control-point markers.
+    // Georeference: four red control-point markers, and the worst-fitting one ringed in magenta.
     EXPECT_GT(content("04_Georeference.png", [](const uint8_t* p) { return near(p, 255, 40, 40, 30); }), 200u);
+    EXPECT_GT(content("04_Georeference.png", [](const uint8_t* p) { return near(p, 255, 0, 255, 30); }), 300u);
     // Model: a shaded orange body fills a good part of the view.
     EXPECT_GT(content("05_Model.png", [](const uint8_t* p) { return p[0] > 60 && p[0] > p[1] + 30 && p[1] > p[2] + 20; }),
               area / 20);
@@ -164,6 +166,12 @@ TEST_P(ScriptedApp, EveryScreenIsDrawnAndTheSessionIsSaved)
     EXPECT_EQ(query(db, "SELECT count(*) FROM model_versions"), "2");
     EXPECT_EQ(query(db, "SELECT value FROM app_state WHERE key = 'screen'"), "Export");
     EXPECT_GT(fs::file_size(dir / "orebody.ply"), 1000u);
+    // The window kept drawing frames while the timed update ran on its worker.
+    std::ifstream frames(dir / "update_frames.json");
+    const std::string json((std::istreambuf_iterator<char>(frames)), {});
+    int drawn = 0;
+    ASSERT_EQ(std::sscanf(json.c_str(), "{\"frames\": %d,", &drawn), 1) << json;
+    EXPECT_GT(drawn, 1) << json;
 }
 
 INSTANTIATE_TEST_SUITE_P(TabletSizes, ScriptedApp, ::testing::Values(Size{1280, 800, 1.0}, Size{1920, 1200, 1.5}),

@@ -10,7 +10,9 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
+#include <span>
 #include <thread>
 
 using namespace contour::tablet;
@@ -60,6 +62,12 @@ TEST(SessionScript, TheDemoSessionBuildsAModelAndReopensWhereItWas)
     EXPECT_EQ(hooks.screens, (std::vector<std::string>{"Capture", "Crop", "Vectorize", "Georeference", "Model",
                                                        "Normals", "Export"}));
     EXPECT_TRUE(std::filesystem::file_size(dir / "orebody.ply") > 1000u);
+    // The timed update: the UI kept drawing while the worker ran.
+    auto frames = contour::read_file((dir / "update_frames.json").string());
+    ASSERT_TRUE(frames.ok()) << frames.status().to_string();
+    int drawn = 0;
+    ASSERT_EQ(std::sscanf(frames->c_str(), "{\"frames\": %d,", &drawn), 1) << *frames;
+    EXPECT_GT(drawn, 1) << *frames;
 
     auto store = ProjectStore::open(project);
     ASSERT_TRUE(store.ok());
@@ -87,4 +95,68 @@ TEST(SessionScript, TheDemoSessionBuildsAModelAndReopensWhereItWas)
     EXPECT_GT((*reopened)->scene().triangles.size(), 100u);
     ASSERT_TRUE((*reopened)->restore_version((*versions)[0].id).ok());
     EXPECT_EQ(*store->state("model_version"), std::to_string((*versions)[0].id));
+
+    // The residuals come back with the sketch; the peg read 15 mm high (the third) fits worst.
+    const auto worst = [](const std::vector<ct_georef_residual>& residuals) {
+        size_t w = 0;
+        for (size_t i = 0; i < residuals.size(); ++i)
+            if (residuals[i].in_plane > residuals[w].in_plane) w = i;
+        return w;
+    };
+    Session& session = **reopened;
+    ASSERT_EQ(session.georef_residuals().size(), 4u);
+    EXPECT_EQ(worst(session.georef_residuals()), 2u);
+    EXPECT_GT(session.georef_residuals()[2].in_plane, 0.005);
+    EXPECT_TRUE(session.georef_draft_applied());
+    // Fixing peg 3 and mistyping peg 2 by 30 cm: the form is no longer what was placed, then the fit says so.
+    session.points_draft()[2].rl -= 0.015;
+    session.points_draft()[1].rl += 0.3;
+    session.georef_edited(std::chrono::steady_clock::now());
+    EXPECT_FALSE(session.georef_draft_applied());
+    ASSERT_TRUE(session.apply_georef().ok()) << session.message;
+    ASSERT_EQ(session.georef_residuals().size(), 4u);
+    EXPECT_EQ(worst(session.georef_residuals()), 1u);
+    EXPECT_TRUE(session.georef_draft_applied());
+    EXPECT_TRUE(session.georef_draft_saved());
+}
+
+TEST(SessionScript, TheGeorefFormIsSavedOnceTypingPausesAndReopensAsTyped)
+{
+    const auto dir = contour::testing::scratch_dir("tablet_draft");
+    ASSERT_TRUE(write_demo(dir.string()).ok());
+    auto photo = contour::read_file((dir / "photos" / "face_1.png").string());
+    ASSERT_TRUE(photo.ok());
+    const std::string project = (dir / "P.db").string();
+    using Clock = std::chrono::steady_clock;
+    const Clock::time_point t0{};  // the debounce is given its clock: no waiting, no timing in the test
+    {
+        auto session = Session::open(project);
+        ASSERT_TRUE(session.ok()) << session.status().to_string();
+        Session& s = **session;
+        const std::span<const uint8_t> bytes(reinterpret_cast<const uint8_t*>(photo->data()), photo->size());
+        auto sketch = s.store().add_sketch(bytes, ".png");
+        ASSERT_TRUE(sketch.ok());
+        ASSERT_TRUE(s.select_sketch(*sketch).ok());
+        s.georef_draft().azimuth_deg = 12.5;
+        s.points_draft().push_back({150, 120, 520008.65, 6700041.3, 1005.5});
+        s.georef_edited(t0);
+        EXPECT_FALSE(s.georef_draft_saved());
+        ASSERT_TRUE(s.save_georef_draft_if_due(t0 + kGeorefSaveDelay / 2).ok());
+        EXPECT_FALSE(s.georef_draft_saved());  // still typing
+        EXPECT_FALSE(s.store().georef_draft(*sketch)->has_value());
+        ASSERT_TRUE(s.save_georef_draft_if_due(t0 + kGeorefSaveDelay).ok());
+        EXPECT_TRUE(s.georef_draft_saved());
+        ASSERT_TRUE(s.store().georef_draft(*sketch)->has_value());
+        // Typed after the last save and never shown as saved: lost with the process, as the UI said.
+        s.georef_draft().azimuth_deg = 99;
+        s.georef_edited(t0 + kGeorefSaveDelay * 2);
+        EXPECT_FALSE(s.georef_draft_saved());
+        EXPECT_FALSE(s.georef_draft_applied());  // never placed
+    }
+    auto reopened = Session::open(project);
+    ASSERT_TRUE(reopened.ok()) << reopened.status().to_string();
+    EXPECT_EQ((*reopened)->georef_draft().azimuth_deg, 12.5);
+    ASSERT_EQ((*reopened)->points_draft().size(), 1u);
+    EXPECT_EQ((*reopened)->points_draft()[0].northing, 6700041.3);
+    EXPECT_FALSE((*reopened)->georef_result().has_value());
 }

@@ -1,6 +1,7 @@
 // kill -9 at random moments: a child process edits the project in a loop and
 // reports each edit once the store has returned from it; after every kill the
-// project opens and holds everything the child reported.
+// project opens and holds everything the child reported, the Georeference form
+// as last saved while typing included.
 #include "project_store.hpp"
 
 #include "../core/test_support.hpp"
@@ -27,6 +28,16 @@ std::vector<uint8_t> photo_bytes(int64_t i)
     return bytes;
 }
 
+// The form typed at step `typed`: its azimuth and one control point more each step.
+GeorefDraft typed_form(int64_t typed)
+{
+    GeorefDraft draft;
+    draft.georef.azimuth_deg = static_cast<double>(typed);
+    for (int64_t k = 0; k <= typed % 2; ++k)
+        draft.points.push_back({static_cast<double>(k), 2.0, static_cast<double>(typed), 6.7e6, 1000.0});
+    return draft;
+}
+
 void report(int fd, const std::string& line)
 {
     const std::string text = line + "\n";
@@ -51,6 +62,11 @@ void report(int fd, const std::string& line)
         if (!store->replace_lines(*sketch, {{1, LineKind::contact, {x, 0, x + 1, 2, x + 2, 4}}}).ok()) _exit(7);
         if (!store->set_pin({*sketch, 1, 1, 0, 0, 1}).ok()) _exit(8);
         report(fd, "L " + std::to_string(*sketch) + " " + std::to_string(i));
+        // The Georeference form, saved twice as typing pauses: the second replaces the first.
+        for (int64_t typed = 2 * i; typed <= 2 * i + 1; ++typed) {
+            if (!store->save_georef_draft(*sketch, typed_form(typed)).ok()) _exit(9);
+            report(fd, "G " + std::to_string(*sketch) + " " + std::to_string(typed));
+        }
     }
 }
 
@@ -122,6 +138,14 @@ TEST(StoreCrash, KillNineLosesNothingReportedSaved)
                     EXPECT_EQ(bytes, photo_bytes(b)) << "round " << round << ": photo of sketch " << a;
                 }
                 EXPECT_TRUE(found) << "round " << round << ": lost sketch " << a;
+            } else if (tag == "G") {
+                // The reported form, or the one typed after it if that was committed before the kill.
+                auto draft = store->georef_draft(a);
+                ASSERT_TRUE(draft.ok() && draft->has_value()) << "round " << round << ": lost the form of sketch " << a;
+                const int64_t saved = static_cast<int64_t>((*draft)->georef.azimuth_deg);
+                EXPECT_TRUE(saved == b || (b % 2 == 0 && saved == b + 1)) << "round " << round << ": sketch " << a << " form " << saved
+                                                          << ", reported " << b;
+                EXPECT_EQ(**draft, typed_form(saved)) << "round " << round << ": sketch " << a;
             } else {
                 ASSERT_EQ(tag, "L");
                 auto lines = store->lines(a);

@@ -1,0 +1,60 @@
+#include "frame_times.hpp"
+
+#include "contour/atomic_file.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace contour::tablet {
+
+namespace {
+
+double ms(FrameTimes::Clock::duration d) { return std::chrono::duration<double, std::milli>(d).count(); }
+
+// Nearest-rank percentile: a value that was measured, never an interpolation.
+double percentile(std::vector<double> values, double p)
+{
+    if (values.empty()) return 0;
+    std::sort(values.begin(), values.end());
+    const size_t rank = static_cast<size_t>(p / 100.0 * static_cast<double>(values.size()) + 0.999999);
+    return values[std::clamp<size_t>(rank, 1, values.size()) - 1];
+}
+
+std::string summary(const std::vector<double>& values)
+{
+    char text[160];
+    std::snprintf(text, sizeof text, "{\"median\": %.3f, \"p95\": %.3f, \"max\": %.3f, \"each\": [", percentile(values, 50),
+                  percentile(values, 95), percentile(values, 100));
+    std::string out = text;
+    for (size_t i = 0; i < values.size(); ++i) {
+        std::snprintf(text, sizeof text, "%s%.3f", i ? ", " : "", values[i]);
+        out += text;
+    }
+    return out + "]}";
+}
+
+}  // namespace
+
+void FrameTimes::add(Clock::time_point start, Clock::time_point end)
+{
+    if (!frame_ms_.empty()) interval_ms_.push_back(ms(start - last_start_));
+    frame_ms_.push_back(ms(end - start));
+    last_start_ = start;
+}
+
+void FrameTimes::set_update(Clock::time_point start, Clock::time_point end)
+{
+    update_seconds_ = std::chrono::duration<double>(end - start).count();
+}
+
+std::string FrameTimes::json() const
+{
+    char head[96];
+    std::snprintf(head, sizeof head, "{\"frames\": %zu, \"update_seconds\": %.3f, ", frame_ms_.size(), update_seconds_);
+    return std::string(head) + "\"frame_ms\": " + summary(frame_ms_) + ", \"interval_ms\": " + summary(interval_ms_) +
+           "}\n";
+}
+
+Status FrameTimes::write(const std::string& path) const { return write_file_atomically(path, json()); }
+
+}  // namespace contour::tablet

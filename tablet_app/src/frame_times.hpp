@@ -1,0 +1,35 @@
+// The UI's frame times while a model update runs on the worker (issue 10,
+// item 4: the UI keeps an interactive frame rate). The scripted mode records
+// each frame it draws while it waits for an update and writes them as JSON.
+#pragma once
+
+#include "contour/status.hpp"
+
+#include <chrono>
+#include <string>
+#include <vector>
+
+namespace contour::tablet {
+
+class FrameTimes {
+public:
+    using Clock = std::chrono::steady_clock;
+
+    // One frame: drawing began at `start` and the frame was swapped at `end`.
+    void add(Clock::time_point start, Clock::time_point end);
+    // The update ran from `start` to `end` (the worker's wall time).
+    void set_update(Clock::time_point start, Clock::time_point end);
+
+    size_t frames() const { return frame_ms_.size(); }
+    // {"frames", "update_seconds", "frame_ms" and "interval_ms" as {median, p95, max, each: [...]}}
+    std::string json() const;
+    Status write(const std::string& path) const;
+
+private:
+    std::vector<double> frame_ms_;     // drawing one frame
+    std::vector<double> interval_ms_;  // from one frame's start to the next's
+    Clock::time_point last_start_{};
+    double update_seconds_ = 0;
+};
+
+}  // namespace contour::tablet
