@@ -4,12 +4,20 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <ctime>
 
 namespace contour::tablet {
 
 namespace {
 
 double ms(FrameTimes::Clock::duration d) { return std::chrono::duration<double, std::milli>(d).count(); }
+
+double thread_cpu_ms()
+{
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
+}
 
 // Nearest-rank percentile: a value that was measured, never an interpolation.
 double percentile(std::vector<double> values, double p)
@@ -35,11 +43,18 @@ std::string summary(const std::vector<double>& values)
 
 }  // namespace
 
-void FrameTimes::add(Clock::time_point start, Clock::time_point end)
+void FrameTimes::begin_frame()
 {
-    if (!frame_ms_.empty()) interval_ms_.push_back(ms(start - last_start_));
-    frame_ms_.push_back(ms(end - start));
-    last_start_ = start;
+    const Clock::time_point now = Clock::now();
+    if (!frame_ms_.empty()) interval_ms_.push_back(ms(now - start_));
+    start_ = now;
+    start_cpu_ms_ = thread_cpu_ms();
+}
+
+void FrameTimes::end_frame()
+{
+    frame_ms_.push_back(ms(Clock::now() - start_));
+    cpu_ms_.push_back(thread_cpu_ms() - start_cpu_ms_);
 }
 
 void FrameTimes::set_update(Clock::time_point start, Clock::time_point end)
@@ -51,8 +66,8 @@ std::string FrameTimes::json() const
 {
     char head[96];
     std::snprintf(head, sizeof head, "{\"frames\": %zu, \"update_seconds\": %.3f, ", frame_ms_.size(), update_seconds_);
-    return std::string(head) + "\"frame_ms\": " + summary(frame_ms_) + ", \"interval_ms\": " + summary(interval_ms_) +
-           "}\n";
+    return std::string(head) + "\"frame_ms\": " + summary(frame_ms_) + ", \"ui_cpu_ms\": " + summary(cpu_ms_) +
+           ", \"interval_ms\": " + summary(interval_ms_) + "}\n";
 }
 
 Status FrameTimes::write(const std::string& path) const { return write_file_atomically(path, json()); }

@@ -15,20 +15,23 @@ class FrameTimes {
 public:
     using Clock = std::chrono::steady_clock;
 
-    // One frame: drawing began at `start` and the frame was swapped at `end`.
-    void add(Clock::time_point start, Clock::time_point end);
+    // Around drawing and swapping one frame, on the UI thread.
+    void begin_frame();
+    void end_frame();
     // The update ran from `start` to `end` (the worker's wall time).
     void set_update(Clock::time_point start, Clock::time_point end);
 
     size_t frames() const { return frame_ms_.size(); }
-    // {"frames", "update_seconds", "frame_ms" and "interval_ms" as {median, p95, max, each: [...]}}
+    // {"frames", "update_seconds", and "frame_ms", "ui_cpu_ms", "interval_ms" as {median, p95, max, each: [...]}}
     std::string json() const;
     Status write(const std::string& path) const;
 
 private:
-    std::vector<double> frame_ms_;     // drawing one frame
+    std::vector<double> frame_ms_;     // drawing one frame, wall time
+    std::vector<double> cpu_ms_;       // of that, the UI thread's own CPU time (the rest: waiting for a core or the GPU)
     std::vector<double> interval_ms_;  // from one frame's start to the next's
-    Clock::time_point last_start_{};
+    Clock::time_point start_{};
+    double start_cpu_ms_ = 0;
     double update_seconds_ = 0;
 };
 

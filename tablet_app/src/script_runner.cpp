@@ -30,11 +30,10 @@ Status finish_update(Session& session, ScriptHooks& hooks, FrameTimes* times = n
     const Clock::time_point started = Clock::now();
     Clock::time_point next = started;
     while (session.worker().state() == ModelWorker::State::running) {
-        const Clock::time_point start = Clock::now();
+        if (times != nullptr) times->begin_frame();
         hooks.frame();
-        const Clock::time_point end = Clock::now();
-        if (times != nullptr) times->add(start, end);
-        next = std::max(next + kFrameBudget, end);
+        if (times != nullptr) times->end_frame();
+        next = std::max(next + kFrameBudget, Clock::now());
         std::this_thread::sleep_until(next);
     }
     if (times != nullptr) times->set_update(started, Clock::now());
