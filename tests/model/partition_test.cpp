@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 #include <thread>
 
@@ -194,6 +195,9 @@ TEST(PartitionOfUnity, ReusesUnchangedCellsExactly)
     Sheet sheet = wavy_sheet(30);
     SolveOptions options;
     options.partition = small_cells();
+    // Without kept factors the changed cells are solved afresh too, so every value is the rebuild's
+    // bit for bit (BordersChangedCellsLikeARebuild covers the bordered ones).
+    options.partition.factor_budget = 0;
     auto first =
         PartitionOfUnity::fit(sheet.points, sheet.values, sheet.ids, domain(), 1.0, options, nullptr, nullptr, nullptr);
     ASSERT_TRUE(first.ok());
@@ -209,6 +213,83 @@ TEST(PartitionOfUnity, ReusesUnchangedCellsExactly)
     EXPECT_GT(stats.reused, 5 * stats.solved);
     EXPECT_GT(stats.solved, 0u);
     for (const Vec3& p : sheet.points) EXPECT_EQ(second->value(p), fresh->value(p));
+}
+
+// Adds a second sheet above the first, the way a new section arrives: the cells it reaches gain
+// constraints and border their kept factors instead of solving again, and agree with a fresh fit.
+TEST(PartitionOfUnity, BordersChangedCellsLikeARebuild)
+{
+    const Sheet first = wavy_sheet(30);
+    Sheet both = first;
+    for (size_t i = 0; i < first.points.size(); i += 2) {
+        both.points.push_back(first.points[i] + Vec3(0, 0, 0.25));
+        both.values.push_back(first.values[i]);
+        both.ids.push_back(1000000 + i);
+    }
+    SolveOptions options;
+    options.partition = small_cells();
+    auto before =
+        PartitionOfUnity::fit(first.points, first.values, first.ids, domain(), 1.0, options, nullptr, nullptr, nullptr);
+    ASSERT_TRUE(before.ok()) << before.status().to_string();
+    PartitionOfUnity::FitStats stats;
+    auto updated =
+        PartitionOfUnity::fit(both.points, both.values, both.ids, domain(), 1.0, options, &*before, nullptr, &stats);
+    auto fresh =
+        PartitionOfUnity::fit(both.points, both.values, both.ids, domain(), 1.0, options, nullptr, nullptr, nullptr);
+    ASSERT_TRUE(updated.ok() && fresh.ok()) << updated.status().to_string();
+    EXPECT_GT(stats.bordered, 0u);
+    EXPECT_LE(stats.bordered, stats.solved);
+    EXPECT_GT(stats.factor_bytes, 0u);
+
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(-1.1, 1.1);
+    double worst = 0, scale = 0;
+    for (int q = 0; q < 3000; ++q) {
+        const Vec3 p(u(rng), u(rng), 0.2 * u(rng) + 0.1);
+        const double f = fresh->value(p);
+        worst = std::max(worst, std::abs(updated->value(p) - f));
+        scale = std::max(scale, std::abs(f));
+    }
+    EXPECT_LT(worst, 1e-9 * scale);
+    // The update's constraints hold as tightly as the rebuild's.
+    for (size_t i = 0; i < both.points.size(); ++i) ASSERT_NEAR(updated->value(both.points[i]), both.values[i], 1e-8);
+}
+
+// A budget keeps the factors of the largest leaves only, and none when it is zero.
+TEST(PartitionOfUnity, KeptFactorsStayWithinTheirBudget)
+{
+    const Sheet sheet = wavy_sheet(30);
+    SolveOptions options;
+    options.partition = small_cells();
+    PartitionOfUnity::FitStats all;
+    auto unlimited =
+        PartitionOfUnity::fit(sheet.points, sheet.values, sheet.ids, domain(), 1.0, options, nullptr, nullptr, &all);
+    ASSERT_TRUE(unlimited.ok());
+    size_t with_factor = 0;
+    for (const auto& leaf : unlimited->leaves()) with_factor += leaf.factor ? 1 : 0;
+    EXPECT_EQ(with_factor, unlimited->leaves().size());
+
+    options.partition.factor_budget = all.factor_bytes / 3;
+    PartitionOfUnity::FitStats third;
+    auto limited =
+        PartitionOfUnity::fit(sheet.points, sheet.values, sheet.ids, domain(), 1.0, options, nullptr, nullptr, &third);
+    ASSERT_TRUE(limited.ok());
+    EXPECT_GT(third.factor_bytes, 0u);
+    EXPECT_LE(third.factor_bytes, options.partition.factor_budget);
+    // The largest leaves come first: the largest of all keeps its factor, and some leaf has none.
+    const auto& leaves = limited->leaves();
+    const auto largest = std::max_element(leaves.begin(), leaves.end(), [](const auto& a, const auto& b) {
+        return a.members.size() < b.members.size();
+    });
+    EXPECT_TRUE(largest->factor != nullptr);
+    EXPECT_TRUE(std::any_of(leaves.begin(), leaves.end(), [](const auto& leaf) { return leaf.factor == nullptr; }));
+
+    options.partition.factor_budget = 0;
+    PartitionOfUnity::FitStats none;
+    ASSERT_TRUE(
+        PartitionOfUnity::fit(sheet.points, sheet.values, sheet.ids, domain(), 1.0, options, nullptr, nullptr, &none)
+            .ok());
+    EXPECT_EQ(none.factor_bytes, 0u);
 }
 
 }  // namespace

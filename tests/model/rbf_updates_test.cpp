@@ -63,6 +63,9 @@ TEST_P(RbfUpdates, AddingSectionsEqualsARebuild)
     EXPECT_GT(model->stats().constraints, before);
     if (GetParam() == RbfSolver::partition_of_unity) {
         EXPECT_GT(update.cells_reused, update.cells_solved);
+        // The cells the new section reaches border their kept factors.
+        EXPECT_GT(update.cells_bordered, 0u);
+        EXPECT_GT(model->stats().factor_bytes, 0u);
     }
 
     EXPECT_LT(relative_difference(*model, rebuild(*model, GetParam())), 1e-6);
@@ -137,6 +140,29 @@ TEST(RbfUpdates, GrowingPastTheDenseSizeSwitchesToThePartition)
     EXPECT_EQ(model->stats().solver, RbfSolver::dense);
     ASSERT_TRUE(model->add_polylines(all.subspan(3)).ok());
     EXPECT_EQ(model->stats().solver, RbfSolver::partition_of_unity);
+
+    options.frame = model->frame();
+    auto fresh = RbfModel::build(model->polylines(), options);
+    ASSERT_TRUE(fresh.ok());
+    EXPECT_LT(relative_difference(*model, *fresh), 1e-6);
+}
+
+// Without kept factors (a budget of 0) the changed cells are solved afresh: still an update, and
+// still the rebuild.
+TEST(RbfUpdates, WithoutKeptFactorsUpdatesStillEqualARebuild)
+{
+    const auto sections = testing::mine_sections(kMineBody, 12, 15, 160);
+    const std::span<const OrientedPolyline> all(sections);
+    ModelOptions options = options_for(RbfSolver::partition_of_unity);
+    options.solve.partition.factor_budget = 0;
+    auto model = RbfModel::build(all.first(sections.size() - 1), options);
+    ASSERT_TRUE(model.ok()) << model.status().to_string();
+    EXPECT_EQ(model->stats().factor_bytes, 0u);
+    ASSERT_TRUE(model->add_polylines(all.last(1)).ok());
+    const UpdateStats& update = model->stats().last_update;
+    EXPECT_TRUE(update.incremental);
+    EXPECT_GT(update.cells_solved, 0u);
+    EXPECT_EQ(update.cells_bordered, 0u);
 
     options.frame = model->frame();
     auto fresh = RbfModel::build(model->polylines(), options);

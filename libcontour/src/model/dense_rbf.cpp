@@ -206,18 +206,6 @@ Status DenseRbf::factor_from(size_t first, size_t block_columns, const Options& 
     return Status::success();
 }
 
-void DenseRbf::recompute_column_sums()
-{
-    const size_t total = fx_.size();
-    Eigen::MatrixXd block;
-    for (size_t start = 0; start < total; start += kColumnBlock) {
-        const size_t count = std::min(kColumnBlock, total - start);
-        kernel_block(total, start, count, block);
-        const Eigen::VectorXd sums = block.cwiseAbs().colwise().sum().transpose();
-        std::copy(sums.data(), sums.data() + sums.size(), column_sums_.begin() + static_cast<std::ptrdiff_t>(start));
-    }
-}
-
 Status DenseRbf::finish(const Options& options)
 {
     const size_t total = fx_.size();
@@ -295,11 +283,26 @@ Status DenseRbf::append(std::span<const Vec3> points, std::span<const double> va
 Status DenseRbf::remove(std::span<const size_t> indices, const Options& options)
 {
     if (indices.empty()) return Status::success();
-    std::vector<size_t> rows;
     for (size_t i : indices) {
         if (i >= points_.size()) return Status::error(Errc::internal, "removing a point that does not exist");
         if (is_anchor(i)) return Status::error(Errc::unsupported, "removing an anchor point needs a refit");
-        rows.push_back(static_cast<size_t>(factor_index_[i]));
+    }
+    erase_points(indices);
+    return finish(options);
+}
+
+void DenseRbf::erase_points(std::span<const size_t> indices)
+{
+    if (indices.empty()) return;
+    std::vector<size_t> rows;
+    for (size_t i : indices) rows.push_back(static_cast<size_t>(factor_index_[i]));
+
+    // ||B||_1 of what stays: each column loses the entries of the deleted rows (B is symmetric).
+    Eigen::MatrixXd column;
+    Eigen::Map<Eigen::VectorXd> sums(column_sums_.data(), idx(fx_.size()));
+    for (size_t row : rows) {
+        kernel_block(fx_.size(), row, 1, column);
+        sums -= column.col(0).cwiseAbs();
     }
     cholesky_.remove(rows);
 
@@ -316,6 +319,7 @@ Status DenseRbf::remove(std::span<const size_t> indices, const Options& options)
         if (row >= 0) {
             const auto r = static_cast<size_t>(row);
             fx_[kept_rows] = fx_[r], fy_[kept_rows] = fy_[r], fz_[kept_rows] = fz_[r], fvalue_[kept_rows] = fvalue_[r];
+            column_sums_[kept_rows] = column_sums_[r];
             lambda_.row(idx(kept_rows)) = lambda_.row(idx(r));
             to_anchors_.row(idx(kept_rows)) = to_anchors_.row(idx(r));
             factor_index_[kept] = static_cast<int64_t>(kept_rows++);
@@ -327,11 +331,78 @@ Status DenseRbf::remove(std::span<const size_t> indices, const Options& options)
     points_.resize(kept);
     values_.resize(kept);
     factor_index_.resize(kept);
-    for (auto* column : {&fx_, &fy_, &fz_, &fvalue_, &column_sums_}) column->resize(kept_rows);
+    for (auto* column_of : {&fx_, &fy_, &fz_, &fvalue_, &column_sums_}) column_of->resize(kept_rows);
     lambda_.conservativeResize(idx(kept_rows), 4);
     to_anchors_.conservativeResize(idx(kept_rows), 4);
-    recompute_column_sums();
-    return finish(options);
+}
+
+DenseRbf DenseRbf::copy_without_factor() const
+{
+    DenseRbf copy;
+    copy.kernel_ = kernel_;
+    copy.sign_ = sign_;
+    copy.points_ = points_;
+    copy.values_ = values_;
+    copy.anchors_ = anchors_;
+    copy.factor_index_ = factor_index_;
+    copy.barycentric_ = barycentric_;
+    copy.anchor_kernel_ = anchor_kernel_;
+    copy.anchor_values_ = anchor_values_;
+    copy.fx_ = fx_, copy.fy_ = fy_, copy.fz_ = fz_, copy.fvalue_ = fvalue_;
+    copy.lambda_ = lambda_;
+    copy.to_anchors_ = to_anchors_;
+    copy.column_sums_ = column_sums_;
+    copy.rcond_ = rcond_;
+    return copy;
+}
+
+Result<DenseRbf> DenseRbf::updated(std::span<const size_t> removed, std::span<const Vec3> points,
+                                   std::span<const double> values, const Options& options) const
+{
+    if (points.size() != values.size()) return Status::error(Errc::internal, "points and values differ in number");
+    for (size_t i : removed) {
+        if (i >= points_.size()) return Status::error(Errc::internal, "removing a point that does not exist");
+        if (is_anchor(i)) return Status::error(Errc::unsupported, "removing an anchor point needs a refit");
+    }
+    const size_t result_size = points_.size() - removed.size() + points.size();
+    if (result_size > options.max_points)
+        return Status::error(Errc::out_of_memory, std::to_string(result_size) +
+                                                      " constraints exceed the dense solver's limit of " +
+                                                      std::to_string(options.max_points));
+    DenseRbf next = copy_without_factor();
+    // Rows are deleted in place before the new ones border the factor: room for the larger of the two.
+    next.cholesky_ = cholesky_.copy_with_capacity(fx_.size() + (points.size() > removed.size() ? points.size() - removed.size() : 0));
+    next.erase_points(removed);
+    const size_t old_rows = next.fx_.size();
+    next.points_.insert(next.points_.end(), points.begin(), points.end());
+    next.values_.insert(next.values_.end(), values.begin(), values.end());
+    for (size_t i = 0; i < points.size(); ++i) next.factor_index_.push_back(static_cast<int64_t>(old_rows + i));
+    next.add_factor_points(points, values);
+    CT_RETURN_IF_ERROR(next.factor_from(old_rows, std::max<size_t>(1, points.size()), options));
+    CT_RETURN_IF_ERROR(next.finish(options));
+    return next;
+}
+
+namespace {
+
+// Per point: position, value, factor index, its term; per factor row: coordinates, value, column
+// sum, lambda and phi to the anchors; and the factor's storage.
+size_t memory_bytes_for(size_t points, size_t rows, size_t capacity)
+{
+    return sizeof(double) * (capacity * capacity + 9 * points + 13 * rows);
+}
+
+}  // namespace
+
+size_t DenseRbf::memory_bytes() const
+{
+    return memory_bytes_for(points_.size(), fx_.size(), cholesky_.capacity());
+}
+
+size_t DenseRbf::memory_bytes_of_fit(size_t points)
+{
+    const size_t rows = points > 4 ? points - 4 : 0;
+    return memory_bytes_for(points, rows, rows);
 }
 
 }  // namespace contour::model_detail

@@ -46,21 +46,34 @@ public:
     // instead). On any failure the object is left unusable: callers work on a copy.
     Status remove(std::span<const size_t> indices, const Options& options);
 
+    // A copy with the points at `removed` (ascending unique indices, no anchor) deleted and `points`
+    // appended, *this unchanged: one copy of the factor into storage of the size needed, then rank
+    // updates and bordering, O(n^2 (r + k)) instead of a refit's O(n^3).
+    Result<DenseRbf> updated(std::span<const size_t> removed, std::span<const Vec3> points,
+                             std::span<const double> values, const Options& options) const;
+
     size_t size() const { return points_.size(); }
     bool is_anchor(size_t index) const;
     const RbfTerms& terms() const { return terms_; }
     double rcond() const { return rcond_; }
+    // Heap bytes held (the factor's storage dominates: 8 n^2), and what fit() of `points` points holds.
+    size_t memory_bytes() const;
+    static size_t memory_bytes_of_fit(size_t points);
 
 private:
     static constexpr size_t kColumnBlock = 192;
 
+    // Every member but the factor, which updated() copies itself at its new size.
+    DenseRbf copy_without_factor() const;
+    // Deletes the points at ascending unique indices (none an anchor) from the factor and the arrays;
+    // the column sums lose the deleted rows' entries.
+    void erase_points(std::span<const size_t> indices);
     void add_factor_points(std::span<const Vec3> points, std::span<const double> values);
     // B for factor rows [0, rows) and factor columns [first, first + count) into out (rows x count).
     void kernel_block(size_t rows, size_t first, size_t count, Eigen::MatrixXd& out) const;
     // Borders the factor with rows [first, end) of B in blocks of `block` columns.
     Status factor_from(size_t first, size_t block, const Options& options);
     Status finish(const Options& options);
-    void recompute_column_sums();
 
     RbfKernel kernel_ = RbfKernel::cubic;
     double sign_ = 1;  // the kernel's sign that makes B positive definite

@@ -31,6 +31,17 @@ void GrowingCholesky::reserve(size_t capacity)
     storage_.swap(grown);
 }
 
+GrowingCholesky GrowingCholesky::copy_with_capacity(size_t capacity) const
+{
+    GrowingCholesky copy;
+    copy.storage_.resize(idx(std::max(capacity, n_)), idx(std::max(capacity, n_)));
+    // Only the lower triangle holds L: the strictly upper part is never read.
+    for (Index j = 0; j < idx(n_); ++j)
+        copy.storage_.col(j).segment(j, idx(n_) - j) = storage_.col(j).segment(j, idx(n_) - j);
+    copy.n_ = n_;
+    return copy;
+}
+
 Status GrowingCholesky::append(Eigen::MatrixXd& column_block)
 {
     const Index n = idx(n_);

@@ -15,7 +15,11 @@ namespace contour::model_detail {
 class GrowingCholesky {
 public:
     size_t size() const { return n_; }
+    size_t capacity() const { return static_cast<size_t>(storage_.rows()); }
     void reserve(size_t capacity);
+    // A copy with room for `capacity` rows (at least size()): one pass over the factor, where a copy
+    // followed by reserve() would make two.
+    GrowingCholesky copy_with_capacity(size_t capacity) const;
 
     // Borders the factor with k new rows and columns. `column_block` ((n + k) x k) holds the new
     // columns of B: rows [0, n) against the existing rows, rows [n, n + k) the new diagonal block

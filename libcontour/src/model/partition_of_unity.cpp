@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
@@ -36,6 +37,46 @@ std::string describe(const PartitionCell& cell)
 
 // Evaluation works in chunks so that the (leaf, point) pairs stay small whatever the caller's batch.
 constexpr size_t kChunk = 2048;
+
+// Bordering k rows onto a kept factor of n costs n^2 k + n k^2 + k^3 / 3 flops, deleting r of its
+// rows about 2 r n^2 (rotations), against n^3 / 3 for a fresh solve. Each kernel entry costs about
+// this many flops to compute (measured with callgrind): the fresh solve needs n^2 / 2 of them, the
+// border n k. The factor copy and the condition estimate cost O(n^2) either way.
+constexpr double kKernelEntryWork = 45;
+double fresh_work(size_t members)
+{
+    const auto n = static_cast<double>(members);
+    return n * n * n / 3 + kKernelEntryWork * n * n / 2;
+}
+
+// How a changed leaf gets from its kept factor to its new members.
+struct BorderPlan {
+    bool worth_it = false;
+    std::vector<size_t> removed;  // positions in the kept factor, ascending
+    std::vector<size_t> added;    // positions in the leaf's members
+    double work = 0;              // estimated flops
+};
+
+BorderPlan plan_border(const PartitionOfUnity::KeptFactor& kept, const std::vector<uint64_t>& members)
+{
+    BorderPlan plan;
+    std::vector<uint64_t> now(members), before(kept.ids);
+    std::sort(now.begin(), now.end());
+    std::sort(before.begin(), before.end());
+    for (size_t i = 0; i < kept.ids.size(); ++i)
+        if (!std::binary_search(now.begin(), now.end(), kept.ids[i])) {
+            if (kept.rbf.is_anchor(i)) return plan;  // the projection is built on it: solve afresh
+            plan.removed.push_back(i);
+        }
+    for (size_t i = 0; i < members.size(); ++i)
+        if (!std::binary_search(before.begin(), before.end(), members[i])) plan.added.push_back(i);
+    const auto before_size = static_cast<double>(kept.ids.size());
+    const auto k = static_cast<double>(plan.added.size()), r = static_cast<double>(plan.removed.size());
+    const double n = before_size - r, fresh = static_cast<double>(members.size());
+    plan.work = 2 * r * before_size * before_size + n * n * k + n * k * k + k * k * k / 3 + kKernelEntryWork * fresh * k;
+    plan.worth_it = plan.work < fresh_work(members.size());
+    return plan;
+}
 
 }  // namespace
 
@@ -74,6 +115,7 @@ Result<PartitionOfUnity> PartitionOfUnity::fit(std::span<const Vec3> points, std
     FitStats counts;
     size_t previous_at = 0;  // both leaf lists are in CellKey order: walk them together
     std::vector<size_t> to_solve;
+    std::vector<const KeptFactor*> kept_before;  // per job: the leaf's factor from `previous`, if any
     for (size_t c = 0; c < cells.size(); ++c) {
         const PartitionCell& cell = cells[c];
         Leaf leaf;
@@ -84,21 +126,52 @@ Result<PartitionOfUnity> PartitionOfUnity::fit(std::span<const Vec3> points, std
         leaf.members.reserve(cell.members.size());
         for (uint32_t m : cell.members) leaf.members.push_back(ids[m]);
 
+        const KeptFactor* kept = nullptr;
         if (previous != nullptr) {
             const auto& old = previous->leaves_;
             while (previous_at < old.size() && old[previous_at].key < cell.key) ++previous_at;
             if (previous_at < old.size() && old[previous_at].key == cell.key &&
-                old[previous_at].radius == cell.support && old[previous_at].reach == cell.reach &&
-                old[previous_at].members == leaf.members) {
-                leaf.fit = old[previous_at].fit;
-                leaf.rcond = old[previous_at].rcond;
+                old[previous_at].radius == cell.support) {
+                const Leaf& before = old[previous_at];
+                if (before.reach == cell.reach && before.members == leaf.members) {
+                    leaf.fit = before.fit;
+                    leaf.factor = before.factor;
+                    leaf.rcond = before.rcond;
+                } else {
+                    kept = before.factor.get();
+                }
             }
         }
-        if (leaf.fit)
+        if (leaf.fit) {
             ++counts.reused;
-        else
+        } else {
             to_solve.push_back(c);
+            kept_before.push_back(kept);
+        }
         pu.leaves_.push_back(std::move(leaf));
+    }
+
+    // Which leaves keep a factor: the largest first (a refit costs n^3, a factor holds n^2), until
+    // the budget is spent. Decided before solving, so that the peak stays within it too.
+    std::vector<uint8_t> keep_factor(cells.size(), 0);
+    {
+        std::vector<size_t> by_size(cells.size());
+        for (size_t c = 0; c < cells.size(); ++c) by_size[c] = c;
+        std::stable_sort(by_size.begin(), by_size.end(), [&](size_t a, size_t b) {
+            return cells[a].members.size() > cells[b].members.size();
+        });
+        size_t spent = 0;
+        for (size_t c : by_size) {
+            const Leaf& leaf = pu.leaves_[c];
+            const size_t bytes = leaf.fit ? (leaf.factor ? leaf.factor->memory_bytes() : 0)
+                                          : DenseRbf::memory_bytes_of_fit(cells[c].members.size()) +
+                                                cells[c].members.size() * sizeof(uint64_t);
+            if (bytes == 0 || spent + bytes > options.partition.factor_budget) continue;
+            spent += bytes;
+            keep_factor[c] = 1;
+        }
+        for (size_t c = 0; c < cells.size(); ++c)
+            if (!keep_factor[c]) pu.leaves_[c].factor.reset();
     }
 
     // The local solves are independent: spread them over the threads. Each leaf's result does not
@@ -107,33 +180,77 @@ Result<PartitionOfUnity> PartitionOfUnity::fit(std::span<const Vec3> points, std
     dense.kernel = options.kernel;
     dense.max_points = options.dense_limit;
     dense.min_rcond = options.min_rcond;
-    const auto cube = [](size_t n) { return static_cast<double>(n) * static_cast<double>(n) * static_cast<double>(n); };
+    std::vector<BorderPlan> plans(to_solve.size());
+    std::vector<double> job_work(to_solve.size());
     double total_work = 0;
-    for (size_t c : to_solve) total_work += cube(cells[c].members.size());
-    std::vector<Status> failures(to_solve.size());
-    std::atomic<double> work{0.0};
-    const auto solve_leaf = [&](size_t job) {
+    for (size_t job = 0; job < to_solve.size(); ++job) {
         const PartitionCell& cell = cells[to_solve[job]];
-        std::vector<Vec3> local_points;
-        std::vector<double> local_values;
-        local_points.reserve(cell.members.size());
-        local_values.reserve(cell.members.size());
-        for (uint32_t m : cell.members) {
-            local_points.push_back((points[m] - cell.centre) / cell.support);
-            local_values.push_back(values[m]);
+        if (kept_before[job] != nullptr) plans[job] = plan_border(*kept_before[job], pu.leaves_[to_solve[job]].members);
+        job_work[job] = plans[job].worth_it ? plans[job].work : fresh_work(cell.members.size());
+        total_work += job_work[job];
+    }
+    std::vector<Status> failures(to_solve.size());
+    std::vector<uint8_t> bordered(to_solve.size(), 0);
+    std::atomic<double> work{0.0};
+    // Largest first, so that no thread is left with a big solve at the end.
+    std::vector<size_t> order(to_solve.size());
+    for (size_t job = 0; job < order.size(); ++job) order[job] = job;
+    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return job_work[a] > job_work[b]; });
+    const auto solve_leaf = [&](size_t position) {
+        const size_t job = order[position];
+        const size_t c = to_solve[job];
+        const PartitionCell& cell = cells[c];
+        Leaf& leaf = pu.leaves_[c];
+        const auto to_cell = [&](uint32_t m) { return Vec3((points[m] - cell.centre) / cell.support); };
+        std::optional<KeptFactor> solved;
+        if (plans[job].worth_it) {
+            // Bordering the kept factor; should it fail, the fresh solve below has the last word.
+            const KeptFactor& before = *kept_before[job];
+            std::vector<Vec3> new_points;
+            std::vector<double> new_values;
+            KeptFactor next;
+            next.ids.reserve(leaf.members.size());
+            for (size_t i = 0, r = 0; i < before.ids.size(); ++i) {
+                if (r < plans[job].removed.size() && plans[job].removed[r] == i)
+                    ++r;
+                else
+                    next.ids.push_back(before.ids[i]);
+            }
+            for (size_t a : plans[job].added) {
+                const uint32_t m = cell.members[a];
+                new_points.push_back(to_cell(m));
+                new_values.push_back(values[m]);
+                next.ids.push_back(ids[m]);
+            }
+            auto updated = before.rbf.updated(plans[job].removed, new_points, new_values, dense);
+            if (updated.ok()) {
+                next.rbf = std::move(updated).value();
+                solved = std::move(next);
+                bordered[job] = 1;
+            }
         }
-        auto fitted = DenseRbf::fit(local_points, local_values, {}, dense);
-        if (!fitted.ok()) {
-            failures[job] = fitted.status().with_context(describe(cell));
-            return false;
+        if (!solved) {
+            std::vector<Vec3> local_points;
+            std::vector<double> local_values;
+            local_points.reserve(cell.members.size());
+            local_values.reserve(cell.members.size());
+            for (uint32_t m : cell.members) {
+                local_points.push_back(to_cell(m));
+                local_values.push_back(values[m]);
+            }
+            auto fitted = DenseRbf::fit(local_points, local_values, {}, dense);
+            if (!fitted.ok()) {
+                // The other jobs go on, so that the failure reported (the first in leaf order) does
+                // not depend on the order in which the threads took them.
+                failures[job] = fitted.status().with_context(describe(cell));
+                return true;
+            }
+            solved = KeptFactor{std::move(fitted).value(), leaf.members};
         }
-        Leaf& leaf = pu.leaves_[to_solve[job]];
-        leaf.rcond = fitted->rcond();
-        leaf.fit = std::make_shared<const RbfTerms>(fitted->terms());
-        // fetch_add on atomic<double> is C++20; a CAS loop keeps older standard libraries happy.
-        double seen = work.load();
-        while (!work.compare_exchange_weak(seen, seen + cube(cell.members.size()))) {
-        }
+        leaf.rcond = solved->rbf.rcond();
+        leaf.fit = std::make_shared<const RbfTerms>(solved->rbf.terms());
+        if (keep_factor[c]) leaf.factor = std::make_shared<const KeptFactor>(std::move(*solved));
+        work.fetch_add(job_work[job]);
         return true;
     };
     bool cancelled = false;
@@ -143,13 +260,15 @@ Result<PartitionOfUnity> PartitionOfUnity::fit(std::span<const Vec3> points, std
         return false;
     };
     detail::run_parallel_jobs(to_solve.size(), options.threads, solve_leaf, report_progress);
-    // The first failure in leaf order: every job before it ran, so the report does not depend on timing.
+    if (cancelled) return Status::error(Errc::cancelled, "RBF solve cancelled");
     for (const Status& failure : failures)
         if (!failure.ok()) return failure;
     // The caller reports only after its own jobs: the others' last ones complete the work.
-    if (!cancelled && !to_solve.empty()) report_progress();
-    if (cancelled) return Status::error(Errc::cancelled, "RBF solve cancelled");
+    if (!to_solve.empty() && !report_progress()) return Status::error(Errc::cancelled, "RBF solve cancelled");
     counts.solved = to_solve.size();
+    counts.bordered = static_cast<size_t>(std::count(bordered.begin(), bordered.end(), uint8_t{1}));
+    for (const Leaf& leaf : pu.leaves_)
+        if (leaf.factor) counts.factor_bytes += leaf.factor->memory_bytes();
 
     std::vector<Vec3> centres;
     std::vector<double> radii;

@@ -9,6 +9,7 @@
 #include "contour/model/rbf_options.hpp"
 #include "contour/polyline.hpp"
 #include "contour/status.hpp"
+#include "dense_rbf.hpp"
 #include "partition_cells.hpp"
 #include "rbf_terms.hpp"
 #include "sphere_tree.hpp"
@@ -23,6 +24,15 @@ namespace contour::model_detail {
 
 class PartitionOfUnity {
 public:
+    // A leaf's solver kept for the next update, so that a changed leaf borders its Cholesky factor
+    // instead of solving again: the dense interpolant and the identity of each of its points
+    // (bordering appends, so their order is not the leaf's canonical one).
+    struct KeptFactor {
+        DenseRbf rbf;
+        std::vector<uint64_t> ids;
+        size_t memory_bytes() const { return rbf.memory_bytes() + ids.capacity() * sizeof(uint64_t); }
+    };
+
     struct Leaf {
         CellKey key;
         Vec3 centre = Vec3::Zero();
@@ -30,16 +40,20 @@ public:
         double reach = 0;                     // see PartitionCell
         std::vector<uint64_t> members;        // identities of its constraints, in canonical order
         std::shared_ptr<const RbfTerms> fit;  // in (x - centre) / radius coordinates; shared when reused
+        std::shared_ptr<const KeptFactor> factor;  // null where the memory budget left none
         double rcond = 1;
     };
 
     struct FitStats {
         size_t solved = 0, reused = 0;
+        size_t bordered = 0;      // of the solved: updated from a kept factor
+        size_t factor_bytes = 0;  // held by the kept factors
     };
 
     // points/values: the constraints in local coordinates; ids: each constraint's identity, equal
     // only for identical constraints. A leaf of `previous` with the same cell, radius and ids is
-    // reused instead of solved again.
+    // reused instead of solved again; one whose ids changed a little borders its kept factor.
+    // Factors are kept for the largest leaves, within options.partition.factor_budget bytes.
     static Result<PartitionOfUnity> fit(std::span<const Vec3> points, std::span<const double> values,
                                         std::span<const uint64_t> ids, const Eigen::AlignedBox3d& domain,
                                         double coarsest, const SolveOptions& options, const PartitionOfUnity* previous,

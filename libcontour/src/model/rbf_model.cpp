@@ -120,6 +120,7 @@ Status RbfModel::solve(std::vector<OrientedPolyline> polylines, bool incremental
     const RbfSolver solver = choose_solver(solve, constraints.size());
 
     UpdateStats update;
+    size_t factor_bytes = 0;
     std::vector<Vec3> points(constraints.size());
     std::vector<double> values(constraints.size());
     for (size_t i = 0; i < constraints.size(); ++i)
@@ -150,12 +151,12 @@ Status RbfModel::solve(std::vector<OrientedPolyline> polylines, bool incremental
             for (size_t i : added) new_points.push_back(points[i]), new_values.push_back(values[i]);
             dense_order = state.dense_order;
             if (!removed.empty()) {
-                // Rank updates change the factor in place: work on a copy so that failure leaves the model as it was.
-                dense = *state.dense;
-                CT_RETURN_IF_ERROR(dense->remove(removed, options));
+                // Rank updates change the factor in place: updated() works on a copy, so that failure
+                // leaves the model as it was.
+                CT_ASSIGN_OR_RETURN(DenseRbf next, state.dense->updated(removed, new_points, new_values, options));
+                dense = std::move(next);
                 for (auto it = removed.rbegin(); it != removed.rend(); ++it)
                     dense_order.erase(dense_order.begin() + static_cast<std::ptrdiff_t>(*it));
-                CT_RETURN_IF_ERROR(dense->append(new_points, new_values, options));
             } else {
                 // Bordering rolls itself back on failure: no copy needed.
                 CT_RETURN_IF_ERROR(state.dense->append(new_points, new_values, options));
@@ -190,6 +191,8 @@ Status RbfModel::solve(std::vector<OrientedPolyline> polylines, bool incremental
         update.incremental = fit_stats.reused > 0;
         update.cells_solved = fit_stats.solved;
         update.cells_reused = fit_stats.reused;
+        update.cells_bordered = fit_stats.bordered;
+        factor_bytes = fit_stats.factor_bytes;
         const std::unordered_set<uint64_t> now(ids.begin(), ids.end());
         const std::unordered_set<uint64_t> before(state.ids.begin(), state.ids.end());
         for (uint64_t id : ids) update.constraints_added += before.count(id) ? 0 : 1;
@@ -222,6 +225,7 @@ Status RbfModel::solve(std::vector<OrientedPolyline> polylines, bool incremental
         stats.mean_cell = total / static_cast<double>(std::max<size_t>(1, stats.cells));
     }
     stats.last_update = update;
+    stats.factor_bytes = dense ? dense->memory_bytes() : factor_bytes;
 
     state.polylines = std::move(polylines);
     state.constraints = std::move(set);

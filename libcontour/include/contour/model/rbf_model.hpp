@@ -35,8 +35,9 @@ struct UpdateStats {
     bool incremental = false;  // false: solved from scratch
     size_t constraints_added = 0;
     size_t constraints_removed = 0;
-    size_t cells_solved = 0;  // partition of unity: local systems solved...
-    size_t cells_reused = 0;  // ...and kept from before the update
+    size_t cells_solved = 0;    // partition of unity: local systems solved...
+    size_t cells_reused = 0;    // ...and kept from before the update
+    size_t cells_bordered = 0;  // of the solved: by bordering a kept factor instead of afresh
 };
 
 struct ModelStats {
@@ -49,6 +50,7 @@ struct ModelStats {
     size_t largest_cell = 0;  // constraints in the largest local system
     double mean_cell = 0;
     double rcond = 0;         // estimated reciprocal condition number (the smallest over cells)
+    size_t factor_bytes = 0;  // memory of the Cholesky factors kept for the next update
     UpdateStats last_update;  // of build() or the latest update
 };
 
