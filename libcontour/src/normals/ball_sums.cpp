@@ -1,5 +1,7 @@
 #include "ball_sums.hpp"
 
+#include "spatial_grid.hpp"
+
 #include <algorithm>
 
 namespace contour::normals {
@@ -13,6 +15,17 @@ constexpr int32_t kLeafSize = 16;
 // Up to this many points a scan per query costs less than building the tree
 // (a network asks a handful of balls per hundred nodes).
 constexpr size_t kScanLimit = 4096;
+
+// Spreads the low 10 bits of v to every third bit, for a Morton code.
+uint64_t spread_bits(uint64_t v)
+{
+    v &= 0x3FF;
+    v = (v | (v << 16)) & 0x030000FF;
+    v = (v | (v << 8)) & 0x0300F00F;
+    v = (v | (v << 4)) & 0x030C30C3;
+    v = (v | (v << 2)) & 0x09249249;
+    return v;
+}
 
 double farthest_squared(const Eigen::AlignedBox3d& box, const Vec3& p)
 {
@@ -28,14 +41,33 @@ BallSums::BallSums(const std::vector<WorkingPolyline>& polylines)
     Eigen::AlignedBox3d all;
     for (const Vec3& q : points_) all.extend(q);
     origin_ = all.center();
+    // Points in Morton order (a radix sort, linear), so that halving a range of
+    // them halves space as a median split would, without a selection per node.
+    const Vec3 scale = Vec3::Constant(1023.0).cwiseQuotient(all.diagonal().cwiseMax(1e-300));
+    std::vector<std::pair<uint64_t, int32_t>> order(points_.size());
+    for (size_t i = 0; i < points_.size(); ++i) {
+        const Vec3 q = (points_[i] - all.min()).cwiseProduct(scale);
+        const uint64_t code = spread_bits(static_cast<uint64_t>(q.x())) | (spread_bits(static_cast<uint64_t>(q.y())) << 1) |
+                              (spread_bits(static_cast<uint64_t>(q.z())) << 2);
+        order[i] = {code, static_cast<int32_t>(i)};
+    }
+    sort_entries_by_cell(order, uint64_t{1} << 30);
+    std::vector<Vec3> sorted(points_.size());
+    std::vector<uint64_t> codes(points_.size());
+    for (size_t i = 0; i < order.size(); ++i) {
+        sorted[i] = points_[static_cast<size_t>(order[i].second)];
+        codes[i] = order[i].first;
+    }
+    points_ = std::move(sorted);
     nodes_.reserve(2 * points_.size() / kLeafSize + 2);
-    build(0, static_cast<int32_t>(points_.size()), all);
+    build(codes, 0, static_cast<int32_t>(points_.size()));
 }
 
-// Splits at the median along the longest side of `bounds` (the parent's
-// bounds cut at its median: loose, but free). Children are built first, so a
-// node's exact box and sum are merged from theirs; only leaves read points.
-int32_t BallSums::build(int32_t begin, int32_t end, const Eigen::AlignedBox3d& bounds)
+// Splits a Morton-ordered range where its highest differing code bit turns
+// on: the halves are the two octree cells it spans, with tight, disjoint
+// boxes. Equal codes are halved. Children are built first, so a node's
+// exact box and sum are merged from theirs; only leaves read points.
+int32_t BallSums::build(const std::vector<uint64_t>& codes, int32_t begin, int32_t end)
 {
     const auto index = static_cast<int32_t>(nodes_.size());
     nodes_.emplace_back();
@@ -48,18 +80,17 @@ int32_t BallSums::build(int32_t begin, int32_t end, const Eigen::AlignedBox3d& b
             node.sum += points_[static_cast<size_t>(i)] - origin_;
         }
     } else {
-        int axis = 0;
-        bounds.diagonal().maxCoeff(&axis);
-        const int32_t middle = begin + (end - begin) / 2;
-        std::nth_element(points_.begin() + begin, points_.begin() + middle, points_.begin() + end,
-                         [axis](const Vec3& a, const Vec3& b) { return a[axis] < b[axis]; });
-        const double cut = points_[static_cast<size_t>(middle)][axis];
-        Eigen::AlignedBox3d low = bounds;
-        Eigen::AlignedBox3d high = bounds;
-        low.max()[axis] = cut;
-        high.min()[axis] = cut;
-        node.left = build(begin, middle, low);
-        node.right = build(middle, end, high);
+        const uint64_t first = codes[static_cast<size_t>(begin)];
+        const uint64_t last = codes[static_cast<size_t>(end) - 1];
+        int32_t middle = begin + (end - begin) / 2;
+        if (first != last) {
+            const uint64_t bit = uint64_t{1} << (63 - __builtin_clzll(first ^ last));
+            middle = static_cast<int32_t>(std::partition_point(codes.begin() + begin, codes.begin() + end,
+                                                               [&](uint64_t c) { return (c & bit) == 0; }) -
+                                          codes.begin());
+        }
+        node.left = build(codes, begin, middle);
+        node.right = build(codes, middle, end);
         const Node& l = nodes_[static_cast<size_t>(node.left)];
         const Node& r = nodes_[static_cast<size_t>(node.right)];
         node.box = l.box.merged(r.box);

@@ -1,9 +1,10 @@
 // Sum and count of the network's working points inside a ball, exactly as a
 // scan of every point would find them. The local-centre rule of the global
 // sign asks this once per weakly linked cluster; a scan per cluster made the
-// estimator quadratic on large networks. A kd-tree whose nodes carry the sums
-// of their points answers in time that grows with the number of places where
-// the polylines cross the ball's surface, not with the data.
+// estimator quadratic on large networks. A bounding-box tree over the points
+// in Morton order, whose nodes carry the sums of their points, answers in time
+// that grows with the number of places where the polylines cross the ball's
+// surface, not with the data.
 #pragma once
 
 #include "network.hpp"
@@ -38,7 +39,7 @@ private:
         int32_t begin = 0, end = 0;
         int32_t left = -1, right = -1;
     };
-    int32_t build(int32_t begin, int32_t end, const Eigen::AlignedBox3d& bounds);
+    int32_t build(const std::vector<uint64_t>& codes, int32_t begin, int32_t end);
 
     Vec3 origin_ = Vec3::Zero();
     std::vector<Vec3> points_;

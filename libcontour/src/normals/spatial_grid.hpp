@@ -35,12 +35,33 @@ inline CellCoord cell_of(const Vec3& p, const Vec3& origin, double cell)
     return {floor_to_int(q.x()), floor_to_int(q.y()), floor_to_int(q.z())};
 }
 
+// Sorts (cell, box) entries by cell, keeping box order within a cell: an LSD
+// radix sort over only the bits the grid's cell numbers use, so linear in the
+// entries for any grid (a comparison sort was most of network construction).
+inline void sort_entries_by_cell(std::vector<std::pair<uint64_t, int32_t>>& entries, uint64_t cell_count)
+{
+    int bits = 0;
+    while (bits < 64 && (cell_count - 1) >> bits) ++bits;
+    if (bits == 0) return;  // one cell: already in box order
+    // Digits of at most 11 bits (the counts stay in cache), as few passes as that allows.
+    const int passes = (bits + 10) / 11;
+    const int digit = (bits + passes - 1) / passes;
+    const uint64_t mask = (uint64_t{1} << digit) - 1;
+    std::vector<std::pair<uint64_t, int32_t>> scratch(entries.size());
+    std::vector<uint32_t> start(static_cast<size_t>(mask) + 2);
+    for (int shift = 0; shift < bits; shift += digit) {
+        std::fill(start.begin(), start.end(), 0u);
+        for (const auto& e : entries) ++start[((e.first >> shift) & mask) + 1];
+        for (size_t k = 1; k < start.size(); ++k) start[k] += start[k - 1];
+        for (const auto& e : entries) scratch[start[(e.first >> shift) & mask]++] = e;
+        entries.swap(scratch);
+    }
+}
+
 // Calls visit(i, j), i < j, once for every pair of boxes of different groups
 // (a polyline does not cross itself) that overlap. The boxes of a group must
-// be consecutive. Each
-// pair is reported from the one cell holding the low corner of its overlap.
-// Cells are packed into one 64-bit key (21 bits an axis) so that sorting the
-// (cell, box) entries is a sort of plain integers.
+// be consecutive. Each pair is reported from the one cell holding the low
+// corner of its overlap.
 template <class Visit>
 void for_each_overlapping_pair(const std::vector<Eigen::AlignedBox3d>& boxes, const std::vector<int32_t>& group,
                                double cell, Visit&& visit)
@@ -51,21 +72,25 @@ void for_each_overlapping_pair(const std::vector<Eigen::AlignedBox3d>& boxes, co
     const Vec3 origin = all.min();
     constexpr double kMaxCells = double(1 << 20);
     cell = std::max(cell, all.diagonal().maxCoeff() / kMaxCells);
+    std::vector<CellCoord> lo(boxes.size());
+    std::vector<CellCoord> hi(boxes.size());
+    for (size_t i = 0; i < boxes.size(); ++i) {
+        lo[i] = cell_of(boxes[i].min(), origin, cell);
+        hi[i] = cell_of(boxes[i].max(), origin, cell);
+    }
+    const CellCoord top = cell_of(all.max(), origin, cell);
+    const auto ey = static_cast<uint64_t>(top.y) + 1;
+    const auto ez = static_cast<uint64_t>(top.z) + 1;
     auto key_of = [&](const CellCoord& c) {
-        return (static_cast<uint64_t>(c.x) << 42) | (static_cast<uint64_t>(c.y) << 21) | static_cast<uint64_t>(c.z);
+        return (static_cast<uint64_t>(c.x) * ey + static_cast<uint64_t>(c.y)) * ez + static_cast<uint64_t>(c.z);
     };
     std::vector<std::pair<uint64_t, int32_t>> entries;
     entries.reserve(boxes.size() * 3);
-    for (size_t i = 0; i < boxes.size(); ++i) {
-        const CellCoord lo = cell_of(boxes[i].min(), origin, cell);
-        const CellCoord hi = cell_of(boxes[i].max(), origin, cell);
-        for (int32_t x = lo.x; x <= hi.x; ++x)
-            for (int32_t y = lo.y; y <= hi.y; ++y)
-                for (int32_t z = lo.z; z <= hi.z; ++z) entries.emplace_back(key_of({x, y, z}), static_cast<int32_t>(i));
-    }
-    std::sort(entries.begin(), entries.end(), [](const auto& x, const auto& y) {
-        return x.first < y.first || (x.first == y.first && x.second < y.second);
-    });
+    for (size_t i = 0; i < boxes.size(); ++i)
+        for (int32_t x = lo[i].x; x <= hi[i].x; ++x)
+            for (int32_t y = lo[i].y; y <= hi[i].y; ++y)
+                for (int32_t z = lo[i].z; z <= hi[i].z; ++z) entries.emplace_back(key_of({x, y, z}), static_cast<int32_t>(i));
+    sort_entries_by_cell(entries, key_of(top) + 1);
     for (size_t begin = 0; begin < entries.size();) {
         size_t end = begin + 1;
         while (end < entries.size() && entries[end].first == entries[begin].first) ++end;
@@ -73,16 +98,16 @@ void for_each_overlapping_pair(const std::vector<Eigen::AlignedBox3d>& boxes, co
         // consecutive, so each group is one run: pair runs, not entries.
         size_t other_group = begin;
         for (size_t a = begin; a < end; ++a) {
-            const int32_t ga = group[static_cast<size_t>(entries[a].second)];
+            const auto ia = static_cast<size_t>(entries[a].second);
+            const int32_t ga = group[ia];
             if (other_group <= a) other_group = a + 1;
             while (other_group < end && group[static_cast<size_t>(entries[other_group].second)] == ga) ++other_group;
             for (size_t b = other_group; b < end; ++b) {
-                const auto& ba = boxes[static_cast<size_t>(entries[a].second)];
-                const auto& bb = boxes[static_cast<size_t>(entries[b].second)];
-                if (!ba.intersects(bb)) continue;
-                const Vec3 low = ba.min().cwiseMax(bb.min());
+                const auto ib = static_cast<size_t>(entries[b].second);
+                if (!boxes[ia].intersects(boxes[ib])) continue;
+                const Vec3 low = boxes[ia].min().cwiseMax(boxes[ib].min());
                 if (key_of(cell_of(low, origin, cell)) != entries[begin].first) continue;
-                visit(static_cast<size_t>(entries[a].second), static_cast<size_t>(entries[b].second));
+                visit(ia, ib);
             }
         }
         begin = end;
