@@ -10,7 +10,6 @@
 #include <cmath>
 #include <cstdint>
 #include <tuple>
-#include <unordered_map>
 #include <vector>
 
 namespace contour::normals {
@@ -115,12 +114,30 @@ void for_each_overlapping_pair(const std::vector<Eigen::AlignedBox3d>& boxes, co
 }
 
 // Points in cells twice the query radius: a ball of that radius meets at
-// most two cells an axis, so nearest_within looks at eight, not 27.
+// most two cells an axis, so nearest_within looks at eight, not 27. Cells live
+// in one open-addressing table, their points in chains through one array, so
+// a network's thousands of seeds cost no allocation each.
 class PointGrid {
 public:
-    PointGrid(double radius, size_t expected) : cell_(2.0 * radius) { cells_.reserve(expected); }
+    PointGrid(double radius, size_t expected) : cell_(2.0 * radius)
+    {
+        size_t capacity = 16;
+        while (capacity < 2 * expected) capacity *= 2;
+        keys_.assign(capacity, 0);
+        heads_.assign(capacity, -1);
+        next_.reserve(expected);
+    }
 
-    void insert(const Vec3& p, int32_t index) { cells_[key(cell_of(p, Vec3::Zero(), cell_))].push_back(index); }
+    // Indices must be inserted as 0, 1, 2, ...
+    void insert(const Vec3& p, int32_t index)
+    {
+        if (2 * (used_ + 1) > keys_.size()) grow();
+        const size_t slot = slot_of(key(cell_of(p, Vec3::Zero(), cell_)));
+        if (heads_[slot] < 0) ++used_;
+        next_.resize(static_cast<size_t>(index) + 1, -1);
+        next_[static_cast<size_t>(index)] = heads_[slot];
+        heads_[slot] = index;
+    }
 
     // The lowest-index point within radius of p (radius at most the one the grid was made for), or -1.
     int32_t nearest_within(const Vec3& p, double radius, const std::vector<Vec3>& points) const
@@ -132,9 +149,7 @@ public:
         for (int32_t x = lo.x; x <= hi.x; ++x)
             for (int32_t y = lo.y; y <= hi.y; ++y)
                 for (int32_t z = lo.z; z <= hi.z; ++z) {
-                    const auto it = cells_.find(key({x, y, z}));
-                    if (it == cells_.end()) continue;
-                    for (int32_t i : it->second) {
+                    for (int32_t i = heads_[slot_of(key({x, y, z}))]; i >= 0; i = next_[static_cast<size_t>(i)]) {
                         const double d = (points[static_cast<size_t>(i)] - p).norm();
                         if (d < best_distance || (d == best_distance && best >= 0 && i < best)) {
                             best_distance = d;
@@ -148,12 +163,42 @@ public:
 private:
     static uint64_t key(const CellCoord& c)
     {
-        return (static_cast<uint64_t>(static_cast<uint32_t>(c.x)) * 0x9E3779B185EBCA87ULL) ^
-               (static_cast<uint64_t>(static_cast<uint32_t>(c.y)) * 0xC2B2AE3D27D4EB4FULL) ^
-               (static_cast<uint64_t>(static_cast<uint32_t>(c.z)) * 0x165667B19E3779F9ULL);
+        return (static_cast<uint64_t>(static_cast<uint32_t>(c.x)) << 42) ^
+               (static_cast<uint64_t>(static_cast<uint32_t>(c.y)) << 21) ^ static_cast<uint64_t>(static_cast<uint32_t>(c.z));
     }
+    // The slot holding `k`, or the empty one where it would go (linear probing).
+    size_t slot_of(uint64_t k) const
+    {
+        const size_t mask = keys_.size() - 1;
+        size_t slot = static_cast<size_t>((k * 0x9E3779B97F4A7C15ULL) >> 20) & mask;
+        while (heads_[slot] >= 0 && keys_[slot] != k) slot = (slot + 1) & mask;
+        return slot;
+    }
+    // Writes the key too: slot_of on an empty slot is where insert puts it.
+    size_t slot_of(uint64_t k)
+    {
+        const size_t slot = static_cast<const PointGrid*>(this)->slot_of(k);
+        keys_[slot] = k;
+        return slot;
+    }
+    void grow()
+    {
+        std::vector<uint64_t> keys(keys_.size() * 2, 0);
+        std::vector<int32_t> heads(keys_.size() * 2, -1);
+        keys.swap(keys_);
+        heads.swap(heads_);
+        for (size_t s = 0; s < keys.size(); ++s) {
+            if (heads[s] < 0) continue;
+            const size_t slot = slot_of(keys[s]);
+            heads_[slot] = heads[s];
+        }
+    }
+
     double cell_;
-    std::unordered_map<uint64_t, std::vector<int32_t>> cells_;
+    std::vector<uint64_t> keys_;
+    std::vector<int32_t> heads_;  // per slot: the newest point of its cell, -1 for an empty slot
+    std::vector<int32_t> next_;   // per point: the next older point of its cell, -1 at the end
+    size_t used_ = 0;
 };
 
 }  // namespace contour::normals
