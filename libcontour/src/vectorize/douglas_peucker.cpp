@@ -1,19 +1,12 @@
 #include "douglas_peucker.hpp"
 
-#include <algorithm>
+#include "contour/geometry.hpp"
+
 #include <cstdint>
 #include <utility>
 
 namespace contour::detail {
 namespace {
-
-double distance_to_segment(const Vec2& p, const Vec2& a, const Vec2& b)
-{
-    const Vec2 ab = b - a;
-    const double len2 = ab.squaredNorm();
-    const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-    return (p - (a + t * ab)).norm();
-}
 
 // Marks the vertices to keep between first and last (both kept), iteratively
 // so that a long traced curve cannot overflow the stack.
