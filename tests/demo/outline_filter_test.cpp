@@ -58,5 +58,49 @@ TEST(OutlineFilter, OutlineOutContactsInTailsTrimmed)
     EXPECT_LT((kept.contacts[1].points.back() - f.placement.frame.to_grid({2.5, 3.8})).norm(), 1e-9);
 }
 
+TEST(OutlineFilter, AnArcAcrossACornerIsAContactThoughItsVerticesAllLieNearTheOutline)
+{
+    const Face f = face();
+    // From the left wall to the floor, 0.3 m from the corner in the middle; every vertex within 4 cm of a wall.
+    const std::vector<Polyline3> lines = {line_through(f, {{-2.5, 0.6}, {-2.47, 0.57}, {-1.9, 0.0}}, 1)};
+    const demo::FilteredLines kept = demo::keep_contacts(lines, f.sketch, f.placement);
+    EXPECT_EQ(kept.outline, 0);
+    ASSERT_EQ(kept.contacts.size(), 1u);
+    EXPECT_EQ(kept.contacts[0].points.size(), 3u) << "its ends meet the walls: nothing to trim";
+}
+
+TEST(OutlineFilter, ThePreciseOutlineOfASketchTightensTheTolerance)
+{
+    const Face f = face();
+    // A contact that runs 8 cm under the back for 3 m, then turns down into the face.
+    const Polyline3 along_the_back = line_through(f, {{-2.5, 4.92}, {0.5, 4.92}, {1.0, 4.5}}, 2);
+    // Alone, nothing shows how closely this sketch's outline follows the pegs: the loose tolerance
+    // takes the contact for outline.
+    const demo::FilteredLines alone = demo::keep_contacts(std::vector<Polyline3>{along_the_back}, f.sketch, f.placement);
+    EXPECT_DOUBLE_EQ(alone.tolerance_m, demo::OutlineFilterOptions{}.max_tolerance_m);
+    EXPECT_EQ(alone.outline, 1);
+    // With the traced outline on the pegs to within a centimetre, the tolerance is the smallest.
+    const std::vector<Polyline3> lines = {
+        line_through(f, {{-2.5, 0.0}, {-2.51, 2.5}, {-2.5, 4.92}}, 1),  // the left wall, up to the junction
+        along_the_back,
+    };
+    const demo::FilteredLines kept = demo::keep_contacts(lines, f.sketch, f.placement);
+    EXPECT_DOUBLE_EQ(kept.tolerance_m, demo::OutlineFilterOptions{}.min_tolerance_m);
+    EXPECT_EQ(kept.outline, 1);
+    ASSERT_EQ(kept.contacts.size(), 1u);
+    EXPECT_EQ(kept.contacts[0].id, 2);
+    EXPECT_EQ(kept.contacts[0].points.size(), 3u);
+}
+
+TEST(OutlineFilter, ASloppyOutlineKeepsTheToleranceWide)
+{
+    const Face f = face();
+    // The outline drawn 5 cm off the pegs: twice that, 10 cm, is what the sketch needs.
+    const std::vector<Polyline3> lines = {line_through(f, {{-2.55, 0.0}, {-2.55, 5.0}}, 1)};
+    const demo::FilteredLines kept = demo::keep_contacts(lines, f.sketch, f.placement);
+    EXPECT_NEAR(kept.tolerance_m, 0.10, 1e-9);
+    EXPECT_EQ(kept.outline, 1);
+}
+
 }  // namespace
 }  // namespace contour

@@ -1,18 +1,12 @@
 #include "contour/demo/outline_filter.hpp"
 
+#include "contour/geometry.hpp"
+
 #include <algorithm>
 #include <cmath>
 
 namespace contour::demo {
 namespace {
-
-double distance_to_segment(const Vec2& p, const Vec2& a, const Vec2& b)
-{
-    const Vec2 d = b - a;
-    const double len2 = d.squaredNorm();
-    const double t = len2 > 0.0 ? std::clamp((p - a).dot(d) / len2, 0.0, 1.0) : 0.0;
-    return (p - (a + t * d)).norm();
-}
 
 double distance_to_polygon(const Vec2& p, const std::vector<Vec2>& polygon)
 {
@@ -20,6 +14,21 @@ double distance_to_polygon(const Vec2& p, const std::vector<Vec2>& polygon)
     for (size_t k = 0; k < polygon.size(); ++k)
         best = std::min(best, distance_to_segment(p, polygon[k], polygon[(k + 1) % polygon.size()]));
     return best;
+}
+
+// The length of the segment a-b (sketch metres) that lies within `tolerance`
+// of the polygon, measured on pieces of half the tolerance: a chord across a
+// corner has both ends on the outline but its middle is off it.
+double length_on_polygon(const Vec2& a, const Vec2& b, const std::vector<Vec2>& polygon, double tolerance)
+{
+    const double length = (b - a).norm();
+    const int pieces = std::max(1, static_cast<int>(std::ceil(length / (0.5 * tolerance))));
+    double on = 0.0;
+    for (int k = 0; k < pieces; ++k) {
+        const Vec2 middle = a + ((k + 0.5) / pieces) * (b - a);
+        if (distance_to_polygon(middle, polygon) <= tolerance) on += length / pieces;
+    }
+    return on;
 }
 
 // A contact traced on past its junction with the outline carries a piece of
@@ -37,6 +46,34 @@ void trim_outline_ends(Polyline3& line, const georef::SketchFrame& frame, const 
     line.points = std::vector<Vec3>(from, to);
 }
 
+double length_on_outline(const Polyline3& line, const georef::SketchFrame& frame, const std::vector<Vec2>& pegs,
+                         double tolerance)
+{
+    double on = 0.0;
+    const size_t n = line.points.size();
+    for (size_t k = 0; pegs.size() >= 2 && k < line.segment_count(); ++k)
+        on += length_on_polygon(frame.to_sketch(line.points[k]), frame.to_sketch(line.points[(k + 1) % n]), pegs,
+                                tolerance);
+    return on;
+}
+
+// Twice the farthest vertex from the pegs' polygon of the lines that follow it
+// all along at the loosest tolerance: the drawn and traced outline's own scatter.
+double measured_tolerance(std::span<const Polyline3> lines, const georef::SketchFrame& frame,
+                          const std::vector<Vec2>& pegs, const OutlineFilterOptions& options)
+{
+    double deviation = -1.0;
+    for (const Polyline3& line : lines) {
+        const double length = line.length();
+        if (length < options.min_outline_sample_m ||
+            length_on_outline(line, frame, pegs, options.max_tolerance_m) < 0.99 * length)
+            continue;
+        for (const Vec3& p : line.points) deviation = std::max(deviation, distance_to_polygon(frame.to_sketch(p), pegs));
+    }
+    if (deviation < 0.0) return options.max_tolerance_m;
+    return std::clamp(2.0 * deviation, options.min_tolerance_m, options.max_tolerance_m);
+}
+
 }  // namespace
 
 FilteredLines keep_contacts(std::span<const Polyline3> lines, const georef::SketchDescription& sketch,
@@ -45,29 +82,20 @@ FilteredLines keep_contacts(std::span<const Polyline3> lines, const georef::Sket
     std::vector<Vec2> pegs;
     for (const georef::SurveyedPoint& p : sketch.control_points) pegs.push_back(placement.frame.to_sketch(p.grid));
     FilteredLines out;
+    out.tolerance_m = measured_tolerance(lines, placement.frame, pegs, options);
     for (const Polyline3& line : lines) {
         const double length = line.length();
         if (length < options.min_contact_length_m) {
             ++out.stubs;
             continue;
         }
-        // Length-weighted: each segment counts as on the outline when both ends are.
-        double on_outline = 0.0;
-        const size_t n = line.points.size();
-        for (size_t k = 0; k < line.segment_count(); ++k) {
-            const Vec3& a = line.points[k];
-            const Vec3& b = line.points[(k + 1) % n];
-            if (pegs.size() >= 2 && distance_to_polygon(placement.frame.to_sketch(a), pegs) <= options.tolerance_m &&
-                distance_to_polygon(placement.frame.to_sketch(b), pegs) <= options.tolerance_m)
-                on_outline += (b - a).norm();
-        }
-        if (on_outline >= options.outline_share * length) {
+        if (length_on_outline(line, placement.frame, pegs, out.tolerance_m) >= options.outline_share * length) {
             ++out.outline;
             continue;
         }
         Polyline3 contact = line;
         contact.kind = LineKind::contact;
-        if (!contact.closed) trim_outline_ends(contact, placement.frame, pegs, options.tolerance_m);
+        if (!contact.closed) trim_outline_ends(contact, placement.frame, pegs, out.tolerance_m);
         // A loop traced from a junction back to it: closed, each vertex once (as P.csv requires).
         if (!contact.closed && contact.points.size() >= 4 && contact.points.front() == contact.points.back()) {
             contact.points.pop_back();

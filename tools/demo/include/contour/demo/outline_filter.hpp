@@ -12,7 +12,13 @@
 namespace contour::demo {
 
 struct OutlineFilterOptions {
-    double tolerance_m = 0.12;          // a vertex this close to the pegs' polygon lies on the outline
+    // A point this close to the pegs' polygon lies on the outline. Measured per sketch: twice the
+    // farthest vertex of the lines at least min_outline_sample_m long that follow the polygon within
+    // max_tolerance_m all along, kept within these bounds (max_tolerance_m when no line does).
+    // A loose tolerance takes a contact running along a window's edge for outline.
+    double min_tolerance_m = 0.04;
+    double max_tolerance_m = 0.12;
+    double min_outline_sample_m = 1.0;
     double outline_share = 0.7;         // lines with at least this share of their length on it are outline
     double min_contact_length_m = 0.4;  // shorter remnants (a corner's stub) are dropped as well
 };
@@ -21,6 +27,7 @@ struct FilteredLines {
     std::vector<Polyline3> contacts;  // kind set to contact; an open line back at its start becomes closed
     int32_t outline = 0;              // lines dropped as outline
     int32_t stubs = 0;                // dropped as too short
+    double tolerance_m = 0.0;         // the one measured and used
 };
 
 // `lines` are the sketch's georeferenced lines, `placement` its place_sketch
