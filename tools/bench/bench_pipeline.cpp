@@ -121,7 +121,8 @@ BENCHMARK(BM_pipeline_paper_size)->Unit(benchmark::kMillisecond)->UseRealTime();
 // The pipeline has no update path: after a new section it re-estimates the normals (a few ms)
 // and re-meshes in full. What updates in place is the RBF model, so the update is measured
 // there: adding one cross-cut near the middle of the paper-size vein against building the
-// model of every section (the same normals in both).
+// model of every section (the same normals in both). The update borders the kept Cholesky
+// factors of the cells the section reaches (cells_bordered; factor_MiB kept for the next one).
 struct UpdateCase {
     std::vector<contour::OrientedPolyline> before;
     std::vector<contour::OrientedPolyline> section;
@@ -174,6 +175,8 @@ void BM_model_add_section(benchmark::State& state)
     state.counters["added"] = static_cast<double>(u.constraints_added);
     state.counters["cells_solved"] = static_cast<double>(u.cells_solved);
     state.counters["cells_reused"] = static_cast<double>(u.cells_reused);
+    state.counters["cells_bordered"] = static_cast<double>(u.cells_bordered);
+    state.counters["factor_MiB"] = static_cast<double>(model->stats().factor_bytes) / (1024.0 * 1024.0);
     state.counters["incremental"] = u.incremental ? 1 : 0;
     state.SetLabel("<= 20 % of BM_model_rebuild");
 }

@@ -1,5 +1,7 @@
 #include "partition_cells.hpp"
 
+#include "../parallel_jobs.hpp"
+
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
@@ -24,7 +26,13 @@ struct Builder {
     double domain_diagonal;
     const PartitionHistory* history;
     Partition result;
-    std::vector<uint32_t> scratch;
+    // Leaves to compute afresh, after the traversal and in parallel: key, centre, support.
+    struct Pending {
+        CellKey key;
+        Vec3 centre;
+        double support;
+    };
+    std::vector<Pending> pending;
 
     double side(int level) const { return std::ldexp(coarsest, -level); }
 
@@ -43,7 +51,8 @@ struct Builder {
             return Status::success();
         }
         if (keep_earlier_leaf(key)) return Status::success();
-        return make_leaf(key, centre, radius);
+        pending.push_back({key, centre, radius});
+        return Status::success();
     }
 
     bool changed_within(const Vec3& centre, double radius) const
@@ -79,7 +88,9 @@ struct Builder {
         return true;
     }
 
-    Status make_leaf(const CellKey& key, const Vec3& centre, double support)
+    // Thread-safe: reads only the points and the tree.
+    Result<PartitionCell> make_leaf(const CellKey& key, const Vec3& centre, double support,
+                                    std::vector<uint32_t>& scratch) const
     {
         // The local interpolant uses every constraint in its support (so that it interpolates all the
         // constraints where it has weight), topped up with the nearest ones to min_points. Where those
@@ -127,14 +138,13 @@ struct Builder {
         double farthest = support;
         for (uint32_t i : members) farthest = std::max(farthest, (points[i] - centre).norm());
         std::sort(members.begin(), members.end());
-        result.leaves.push_back({key, centre, support, farthest, reach, std::move(members)});
-        return Status::success();
+        return PartitionCell{key, centre, support, farthest, reach, std::move(members)};
     }
 
     // Moves the `count` constraints of [first, last) nearest to centre to its front, nearest first
     // (ties by index, so that the choice does not depend on the tree's order).
     void nearest_first(const Vec3& centre, std::vector<uint32_t>::iterator first, std::vector<uint32_t>::iterator last,
-                       size_t count)
+                       size_t count) const
     {
         auto closer = [&](uint32_t a, uint32_t b) {
             const double da = (points[a] - centre).squaredNorm(), db = (points[b] - centre).squaredNorm();
@@ -174,7 +184,8 @@ Status validate_partition_options(const PartitionOptions& options)
 }
 
 Result<Partition> partition_cells(std::span<const Vec3> points, const KdTree& tree, const Eigen::AlignedBox3d& domain,
-                                  double coarsest, const PartitionOptions& options, const PartitionHistory* history)
+                                  double coarsest, const PartitionOptions& options, const PartitionHistory* history,
+                                  unsigned threads)
 {
     if (points.empty()) return Status::error(Errc::degenerate, "no constraints to partition");
     if (!(coarsest > 0) || domain.isEmpty()) return Status::error(Errc::internal, "empty partition domain");
@@ -194,6 +205,21 @@ Result<Partition> partition_cells(std::span<const Vec3> points, const KdTree& tr
         for (auto j = static_cast<int64_t>(low.y()); j <= static_cast<int64_t>(high.y()); ++j)
             for (auto k = static_cast<int64_t>(low.z()); k <= static_cast<int64_t>(high.z()); ++k)
                 CT_RETURN_IF_ERROR(builder.visit({0, i, j, k}));
+    // The new leaves are independent of each other: their member searches spread over the threads.
+    const size_t first_new = builder.result.leaves.size();
+    builder.result.leaves.resize(first_new + builder.pending.size());
+    std::vector<Status> failures(builder.pending.size());
+    detail::run_parallel_jobs(builder.pending.size(), threads, [&](size_t job) {
+        std::vector<uint32_t> scratch;
+        const auto& cell = builder.pending[job];
+        auto leaf = builder.make_leaf(cell.key, cell.centre, cell.support, scratch);
+        if (leaf.ok())
+            builder.result.leaves[first_new + job] = std::move(leaf).value();
+        else
+            failures[job] = leaf.status();
+        return true;
+    });
+    for (const Status& failure : failures) CT_RETURN_IF_ERROR(failure);
     std::sort(builder.result.leaves.begin(), builder.result.leaves.end(),
               [](const PartitionCell& a, const PartitionCell& b) { return a.key < b.key; });
     std::sort(builder.result.splits.begin(), builder.result.splits.end());

@@ -54,11 +54,11 @@ struct PartitionHistory {
 Status validate_partition_options(const PartitionOptions& options);
 
 // Leaves covering `domain` (local coordinates) on the lattice of cubes of side `coarsest` anchored
-// at the local origin. The same constraints give the same partition, with or without a history.
-// Errc::numerical if all constraints lie in one plane.
+// at the local origin. The same constraints give the same partition, with or without a history,
+// on any number of threads (0: every hardware thread). Errc::numerical if all constraints lie in one plane.
 Result<Partition> partition_cells(std::span<const Vec3> points, const KdTree& tree, const Eigen::AlignedBox3d& domain,
                                   double coarsest, const PartitionOptions& options,
-                                  const PartitionHistory* history = nullptr);
+                                  const PartitionHistory* history = nullptr, unsigned threads = 1);
 
 // The spread of points across their best-fit plane and along their main direction: square roots of
 // the covariance's smallest and largest eigenvalues; and that plane.

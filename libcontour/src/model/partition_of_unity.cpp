@@ -8,8 +8,6 @@
 #include <cmath>
 #include <optional>
 #include <string>
-#include <unordered_map>
-#include <unordered_set>
 
 namespace contour::model_detail {
 namespace {
@@ -38,8 +36,8 @@ std::string describe(const PartitionCell& cell)
 // Evaluation works in chunks so that the (leaf, point) pairs stay small whatever the caller's batch.
 constexpr size_t kChunk = 2048;
 
-// Bordering k rows onto a kept factor of n costs n^2 k + n k^2 + k^3 / 3 flops, deleting r of its
-// rows about 2 r n^2 (rotations), against n^3 / 3 for a fresh solve. Each kernel entry costs about
+// Bordering k rows onto a kept factor of n costs n^2 k + n k^2 + k^3 / 3 flops, deleting its row p
+// about 2 (n - p)^2 (rotations), against n^3 / 3 for a fresh solve. Each kernel entry costs about
 // this many flops to compute (measured with callgrind): the fresh solve needs n^2 / 2 of them, the
 // border n k. The factor copy and the condition estimate cost O(n^2) either way.
 constexpr double kKernelEntryWork = 45;
@@ -57,6 +55,19 @@ struct BorderPlan {
     double work = 0;              // estimated flops
 };
 
+// The cell's members ordered by distance from its centre (ties by index).
+std::vector<uint32_t> nearest_first(std::span<const Vec3> points, const PartitionCell& cell)
+{
+    std::vector<std::pair<double, uint32_t>> keyed;
+    keyed.reserve(cell.members.size());
+    for (uint32_t m : cell.members) keyed.emplace_back((points[m] - cell.centre).squaredNorm(), m);
+    std::sort(keyed.begin(), keyed.end());
+    std::vector<uint32_t> order;
+    order.reserve(keyed.size());
+    for (const auto& entry : keyed) order.push_back(entry.second);
+    return order;
+}
+
 BorderPlan plan_border(const PartitionOfUnity::KeptFactor& kept, const std::vector<uint64_t>& members)
 {
     BorderPlan plan;
@@ -70,10 +81,15 @@ BorderPlan plan_border(const PartitionOfUnity::KeptFactor& kept, const std::vect
         }
     for (size_t i = 0; i < members.size(); ++i)
         if (!std::binary_search(before.begin(), before.end(), members[i])) plan.added.push_back(i);
-    const auto before_size = static_cast<double>(kept.ids.size());
-    const auto k = static_cast<double>(plan.added.size()), r = static_cast<double>(plan.removed.size());
-    const double n = before_size - r, fresh = static_cast<double>(members.size());
-    plan.work = 2 * r * before_size * before_size + n * n * k + n * k * k + k * k * k / 3 + kKernelEntryWork * fresh * k;
+    // Deleting row p of a factor of n rotates the n - p rows below it.
+    double removal = 0;
+    for (size_t p : plan.removed) {
+        const auto below = static_cast<double>(kept.ids.size() - p);
+        removal += 2 * below * below;
+    }
+    const auto k = static_cast<double>(plan.added.size());
+    const double n = static_cast<double>(kept.ids.size() - plan.removed.size()), fresh = static_cast<double>(members.size());
+    plan.work = removal + n * n * k + n * k * k + k * k * k / 3 + kKernelEntryWork * fresh * k;
     plan.worth_it = plan.work < fresh_work(members.size());
     return plan;
 }
@@ -91,23 +107,33 @@ Result<PartitionOfUnity> PartitionOfUnity::fit(std::span<const Vec3> points, std
     std::vector<int64_t> index_now;
     std::vector<Vec3> changed;
     if (previous != nullptr) {
-        std::unordered_map<uint64_t, int64_t> now;
-        now.reserve(ids.size());
-        for (size_t i = 0; i < ids.size(); ++i) now.emplace(ids[i], static_cast<int64_t>(i));
-        std::unordered_set<uint64_t> before(previous->ids_.begin(), previous->ids_.end());
-        index_now.resize(previous->ids_.size());
-        for (size_t i = 0; i < previous->ids_.size(); ++i) {
-            const auto it = now.find(previous->ids_[i]);
-            index_now[i] = it == now.end() ? -1 : it->second;
-            if (it == now.end()) changed.push_back(previous->points_[i]);
+        // Sorted (id, index) pairs: a merge of the two lists instead of hashing every id.
+        const auto by_id = [](std::span<const uint64_t> list) {
+            std::vector<std::pair<uint64_t, int64_t>> sorted(list.size());
+            for (size_t i = 0; i < list.size(); ++i) sorted[i] = {list[i], static_cast<int64_t>(i)};
+            // Appended data keeps the ids ascending: nothing to sort then.
+            if (!std::is_sorted(list.begin(), list.end())) std::sort(sorted.begin(), sorted.end());
+            return sorted;
+        };
+        const auto now = by_id(ids), before = by_id(previous->ids_);
+        index_now.assign(before.size(), -1);
+        std::vector<uint8_t> is_new(ids.size(), 1);
+        for (size_t a = 0, b = 0; b < before.size(); ++b) {
+            while (a < now.size() && now[a].first < before[b].first) ++a;
+            if (a < now.size() && now[a].first == before[b].first) {
+                index_now[static_cast<size_t>(before[b].second)] = now[a].second;
+                is_new[static_cast<size_t>(now[a].second)] = 0;
+            }
         }
+        for (size_t i = 0; i < index_now.size(); ++i)
+            if (index_now[i] < 0) changed.push_back(previous->points_[i]);
         for (size_t i = 0; i < ids.size(); ++i)
-            if (!before.count(ids[i])) changed.push_back(points[i]);
+            if (is_new[i]) changed.push_back(points[i]);
     }
     const KdTree changes(changed);
     const PartitionHistory history{previous != nullptr ? &previous->partition_ : nullptr, index_now, &changes};
     CT_ASSIGN_OR_RETURN(Partition partition, partition_cells(points, tree, domain, coarsest, options.partition,
-                                                             previous != nullptr ? &history : nullptr));
+                                                             previous != nullptr ? &history : nullptr, options.threads));
     const std::vector<PartitionCell>& cells = partition.leaves;
 
     PartitionOfUnity pu;
@@ -183,21 +209,21 @@ Result<PartitionOfUnity> PartitionOfUnity::fit(std::span<const Vec3> points, std
     std::vector<BorderPlan> plans(to_solve.size());
     std::vector<double> job_work(to_solve.size());
     double total_work = 0;
-    for (size_t job = 0; job < to_solve.size(); ++job) {
-        const PartitionCell& cell = cells[to_solve[job]];
+    detail::run_parallel_jobs(to_solve.size(), options.threads, [&](size_t job) {
         if (kept_before[job] != nullptr) plans[job] = plan_border(*kept_before[job], pu.leaves_[to_solve[job]].members);
-        job_work[job] = plans[job].worth_it ? plans[job].work : fresh_work(cell.members.size());
-        total_work += job_work[job];
-    }
+        job_work[job] = plans[job].worth_it ? plans[job].work : fresh_work(cells[to_solve[job]].members.size());
+        return true;
+    });
+    for (double w : job_work) total_work += w;
     std::vector<Status> failures(to_solve.size());
     std::vector<uint8_t> bordered(to_solve.size(), 0);
     std::atomic<double> work{0.0};
     // Largest first, so that no thread is left with a big solve at the end.
-    std::vector<size_t> order(to_solve.size());
-    for (size_t job = 0; job < order.size(); ++job) order[job] = job;
-    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return job_work[a] > job_work[b]; });
+    std::vector<size_t> hand_out(to_solve.size());
+    for (size_t job = 0; job < hand_out.size(); ++job) hand_out[job] = job;
+    std::stable_sort(hand_out.begin(), hand_out.end(), [&](size_t a, size_t b) { return job_work[a] > job_work[b]; });
     const auto solve_leaf = [&](size_t position) {
-        const size_t job = order[position];
+        const size_t job = hand_out[position];
         const size_t c = to_solve[job];
         const PartitionCell& cell = cells[c];
         Leaf& leaf = pu.leaves_[c];
@@ -230,22 +256,32 @@ Result<PartitionOfUnity> PartitionOfUnity::fit(std::span<const Vec3> points, std
             }
         }
         if (!solved) {
+            // Nearest first, anchors among the nearer half: the members a later update displaces are
+            // the farthest (a nearer section takes their place), so deleting them from the end of the
+            // factor costs little, and never touches an anchor.
+            const std::vector<uint32_t> by_distance = nearest_first(points, cell);
             std::vector<Vec3> local_points;
             std::vector<double> local_values;
-            local_points.reserve(cell.members.size());
-            local_values.reserve(cell.members.size());
-            for (uint32_t m : cell.members) {
+            std::vector<uint8_t> nearer_half(by_distance.size(), 0);
+            std::vector<uint64_t> order;
+            local_points.reserve(by_distance.size());
+            local_values.reserve(by_distance.size());
+            order.reserve(by_distance.size());
+            for (size_t i = 0; i < by_distance.size(); ++i) {
+                const uint32_t m = by_distance[i];
                 local_points.push_back(to_cell(m));
                 local_values.push_back(values[m]);
+                order.push_back(ids[m]);
+                nearer_half[i] = 2 * i < by_distance.size();
             }
-            auto fitted = DenseRbf::fit(local_points, local_values, {}, dense);
+            auto fitted = DenseRbf::fit(local_points, local_values, nearer_half, dense);
             if (!fitted.ok()) {
                 // The other jobs go on, so that the failure reported (the first in leaf order) does
                 // not depend on the order in which the threads took them.
                 failures[job] = fitted.status().with_context(describe(cell));
                 return true;
             }
-            solved = KeptFactor{std::move(fitted).value(), leaf.members};
+            solved = KeptFactor{std::move(fitted).value(), std::move(order)};
         }
         leaf.rcond = solved->rbf.rcond();
         leaf.fit = std::make_shared<const RbfTerms>(solved->rbf.terms());

@@ -74,7 +74,9 @@ std::vector<uint64_t> assign_ids(const std::vector<Constraint>& next, const std:
 {
     std::vector<size_t> by_key(previous.size());
     for (size_t i = 0; i < by_key.size(); ++i) by_key[i] = i;
-    std::sort(by_key.begin(), by_key.end(), [&](size_t a, size_t b) { return previous[a].key < previous[b].key; });
+    const auto by_key_order = [&](size_t a, size_t b) { return previous[a].key < previous[b].key; };
+    // Polylines with ascending ids give constraints in key order already.
+    if (!std::is_sorted(by_key.begin(), by_key.end(), by_key_order)) std::sort(by_key.begin(), by_key.end(), by_key_order);
     std::vector<uint64_t> ids(next.size());
     for (size_t i = 0; i < next.size(); ++i) {
         const auto it = std::lower_bound(by_key.begin(), by_key.end(), next[i].key,
@@ -193,10 +195,11 @@ Status RbfModel::solve(std::vector<OrientedPolyline> polylines, bool incremental
         update.cells_reused = fit_stats.reused;
         update.cells_bordered = fit_stats.bordered;
         factor_bytes = fit_stats.factor_bytes;
-        const std::unordered_set<uint64_t> now(ids.begin(), ids.end());
-        const std::unordered_set<uint64_t> before(state.ids.begin(), state.ids.end());
-        for (uint64_t id : ids) update.constraints_added += before.count(id) ? 0 : 1;
-        for (uint64_t id : state.ids) update.constraints_removed += now.count(id) ? 0 : 1;
+        // An id below state.next_id is one the model held (assign_ids numbers new constraints from it).
+        const uint64_t first_new = incremental ? state.next_id : 0;
+        update.constraints_added =
+            static_cast<size_t>(std::count_if(ids.begin(), ids.end(), [&](uint64_t id) { return id >= first_new; }));
+        update.constraints_removed = state.ids.size() - (ids.size() - update.constraints_added);
     }
 
     // Everything succeeded: commit.
