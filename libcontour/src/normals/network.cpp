@@ -236,6 +236,19 @@ void insert_splits(WorkingPolyline& w, const std::vector<SplitRequest>& requests
     w.node_of_vertex = std::move(node_of_vertex);
 }
 
+void measure_segments(WorkingPolyline& w)
+{
+    const int32_t segments = w.segment_count();
+    w.lengths.resize(static_cast<size_t>(segments));
+    w.directions.resize(static_cast<size_t>(segments));
+    for (int32_t s = 0; s < segments; ++s) {
+        const Vec3 d = w.segment_end(s) - w.segment_start(s);
+        const double n = d.norm();
+        w.lengths[static_cast<size_t>(s)] = n;
+        w.directions[static_cast<size_t>(s)] = n > 0.0 ? Vec3(d / n) : Vec3::UnitX();
+    }
+}
+
 void split_into_pieces(Network& net)
 {
     for (int32_t l = 0; l < static_cast<int32_t>(net.polylines.size()); ++l) {
@@ -258,7 +271,7 @@ void split_into_pieces(Network& net)
             for (int32_t k = 0; k < count; ++k) {
                 const int32_t s = piece.segment(k, segments);
                 w.piece_of_segment[static_cast<size_t>(s)] = static_cast<int32_t>(net.pieces.size());
-                piece.length += (w.segment_end(s) - w.segment_start(s)).norm();
+                piece.length += w.segment_length(s);
             }
             net.pieces.push_back(piece);
         };
@@ -450,6 +463,7 @@ Result<Network> build_network(const std::vector<Polyline3>& polylines, const Net
         }
         insert_splits(w, splits[l], snap);
     }
+    for (WorkingPolyline& w : net.polylines) measure_segments(w);
     split_into_pieces(net);
     for (Node& node : net.nodes)
         std::sort(node.ends.begin(), node.ends.end(),

@@ -22,6 +22,10 @@ struct WorkingPolyline {
     std::vector<int32_t> vertex_of_input;   // per input vertex: its working vertex
     std::vector<int32_t> node_of_vertex;    // per working vertex: node index or -1
     std::vector<int32_t> piece_of_segment;  // per working segment: the piece it belongs to
+    // Per working segment, measured once the splits are in: length and unit
+    // direction (UnitX for a zero-length segment), asked for over and over.
+    std::vector<double> lengths;
+    std::vector<Vec3> directions;
     int32_t input_vertex_count = 0;
     Vec3 plane_normal = Vec3::UnitZ();      // of the section the polyline was drawn on
     bool planar = false;                    // false also for a straight polyline
@@ -34,6 +38,8 @@ struct WorkingPolyline {
     int32_t input_segment_count() const { return closed ? input_vertex_count : input_vertex_count - 1; }
     const Vec3& segment_start(int32_t s) const { return points[static_cast<size_t>(s)]; }
     const Vec3& segment_end(int32_t s) const { return points[(static_cast<size_t>(s) + 1) % points.size()]; }
+    double segment_length(int32_t s) const { return lengths[static_cast<size_t>(s)]; }
+    const Vec3& segment_direction(int32_t s) const { return directions[static_cast<size_t>(s)]; }
 };
 
 // A run of consecutive working segments of one polyline between two nodes

@@ -30,7 +30,7 @@ Vec3 direction_from_node(const Network& net, const PieceEnd& end, double radius)
         const int32_t s = piece.segment(end.at_begin ? k : piece.segment_count - 1 - k, segments);
         const Vec3 from = end.at_begin ? w.segment_start(s) : w.segment_end(s);
         const Vec3 to = end.at_begin ? w.segment_end(s) : w.segment_start(s);
-        const double length = (to - from).norm();
+        const double length = w.segment_length(s);
         far = to;
         if (walked + length >= radius) {
             if (length > 0.0 && radius > 0.0) far = from + (to - from) * ((radius - walked) / length);
@@ -71,7 +71,7 @@ NodeEstimate estimate_node(const Network& net, int32_t node_index, const NodePca
         scatter += l * l.transpose();  // y_i = x_i - x0 = l_i
         if (!settings.honour_pins) continue;
         const Piece& piece = net.pieces[static_cast<size_t>(end.piece)];
-        const Vec3* pinned = pins ? pins(piece.polyline, segment_at_end(net, end)) : nullptr;
+        const Vec3* pinned = pins(piece.polyline, segment_at_end(net, end));
         if (pinned == nullptr) continue;
         // Oriented neighbourhood point: vectors orthogonal to the pinned normal,
         // the piece direction and the cross tangent it implies.

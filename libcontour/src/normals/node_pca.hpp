@@ -6,7 +6,6 @@
 
 #include "network.hpp"
 
-#include <functional>
 #include <vector>
 
 namespace contour::normals {
@@ -20,8 +19,36 @@ struct NodeEstimate {
     bool coplanar = false;
 };
 
-// Returns the pinned normal of a working segment of a polyline, or nullptr.
-using PinLookup = std::function<const Vec3*(int32_t polyline, int32_t working_segment)>;
+// The pinned normals, by polyline and input segment, looked up by working
+// segment. Inline and allocation-free: it is asked for every segment of every
+// piece. A default-constructed lookup (the baseline ignores pins) finds none.
+class PinLookup {
+public:
+    PinLookup() = default;
+    // flags[l][j] != 0: input segment j of polyline l is pinned, to normals[l][j]
+    // (inner vectors empty for polylines without pins).
+    PinLookup(const Network& net, const std::vector<std::vector<char>>& flags, const std::vector<std::vector<Vec3>>& normals)
+        : net_(&net), flags_(&flags), normals_(&normals)
+    {
+    }
+
+    // Whether any segment of the polyline is pinned.
+    bool any_on(int32_t polyline) const { return flags_ != nullptr && !(*flags_)[static_cast<size_t>(polyline)].empty(); }
+
+    // The pinned normal of a working segment of a polyline, or nullptr.
+    const Vec3* operator()(int32_t polyline, int32_t working_segment) const
+    {
+        if (!any_on(polyline)) return nullptr;
+        const auto l = static_cast<size_t>(polyline);
+        const auto input = static_cast<size_t>(net_->polylines[l].segment_original[static_cast<size_t>(working_segment)]);
+        return (*flags_)[l][input] ? &(*normals_)[l][input] : nullptr;
+    }
+
+private:
+    const Network* net_ = nullptr;
+    const std::vector<std::vector<char>>* flags_ = nullptr;
+    const std::vector<std::vector<Vec3>>* normals_ = nullptr;
+};
 
 struct NodePcaSettings {
     double radius = 0.0;      // chord length for the directions; 0: the adjacent segment only

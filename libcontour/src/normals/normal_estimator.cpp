@@ -22,17 +22,13 @@ namespace normals {
 
 const Vec3* EstimatorState::pin_of(int32_t polyline, int32_t working_segment) const
 {
-    const auto& flags = pinned[static_cast<size_t>(polyline)];
-    if (flags.empty()) return nullptr;
-    const int32_t input_segment = net.polylines[static_cast<size_t>(polyline)].segment_original[static_cast<size_t>(working_segment)];
-    return flags[static_cast<size_t>(input_segment)] ? &pin_normal[static_cast<size_t>(polyline)][static_cast<size_t>(input_segment)]
-                                                     : nullptr;
+    return PinLookup(net, pinned, pin_normal)(polyline, working_segment);
 }
 
 PinLookup EstimatorState::pin_lookup() const
 {
     if (!improved) return {};  // the baseline ignores pins
-    return [this](int32_t polyline, int32_t segment) { return pin_of(polyline, segment); };
+    return PinLookup(net, pinned, pin_normal);
 }
 
 namespace {
@@ -112,7 +108,7 @@ double flux_score(const EstimatorState& s, std::span<const int32_t> pieces, cons
         for (int32_t k = 0; k < p.segment_count; ++k) {
             const int32_t seg = p.segment(k, segments);
             const Vec3 arm = 0.5 * (w.segment_start(seg) + w.segment_end(seg)) - centre;
-            const double length = (w.segment_end(seg) - w.segment_start(seg)).norm();
+            const double length = w.segment_length(seg);
             piece_flux += arm.dot(normals[static_cast<size_t>(k)]) * length;
             flux_norm += arm.norm() * length;
         }
@@ -139,7 +135,7 @@ double up_score(const EstimatorState& s, const ComponentState& c)
         const WorkingPolyline& w = s.net.polylines[static_cast<size_t>(p.polyline)];
         for (int32_t k = 0; k < p.segment_count; ++k) {
             const int32_t seg = p.segment(k, w.segment_count());
-            const double length = (w.segment_end(seg) - w.segment_start(seg)).norm();
+            const double length = w.segment_length(seg);
             up += s.piece_normal(piece, k).z() * length;
             length_sum += length;
         }

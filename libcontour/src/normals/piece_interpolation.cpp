@@ -16,12 +16,6 @@ Vec3 any_perpendicular(const Vec3& v)
     return v.cross(axis).normalized();
 }
 
-Vec3 segment_direction(const WorkingPolyline& w, int32_t s)
-{
-    const Vec3 d = w.segment_end(s) - w.segment_start(s);
-    const double n = d.norm();
-    return n > 0.0 ? Vec3(d / n) : Vec3::UnitX();
-}
 
 }  // namespace
 
@@ -67,7 +61,7 @@ std::vector<Control> piece_controls(const Network& net, int32_t piece_index, con
     // A coplanar node carries only the in-section normal, at no confidence.
     const Vec3 in_section = frame.section_frame ? Vec3(1.0, 0.0, 0.0) : frame.plane_normal;
     auto node_code = [&](const NodeEstimate& e, int32_t s) {
-        return e.coplanar ? in_section : encode_normal(e.normal, segment_direction(w, s), frame);
+        return e.coplanar ? in_section : encode_normal(e.normal, w.segment_direction(s), frame);
     };
     if (piece.node_begin >= 0) {
         const int32_t s = piece.segment(0, segments);
@@ -78,9 +72,9 @@ std::vector<Control> piece_controls(const Network& net, int32_t piece_index, con
     bool pinned = false;
     for (int32_t k = 0; k < piece.segment_count; ++k) {
         const int32_t s = piece.segment(k, segments);
-        const double length = (w.segment_end(s) - w.segment_start(s)).norm();
-        if (const Vec3* pin = pins ? pins(piece.polyline, s) : nullptr) {
-            controls.push_back({arc + 0.5 * length, encode_normal(pin->normalized(), segment_direction(w, s), frame),
+        const double length = w.segment_length(s);
+        if (const Vec3* pin = pins(piece.polyline, s)) {
+            controls.push_back({arc + 0.5 * length, encode_normal(pin->normalized(), w.segment_direction(s), frame),
                                 ControlKind::pin, -1, 1.0, s});
             pinned = true;
         }
@@ -111,11 +105,11 @@ void interpolate_piece(const Network& net, int32_t piece_index, const std::vecto
     size_t next = 0;  // first control with arc > the current position
     for (int32_t k = 0; k < piece.segment_count; ++k) {
         const int32_t s = piece.segment(k, segments);
-        const Vec3 l = segment_direction(w, s);
-        const double length = (w.segment_end(s) - w.segment_start(s)).norm();
+        const Vec3& l = w.segment_direction(s);
+        const double length = w.segment_length(s);
         const double at = arc + 0.5 * length;
         arc += length;
-        if (const Vec3* pin = pins ? pins(piece.polyline, s) : nullptr) {
+        if (const Vec3* pin = pins(piece.polyline, s)) {
             out[static_cast<size_t>(k)] = pin->normalized();  // a pinned normal is never changed
             continue;
         }
