@@ -35,10 +35,11 @@ struct PartitionOptions {
     double min_thickness = 0.05;
     // Support radius over the cell's half diagonal; > 1 so that neighbouring supports overlap.
     double overlap = 1.2;
-    // Bytes of Cholesky factors kept for updates (0: none). A leaf whose constraints change a little
-    // then borders its factor (O(n^2 k)) instead of solving again (O(n^3)). About 8 n^2 bytes per
-    // leaf of n constraints, kept for the largest leaves first; an update holds the old and the new
-    // factors until it commits, so at most twice this at its peak (docs/MODEL_QUALITY.md).
+    // Bytes of Cholesky factors kept for updates, as estimated before solving (0: none). A leaf whose
+    // constraints change a little then borders its factor (O(n^2 k)) instead of solving again
+    // (O(n^3)). About 8 n^2 bytes per leaf of n constraints, kept for the largest leaves first; an
+    // update holds the old and the new factors until it commits, so at most about twice this at its
+    // peak (docs/MODEL_QUALITY.md).
     size_t factor_budget = size_t{128} << 20;
 };
 
