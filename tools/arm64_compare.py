@@ -3,18 +3,41 @@
 
     arm64_compare.py X86_DIR ARM64_DIR
 
-Each folder holds the normals (normals.csv) and the mesh (mesh.obj) of the
-same input. Prints the largest differences and exits 1 when one is beyond the
-tolerances stated in docs/ARM.md: the normals' components within 1e-9, the
-same number of mesh vertices and triangles, and every vertex within 1e-6 of
-the data's diagonal.
+Each folder holds what `contour model` wrote for the same input: the normals
+(normals.csv), the mesh (mesh.obj) and its summary (standard output, in
+summary.txt). Exits 1 when a check fails:
+
+- equal: every input vertex and its normal, bit for bit (our own arithmetic,
+  with no fused multiply-add on either machine); the model's counts of nodes,
+  pieces and constraints, and the cell;
+- equal: the meshes' topology (both closed, manifold, of one Euler
+  characteristic);
+- within a distance: every vertex of each mesh lies within twice the
+  remeshing error of the other mesh. Each is within that error of its own
+  marching-cubes mesh, and the two marching-cubes meshes agree to about 1e-11
+  of the diagonal; how meshoptimizer collapses edges within that error differs
+  between the two machines (docs/ARM.md).
 """
 import csv
 import math
+import re
 import sys
+from collections import defaultdict
 
-NORMAL_TOLERANCE = 1e-9
-VERTEX_TOLERANCE = 1e-6  # times the diagonal of the input's bounding box
+# ModelPipelineOptions::simplify_error_fraction: the remeshed surface is within this fraction
+# of the cell of the marching-cubes one.
+SIMPLIFY_ERROR_FRACTION = 0.25
+SUMMARY = re.compile(r"model: (\d+) polylines, (\d+) nodes, (\d+) pieces, (\d+) pinned segments; "
+                     r"(\d+) constraints; (\d+) triangles \(cell (\S+) m\)")
+
+
+def read_summary(path):
+    with open(path) as f:
+        match = SUMMARY.search(f.read())
+    if match is None:
+        sys.exit(f"{path}: no 'model: ...' line")
+    counts = dict(zip(("polylines", "nodes", "pieces", "pinned", "constraints"), map(int, match.groups()[:5])))
+    return counts, float(match.group(7))
 
 
 def read_normals(path):
@@ -23,41 +46,122 @@ def read_normals(path):
 
 
 def read_obj(path):
-    vertices, faces = [], 0
+    vertices, faces = [], []
     with open(path) as f:
         for line in f:
             if line.startswith("v "):
                 vertices.append(tuple(float(x) for x in line.split()[1:4]))
             elif line.startswith("f "):
-                faces += 1
+                faces.append(tuple(int(token.split("/")[0]) - 1 for token in line.split()[1:4]))
     return vertices, faces
+
+
+def topology(vertices, faces):
+    """(closed and manifold, Euler characteristic): every directed edge once, each edge in two faces."""
+    directed = defaultdict(int)
+    for a, b, c in faces:
+        for edge in ((a, b), (b, c), (c, a)):
+            directed[edge] += 1
+    closed = all(n == 1 and directed.get((b, a)) == 1 for (a, b), n in directed.items())
+    used = {v for face in faces for v in face}
+    return closed, len(used) - len(directed) // 2 + len(faces)
+
+
+def sub(u, v):
+    return (u[0] - v[0], u[1] - v[1], u[2] - v[2])
+
+
+def dot(u, v):
+    return u[0] * v[0] + u[1] * v[1] + u[2] * v[2]
+
+
+def point_triangle_distance(p, a, b, c):
+    """Ericson, Real-Time Collision Detection 5.1.5: the closest point of triangle abc to p."""
+    ab, ac, ap = sub(b, a), sub(c, a), sub(p, a)
+    d1, d2 = dot(ab, ap), dot(ac, ap)
+    if d1 <= 0 and d2 <= 0:
+        return math.dist(p, a)
+    bp = sub(p, b)
+    d3, d4 = dot(ab, bp), dot(ac, bp)
+    if d3 >= 0 and d4 <= d3:
+        return math.dist(p, b)
+    vc = d1 * d4 - d3 * d2
+    if vc <= 0 and d1 >= 0 and d3 <= 0:
+        t = d1 / (d1 - d3)
+        return math.dist(p, (a[0] + t * ab[0], a[1] + t * ab[1], a[2] + t * ab[2]))
+    cp = sub(p, c)
+    d5, d6 = dot(ab, cp), dot(ac, cp)
+    if d6 >= 0 and d5 <= d6:
+        return math.dist(p, c)
+    vb = d5 * d2 - d1 * d6
+    if vb <= 0 and d2 >= 0 and d6 <= 0:
+        t = d2 / (d2 - d6)
+        return math.dist(p, (a[0] + t * ac[0], a[1] + t * ac[1], a[2] + t * ac[2]))
+    va = d3 * d6 - d5 * d4
+    if va <= 0 and d4 - d3 >= 0 and d5 - d6 >= 0:
+        t = (d4 - d3) / ((d4 - d3) + (d5 - d6))
+        return math.dist(p, (b[0] + t * (c[0] - b[0]), b[1] + t * (c[1] - b[1]), b[2] + t * (c[2] - b[2])))
+    denominator = va + vb + vc
+    v, w = vb / denominator, vc / denominator
+    return math.dist(p, tuple(a[k] + v * ab[k] + w * ac[k] for k in range(3)))
+
+
+def farthest_vertex(from_vertices, to_vertices, to_faces, reach):
+    """The largest distance from a vertex of one mesh to the surface of the other, exact up to
+    `reach` (triangles are bucketed in cells of that size; beyond it, `math.inf`)."""
+    def cell(p):
+        return tuple(math.floor(x / reach) for x in p)
+
+    buckets = defaultdict(list)
+    for index, face in enumerate(to_faces):
+        corners = [to_vertices[v] for v in face]
+        low = cell([min(c[k] for c in corners) for k in range(3)])
+        high = cell([max(c[k] for c in corners) for k in range(3)])
+        for i in range(low[0], high[0] + 1):
+            for j in range(low[1], high[1] + 1):
+                for k in range(low[2], high[2] + 1):
+                    buckets[(i, j, k)].append(index)
+    farthest = 0.0
+    for p in from_vertices:
+        i, j, k = cell(p)
+        candidates = {t for di in (-1, 0, 1) for dj in (-1, 0, 1) for dk in (-1, 0, 1)
+                      for t in buckets.get((i + di, j + dj, k + dk), ())}
+        nearest = min((point_triangle_distance(p, *(to_vertices[v] for v in to_faces[t])) for t in candidates),
+                      default=math.inf)
+        farthest = max(farthest, nearest if nearest <= reach else math.inf)
+    return farthest
 
 
 def main(x86_dir, arm_dir):
     ok = True
+    x86_counts, x86_cell = read_summary(f"{x86_dir}/summary.txt")
+    arm_counts, arm_cell = read_summary(f"{arm_dir}/summary.txt")
+    print(f"model: {x86_counts} cell {x86_cell} m on x86-64; {arm_counts} cell {arm_cell} m on arm64")
+    ok &= (x86_counts, x86_cell) == (arm_counts, arm_cell)
+
     x86_normals = read_normals(f"{x86_dir}/normals.csv")
     arm_normals = read_normals(f"{arm_dir}/normals.csv")
-    if len(x86_normals) != len(arm_normals):
-        print(f"normals: {len(x86_normals)} rows on x86-64, {len(arm_normals)} on arm64")
-        return 1
-    points = [[float(r[k]) for k in ("x", "y", "z")] for r in x86_normals]
-    diagonal = math.dist([min(c) for c in zip(*points)], [max(c) for c in zip(*points)])
-    normal_diff = max(abs(float(a[k]) - float(b[k]))
-                      for a, b in zip(x86_normals, arm_normals) for k in ("nx", "ny", "nz"))
-    print(f"normals: {len(x86_normals)} vertices, largest component difference {normal_diff:.3g}"
-          f" (tolerance {NORMAL_TOLERANCE:g})")
-    ok &= normal_diff <= NORMAL_TOLERANCE
+    differing = sum(a != b for a, b in zip(x86_normals, arm_normals))
+    print(f"normals: {len(x86_normals)} rows on x86-64, {len(arm_normals)} on arm64, {differing} differ"
+          " (all must be equal)")
+    ok &= len(x86_normals) == len(arm_normals) and differing == 0
 
     x86_vertices, x86_faces = read_obj(f"{x86_dir}/mesh.obj")
     arm_vertices, arm_faces = read_obj(f"{arm_dir}/mesh.obj")
-    print(f"mesh: {len(x86_vertices)} vertices, {x86_faces} triangles on x86-64;"
-          f" {len(arm_vertices)} vertices, {arm_faces} triangles on arm64")
-    if (len(x86_vertices), x86_faces) != (len(arm_vertices), arm_faces):
-        return 1
-    vertex_diff = max((math.dist(a, b) for a, b in zip(x86_vertices, arm_vertices)), default=0.0)
-    print(f"mesh: largest vertex distance {vertex_diff:.3g} m = {vertex_diff / diagonal:.3g} of the"
-          f" diagonal {diagonal:.1f} m (tolerance {VERTEX_TOLERANCE:g})")
-    ok &= vertex_diff <= VERTEX_TOLERANCE * diagonal
+    x86_closed, x86_euler = topology(x86_vertices, x86_faces)
+    arm_closed, arm_euler = topology(arm_vertices, arm_faces)
+    print(f"mesh: {len(x86_vertices)} vertices, {len(x86_faces)} triangles, closed {x86_closed}, Euler {x86_euler}"
+          f" on x86-64; {len(arm_vertices)} vertices, {len(arm_faces)} triangles, closed {arm_closed},"
+          f" Euler {arm_euler} on arm64")
+    ok &= x86_closed and arm_closed and x86_euler == arm_euler
+
+    tolerance = 2 * SIMPLIFY_ERROR_FRACTION * x86_cell
+    distance = max(farthest_vertex(x86_vertices, arm_vertices, arm_faces, 2 * tolerance),
+                   farthest_vertex(arm_vertices, x86_vertices, x86_faces, 2 * tolerance))
+    print(f"mesh: farthest vertex from the other mesh {distance:.3g} m (tolerance {tolerance:.3g} m:"
+          f" twice the remeshing error)")
+    ok &= distance <= tolerance
+    print("arm64 and x86-64 agree" if ok else "arm64 and x86-64 DIFFER beyond the tolerances")
     return 0 if ok else 1
 
 

@@ -23,10 +23,10 @@ export CCACHE_BASEDIR="$root"
 
 # The tests run under qemu: the core's layers and the C ABI (docs/ARM.md).
 ALL_PREFIXES='core|io|normals|model|mesh|georef|vectorize|synth|pipeline|capi|capture'
-# CI: the numerical heart and the ABI (docs/ARM.md gives the time of each set),
+# CI: the numerical heart, the mesh and the ABI (docs/ARM.md gives the time of each set),
 # and the programs those tests run.
-CI_PREFIXES='core|io|model|capi'
-CI_TARGETS='contour_capi capi_smoke core_tests io_tests model_tests capi_model_tests'
+CI_PREFIXES='core|io|model|mesh|capi'
+CI_TARGETS='contour_capi capi_smoke core_tests io_tests model_tests mesh_tests capi_model_tests'
 # The model suites that solve whole bodies (and the shared data) take 0.5-3.5 minutes each under
 # qemu: CI leaves them to the full run.
 CI_EXCLUDED='^model\.(RbfModel|RbfUpdates|Solvers/RbfUpdates|Solvers/RbfModelVariants|Files/OrexData)\.'
@@ -34,7 +34,7 @@ CI_EXCLUDED='^model\.(RbfModel|RbfUpdates|Solvers/RbfUpdates|Solvers/RbfModelVar
 # another arm64 program (no binfmt_misc), or load the arm64 library into the
 # build machine's Python; the ABI baseline describes the x86-64 library.
 EXCLUDED='^capi\.(python_binding|example_model_from_sections|abi_matches_baseline)$'
-EXCLUDED+='|^georef\.GeorefCommand\.|^vectorize\.(VectorizeCommand|SketchsimWrite)\.'
+EXCLUDED+='|^georef\.GeorefCommand\.|^vectorize\.(VectorizeCommand|SketchsimWrite)\.|^capture\.CaptureCommand\.'
 
 say() { printf '== arm64: %s\n' "$*"; }
 fail() { printf 'build_arm64: %s\n' "$*" >&2; exit 1; }
@@ -142,7 +142,8 @@ run_tests() {
 
 # The same model on both machines: `contour model` of the x86-64 build and of
 # the arm64 build (under qemu) on one set of sections, compared by
-# tools/arm64_compare.py within the tolerances of docs/ARM.md.
+# tools/arm64_compare.py (equal normals and topology, meshes within twice the
+# remeshing error: docs/ARM.md).
 compare_with_x86() {
     local x86="$build/x86-64" out="$build/compare" log="$build/build-arm64.log"
     say "comparing one model with the x86-64 build"
@@ -156,9 +157,9 @@ compare_with_x86() {
     mkdir -p "$out/x86-64" "$out/arm64"
     "$x86/tools/demo/make_sections" ellipsoidal_lens "$out/sections.csv" >/dev/null
     "$x86/tools/contour/contour" model --polylines "$out/sections.csv" --out "$out/x86-64/mesh.obj" \
-        --normals-out "$out/x86-64/normals.csv" >/dev/null 2>&1
+        --normals-out "$out/x86-64/normals.csv" >"$out/x86-64/summary.txt" 2>/dev/null
     qemu-aarch64-static -L "$sysroot" "$build/tools/contour/contour" model --polylines "$out/sections.csv" \
-        --out "$out/arm64/mesh.obj" --normals-out "$out/arm64/normals.csv" >/dev/null 2>&1
+        --out "$out/arm64/mesh.obj" --normals-out "$out/arm64/normals.csv" >"$out/arm64/summary.txt" 2>/dev/null
     python3 "$root/tools/arm64_compare.py" "$out/x86-64" "$out/arm64"
 }
 
