@@ -18,6 +18,7 @@
 #include "contour/normals/network_bounds.hpp"
 #include "contour/pipeline/model_pipeline.hpp"
 #include "contour/synth/bodies.hpp"
+#include "contour/synth/mesh_clip.hpp"
 #include "contour/synth/mine_sections.hpp"
 #include "contour/synth/noise.hpp"
 
@@ -51,32 +52,11 @@ public:
         rotation_.row(2) = Vec3::UnitZ().transpose();
     }
     Vec3 operator()(const Vec3& grid) const { return rotation_ * grid; }
+    const Eigen::Matrix3d& matrix() const { return rotation_; }
 
 private:
     Eigen::Matrix3d rotation_;
 };
-
-// The triangles of `mesh` whose three vertices lie in `box` (in the drives' frame).
-Mesh clipped(const Mesh& mesh, const DriveFrame& frame, const Eigen::AlignedBox3d& box)
-{
-    Mesh out;
-    out.origin = mesh.origin;
-    std::vector<int64_t> remap(mesh.vertices.size(), -1);
-    for (const auto& t : mesh.triangles) {
-        if (!std::all_of(t.begin(), t.end(), [&](uint32_t v) { return box.contains(frame(mesh.absolute(v))); }))
-            continue;
-        std::array<uint32_t, 3> kept{};
-        for (size_t c = 0; c < 3; ++c) {
-            if (remap[t[c]] < 0) {
-                remap[t[c]] = static_cast<int64_t>(out.vertices.size());
-                out.vertices.push_back(mesh.vertices[t[c]]);
-            }
-            kept[c] = static_cast<uint32_t>(remap[t[c]]);
-        }
-        out.triangles.push_back(kept);
-    }
-    return out;
-}
 
 struct Quality {
     double rms_percent = 0;
@@ -114,8 +94,8 @@ protected:
         Eigen::AlignedBox3d covered;
         for (const Polyline3& line : lines_)
             for (const Vec3& p : line.points) covered.extend(frame(p));
-        const Mesh model_part = clipped(model, frame, covered);
-        const Mesh truth_part = clipped(*truth, frame, covered);
+        const Mesh model_part = synth::clip_to_box(model, frame.matrix(), covered);
+        const Mesh truth_part = synth::clip_to_box(*truth, frame.matrix(), covered);
         EXPECT_FALSE(model_part.empty());
         EXPECT_FALSE(truth_part.empty());
         if (model_part.empty() || truth_part.empty()) return {};

@@ -5,6 +5,7 @@
 #include "contour/normals/network_bounds.hpp"
 #include "contour/synth/bodies.hpp"
 #include "contour/synth/drift_windows.hpp"
+#include "contour/synth/mesh_clip.hpp"
 #include "contour/synth/mine_sections.hpp"
 #include "contour/synth/noise.hpp"
 
@@ -99,28 +100,6 @@ Eigen::Matrix3d drive_frame(double strike_azimuth_deg)
     return rotation;
 }
 
-// The triangles of `mesh` whose three vertices lie in `box` (in the frame `to_frame` maps to).
-Mesh clipped(const Mesh& mesh, const Eigen::Matrix3d& to_frame, const Eigen::AlignedBox3d& box)
-{
-    Mesh out;
-    out.origin = mesh.origin;
-    std::vector<int64_t> remap(mesh.vertices.size(), -1);
-    for (const auto& t : mesh.triangles) {
-        if (!std::all_of(t.begin(), t.end(), [&](uint32_t v) { return box.contains(to_frame * mesh.absolute(v)); }))
-            continue;
-        std::array<uint32_t, 3> kept{};
-        for (size_t c = 0; c < 3; ++c) {
-            if (remap[t[c]] < 0) {
-                remap[t[c]] = static_cast<int64_t>(out.vertices.size());
-                out.vertices.push_back(mesh.vertices[t[c]]);
-            }
-            kept[c] = static_cast<uint32_t>(remap[t[c]]);
-        }
-        out.triangles.push_back(kept);
-    }
-    return out;
-}
-
 }  // namespace
 
 std::vector<std::string> synthetic_case_names()
@@ -157,14 +136,14 @@ Result<TruthReference> TruthReference::create(const SyntheticCase& c)
     r.to_drive_frame_ = drive_frame(c.strike_azimuth_deg);
     for (const Polyline3& line : c.lines)
         for (const Vec3& p : line.points) r.covered_.extend(r.to_drive_frame_ * p);
-    r.truth_part_ = clipped(r.truth_, r.to_drive_frame_, r.covered_);
+    r.truth_part_ = synth::clip_to_box(r.truth_, r.to_drive_frame_, r.covered_);
     if (r.truth_part_.empty()) return Status::error(Errc::degenerate, c.name + ": the true surface misses the data's box");
     return r;
 }
 
 Result<TruthError> TruthReference::error_of(const Mesh& model) const
 {
-    const Mesh model_part = clipped(model, to_drive_frame_, covered_);
+    const Mesh model_part = synth::clip_to_box(model, to_drive_frame_, covered_);
     if (model_part.empty()) return Status::error(Errc::degenerate, "the model has no triangle where the data reach");
     DistanceOptions sampling;
     sampling.spacing = distance_sampling_fraction * diagonal_;
@@ -191,6 +170,37 @@ double share_within(const SyntheticCase& c, const std::vector<std::vector<Vec3>>
             ++total;
         }
     return total == 0 ? 0.0 : static_cast<double>(within) / static_cast<double>(total);
+}
+
+std::string json_number(double v)
+{
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, "%.6g", v);
+    return buffer;
+}
+
+std::vector<std::string> split_case_list(const std::string& list)
+{
+    std::vector<std::string> out;
+    size_t start = 0;
+    while (start <= list.size()) {
+        const size_t end = std::min(list.find(',', start), list.size());
+        if (end > start) out.push_back(list.substr(start, end - start));
+        start = end + 1;
+    }
+    return out;
+}
+
+Result<std::string> cases_json(const std::vector<std::string>& names, const char* program,
+                               const std::function<Result<std::string>(const std::string&)>& run_one)
+{
+    std::string json = "[";
+    for (size_t i = 0; i < names.size(); ++i) {
+        std::fprintf(stderr, "%s: %s\n", program, names[i].c_str());
+        CT_ASSIGN_OR_RETURN(const std::string one, run_one(names[i]));
+        json += (i == 0 ? "\n  " : ",\n  ") + one;
+    }
+    return json + "]";
 }
 
 }  // namespace contour::bench

@@ -9,6 +9,7 @@ add_library(contour_synth STATIC
     src/implicit_body.cpp
     src/marching_squares.cpp
     src/merged_lenses.cpp
+    src/mesh_clip.cpp
     src/mine_sections.cpp
     src/noise.cpp
     src/placement.cpp
