@@ -118,13 +118,6 @@ Status reconstruct(const std::vector<Vec3>& points, const Vec3& centre, Reconstr
     }
 }
 
-std::string json_number(double v)
-{
-    char buffer[64];
-    std::snprintf(buffer, sizeof buffer, "%.6g", v);
-    return buffer;
-}
-
 // A JSON string of one line: CGAL's messages span several lines and may quote.
 std::string json_string(const std::string& text)
 {
@@ -174,38 +167,21 @@ Result<std::string> run_case(const std::string& name)
     return json;
 }
 
-std::vector<std::string> split(const std::string& list)
-{
-    std::vector<std::string> out;
-    size_t start = 0;
-    while (start <= list.size()) {
-        const size_t end = std::min(list.find(',', start), list.size());
-        if (end > start) out.push_back(list.substr(start, end - start));
-        start = end + 1;
-    }
-    return out;
-}
-
 int run(int argc, char** argv)
 {
     std::vector<std::string> names = synthetic_case_names();
     if (argc == 3 && std::string(argv[1]) == "--cases") {
-        names = split(argv[2]);
+        names = split_case_list(argv[2]);
     } else if (argc != 1) {
         std::fprintf(stderr, "usage: poisson_compare [--cases NAME,NAME...]\n");
         return 2;
     }
-    std::string json = "{\"cgal\": \"" CGAL_VERSION_STR "\", \"cases\": [";
-    for (size_t i = 0; i < names.size(); ++i) {
-        std::fprintf(stderr, "poisson_compare: %s\n", names[i].c_str());
-        Result<std::string> one = run_case(names[i]);
-        if (!one.ok()) {
-            std::fprintf(stderr, "poisson_compare: %s\n", one.status().to_string().c_str());
-            return 1;
-        }
-        json += (i == 0 ? "\n  " : ",\n  ") + *one;
+    const Result<std::string> cases = cases_json(names, "poisson_compare", run_case);
+    if (!cases.ok()) {
+        std::fprintf(stderr, "poisson_compare: %s\n", cases.status().to_string().c_str());
+        return 1;
     }
-    json += "]}\n";
+    const std::string json = "{\"cgal\": \"" CGAL_VERSION_STR "\", \"cases\": " + *cases + "}\n";
     std::fputs(json.c_str(), stdout);
     return 0;
 }

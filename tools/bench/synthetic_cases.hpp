@@ -11,6 +11,7 @@
 
 #include <Eigen/Geometry>
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -64,5 +65,17 @@ private:
 // The share of the case's vertices whose normal lies within `degrees` of the true outward
 // normal; normals[l][i] belongs to vertex i of polyline l.
 double share_within(const SyntheticCase& c, const std::vector<std::vector<Vec3>>& normals, double degrees);
+
+// The report's JSON, shared by table1 and poisson_compare.
+// A number as report.py reads it (six significant digits).
+std::string json_number(double v);
+
+// "a,b,c" (a --cases argument) to its names; empty names are skipped.
+std::vector<std::string> split_case_list(const std::string& list);
+
+// The JSON array of the cases' objects, one per name from `run_one`, in order, each on its own
+// line; `program` names the progress lines on standard error. The first error stops the run.
+Result<std::string> cases_json(const std::vector<std::string>& names, const char* program,
+                               const std::function<Result<std::string>(const std::string&)>& run_one);
 
 }  // namespace contour::bench

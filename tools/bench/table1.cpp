@@ -203,13 +203,6 @@ Result<PipelineRun> run_pipeline(const SyntheticCase& c, const std::vector<Segme
     return run;
 }
 
-std::string json_number(double v)
-{
-    char buffer[64];
-    std::snprintf(buffer, sizeof buffer, "%.6g", v);
-    return buffer;
-}
-
 std::string accuracy_json(const SyntheticCase& c, const ModelPipelineResult& r, const TruthError& e)
 {
     return "{\"within_15_deg\": " + json_number(share_within(c, r.normals.vertex_normals, 15.0)) +
@@ -333,18 +326,6 @@ Result<std::string> scaling_point(double spacing)
            ", \"triangles\": " + std::to_string(r.mesh.triangles.size()) + "}";
 }
 
-std::vector<std::string> split(const std::string& list)
-{
-    std::vector<std::string> out;
-    size_t start = 0;
-    while (start <= list.size()) {
-        const size_t end = std::min(list.find(',', start), list.size());
-        if (end > start) out.push_back(list.substr(start, end - start));
-        start = end + 1;
-    }
-    return out;
-}
-
 int fail(const Status& status)
 {
     std::fprintf(stderr, "table1: %s\n", status.to_string().c_str());
@@ -364,7 +345,7 @@ int run(int argc, char** argv)
             return 0;
         }
         if (arg == "--cases" && i + 1 < argc) {
-            names = split(argv[++i]);
+            names = split_case_list(argv[++i]);
         } else if (arg == "--no-scaling") {
             scaling = false;
         } else {
@@ -372,14 +353,9 @@ int run(int argc, char** argv)
             return 2;
         }
     }
-    std::string json = "{\"cases\": [";
-    for (size_t i = 0; i < names.size(); ++i) {
-        std::fprintf(stderr, "table1: %s\n", names[i].c_str());
-        Result<std::string> one = run_case_in_child(names[i]);
-        if (!one.ok()) return fail(one.status());
-        json += (i == 0 ? "\n  " : ",\n  ") + *one;
-    }
-    json += "],\n \"scaling\": [";
+    const Result<std::string> cases = cases_json(names, "table1", run_case_in_child);
+    if (!cases.ok()) return fail(cases.status());
+    std::string json = "{\"cases\": " + *cases + ",\n \"scaling\": [";
     if (scaling) {
         const double spacings[] = {24.0, 12.0, 6.0, 3.0, 1.5};
         for (size_t i = 0; i < std::size(spacings); ++i) {
