@@ -4,6 +4,7 @@ contour_add_gtest(normals_tests PREFIX normals.
     ball_sums_test.cpp
     ellipsoid_sections.cpp
     estimator_test.cpp
+    flat_lists_test.cpp
     network_test.cpp
     segment_distance_test.cpp
     shared_data_test.cpp

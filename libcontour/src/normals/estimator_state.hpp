@@ -7,6 +7,7 @@
 
 #include "ball_sums.hpp"
 #include "contour/normals/normal_estimator.hpp"
+#include "flat_lists.hpp"
 #include "network.hpp"
 #include "node_pca.hpp"
 #include "orientation.hpp"
@@ -56,15 +57,16 @@ struct EstimatorState {
 
     std::vector<NodeEstimate> node_estimates;
     std::vector<PieceFrame> frames;
-    std::vector<std::vector<Control>> controls;
-    std::vector<std::vector<Relation>> piece_relations;
+    FlatLists<Control> controls;           // per piece
+    FlatLists<Relation> piece_relations;   // per piece
     // Per segment of a piece, as interpolated with the control signs in
     // piece_signs; the oriented normal is that times piece_flip. When only a
     // piece's overall sign changes, the flip is toggled instead of
     // interpolating again (interpolation is odd in the signs, so the result
     // is the same to the bit) and without touching every normal.
-    std::vector<std::vector<Vec3>> piece_normals;
-    std::vector<std::vector<int8_t>> piece_signs;
+    // Per piece; a piece's normals are empty until it is first interpolated.
+    FlatLists<Vec3> piece_normals;
+    FlatLists<int8_t> piece_signs;
     std::vector<int8_t> piece_flip;
     std::vector<PieceSignature> piece_signature;
     std::vector<ComponentState> components;
@@ -76,6 +78,8 @@ struct EstimatorState {
     std::vector<char> cluster_flip;
     std::vector<int32_t> cluster_slot;
     std::vector<char> piece_changed;  // scratch of resort_component
+    std::vector<Control> scratch_controls;
+    std::vector<Relation> scratch_relations;
     std::unique_ptr<BallSums> ball_sums;  // for the local centre of the global sign rule, built on first use
     BallMeans local_centres;
     OrientationOutcome outcome;

@@ -46,12 +46,13 @@ void build_piece(EstimatorState& s, int32_t piece)
     const Piece& p = s.net.pieces[static_cast<size_t>(piece)];
     const int32_t component = s.net.component_of_piece[static_cast<size_t>(piece)];
     const PinLookup pins = s.pin_lookup();
-    std::vector<Control>& controls = s.controls[static_cast<size_t>(piece)];
-    controls = piece_controls(s.net, piece, s.node_estimates, pins, s.frames[static_cast<size_t>(piece)],
-                              s.piece_variable(piece));
-    s.piece_signs[static_cast<size_t>(piece)].clear();  // controls changed: interpolate afresh
+    std::vector<Control>& controls = s.scratch_controls;
+    piece_controls(s.net, piece, s.node_estimates, pins, s.frames[static_cast<size_t>(piece)], s.piece_variable(piece),
+                   controls);
+    s.controls.assign(static_cast<size_t>(piece), controls);
+    s.piece_signs.clear(static_cast<size_t>(piece));  // controls changed: interpolate afresh
     s.piece_signature[static_cast<size_t>(piece)].count = -1;
-    std::vector<Relation>& relations = s.piece_relations[static_cast<size_t>(piece)];
+    std::vector<Relation>& relations = s.scratch_relations;
     relations.clear();
     auto relate = [&](const Control& x, const Control& y, int32_t order) {
         const double dot = x.code.dot(y.code);
@@ -71,6 +72,7 @@ void build_piece(EstimatorState& s, int32_t piece)
     const WorkingPolyline& w = s.net.polylines[static_cast<size_t>(p.polyline)];
     if (w.closed && p.node_begin < 0 && controls.size() > 1)
         relate(controls.back(), controls.front(), static_cast<int32_t>(controls.size()) - 1);
+    s.piece_relations.assign(static_cast<size_t>(piece), relations);
 }
 
 // The global sign of an unanchored component: closed bodies by the divergence
@@ -156,7 +158,7 @@ double global_sign_score(EstimatorState& s, const ComponentState& c)
     return closed_body_score(s, c.pieces, s.net.component_count > 1);
 }
 
-bool has_pin_control(const std::vector<Control>& controls)
+bool has_pin_control(std::span<const Control> controls)
 {
     for (const Control& c : controls)
         if (c.kind == ControlKind::pin) return true;
@@ -189,11 +191,11 @@ void interpolate_component(EstimatorState& s, int32_t component)
                 continue;
             }
         }
-        const auto& controls = s.controls[static_cast<size_t>(piece)];
-        std::vector<int8_t>& before = s.piece_signs[static_cast<size_t>(piece)];
-        std::vector<Vec3>& normals = s.piece_normals[static_cast<size_t>(piece)];
+        const std::span<const Control> controls = s.controls[static_cast<size_t>(piece)];
+        std::span<int8_t> before = s.piece_signs[static_cast<size_t>(piece)];
+        const bool interpolated = s.piece_normals.size(static_cast<size_t>(piece)) > 0;
         // Compare with the signs the normals stand for now (before times flip).
-        bool same = before.size() == controls.size() && !normals.empty();
+        bool same = before.size() == controls.size() && interpolated;
         bool negated = same && !controls.empty() && !has_pin_control(controls);
         for (size_t k = 0; (same || negated) && k < controls.size(); ++k) {
             const int8_t sign = s.outcome.sign[static_cast<size_t>(s.variable_of(controls[k], component))];
@@ -203,18 +205,21 @@ void interpolate_component(EstimatorState& s, int32_t component)
         if (negated) {
             flip = static_cast<int8_t>(-flip);
         } else if (!same) {
-            oriented = controls;
-            before.resize(controls.size());
+            oriented.assign(controls.begin(), controls.end());
+            before = s.piece_signs.resize(static_cast<size_t>(piece), controls.size());
             for (size_t k = 0; k < oriented.size(); ++k) {
                 before[k] = s.outcome.sign[static_cast<size_t>(s.variable_of(controls[k], component))];
                 oriented[k].code *= before[k];
             }
-            interpolate_piece(s.net, piece, oriented, s.frames[static_cast<size_t>(piece)], pins, normals);
+            const auto segments = static_cast<size_t>(s.net.pieces[static_cast<size_t>(piece)].segment_count);
+            interpolate_piece(s.net, piece, oriented, s.frames[static_cast<size_t>(piece)], pins,
+                              s.piece_normals.resize(static_cast<size_t>(piece), segments));
             flip = 1;
         }
         // Pieces with a pin, or more controls than the signature holds, keep the slow path.
         signature.count = -1;
-        if (controls.size() <= PieceSignature::kMaxControls && !has_pin_control(controls) && !normals.empty()) {
+        if (controls.size() <= PieceSignature::kMaxControls && !has_pin_control(controls) &&
+            s.piece_normals.size(static_cast<size_t>(piece)) > 0) {
             signature.count = static_cast<int8_t>(controls.size());
             for (size_t k = 0; k < controls.size(); ++k) {
                 signature.variable[k] = s.variable_of(controls[k], component);
@@ -404,6 +409,15 @@ void resort_component(EstimatorState& s, int32_t component, const std::vector<in
     std::merge(kept.begin(), kept.end(), fresh.begin(), fresh.end(), c.sorted.begin(), stronger);
 }
 
+// Lists that outgrew their slots during re-estimation left garbage behind.
+void compact_piece_lists(EstimatorState& s)
+{
+    s.controls.compact();
+    s.piece_relations.compact();
+    s.piece_normals.compact();
+    s.piece_signs.compact();
+}
+
 void mark_component_dirty(EstimatorState& s, int32_t component)
 {
     for (int32_t l : s.components[static_cast<size_t>(component)].polylines) s.polyline_dirty[static_cast<size_t>(l)] = 1;
@@ -426,6 +440,7 @@ void build_everything(EstimatorState& s)
         orient_component(s, c);
         mark_component_dirty(s, c);
     }
+    compact_piece_lists(s);
 }
 
 // After the pins of one input segment changed: re-estimate the nodes whose
@@ -456,6 +471,7 @@ void refresh_after_pin(EstimatorState& s, int32_t polyline, int32_t input_segmen
     resort_component(s, component, pieces);
     orient_component(s, component);
     mark_component_dirty(s, component);
+    compact_piece_lists(s);
 }
 
 Vec3 normalized_or(const Vec3& v, const Vec3& fallback)
@@ -576,10 +592,12 @@ Result<NormalEstimator> NormalEstimator::create(std::vector<Polyline3> polylines
     s.frames.resize(s.net.pieces.size());
     for (size_t p = 0; p < s.net.pieces.size(); ++p)
         s.frames[p] = frame_of(s.net.polylines[static_cast<size_t>(s.net.pieces[p].polyline)], s.improved);
-    s.controls.assign(s.net.pieces.size(), {});
-    s.piece_relations.assign(s.net.pieces.size(), {});
-    s.piece_normals.assign(s.net.pieces.size(), {});
-    s.piece_signs.assign(s.net.pieces.size(), {});
+    size_t working_segments = 0;
+    for (const Piece& p : s.net.pieces) working_segments += static_cast<size_t>(p.segment_count);
+    s.controls.reset(s.net.pieces.size(), 2 * s.net.pieces.size());
+    s.piece_relations.reset(s.net.pieces.size(), s.net.pieces.size());
+    s.piece_normals.reset(s.net.pieces.size(), working_segments);
+    s.piece_signs.reset(s.net.pieces.size(), 2 * s.net.pieces.size());
     s.piece_flip.assign(s.net.pieces.size(), 1);
     s.piece_signature.assign(s.net.pieces.size(), {});
     s.components.assign(static_cast<size_t>(s.net.component_count), {});

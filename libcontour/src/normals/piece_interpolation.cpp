@@ -51,13 +51,13 @@ Vec3 decode_normal(const Vec3& code, const Vec3& l, const PieceFrame& frame)
     return frame.section_frame ? frame.plane_normal : any_perpendicular(l);
 }
 
-std::vector<Control> piece_controls(const Network& net, int32_t piece_index, const std::vector<NodeEstimate>& nodes,
-                                    const PinLookup& pins, const PieceFrame& frame, int32_t own_variable)
+void piece_controls(const Network& net, int32_t piece_index, const std::vector<NodeEstimate>& nodes, const PinLookup& pins,
+                    const PieceFrame& frame, int32_t own_variable, std::vector<Control>& controls)
 {
     const Piece& piece = net.pieces[static_cast<size_t>(piece_index)];
     const WorkingPolyline& w = net.polylines[static_cast<size_t>(piece.polyline)];
     const int32_t segments = w.segment_count();
-    std::vector<Control> controls;
+    controls.clear();
     // A coplanar node carries only the in-section normal, at no confidence.
     const Vec3 in_section = frame.section_frame ? Vec3(1.0, 0.0, 0.0) : frame.plane_normal;
     auto node_code = [&](const NodeEstimate& e, int32_t s) {
@@ -70,7 +70,7 @@ std::vector<Control> piece_controls(const Network& net, int32_t piece_index, con
     }
     double arc = 0.0;
     bool pinned = false;
-    for (int32_t k = 0; k < piece.segment_count; ++k) {
+    for (int32_t k = 0; pins.any_on(piece.polyline) && k < piece.segment_count; ++k) {
         const int32_t s = piece.segment(k, segments);
         const double length = w.segment_length(s);
         if (const Vec3* pin = pins(piece.polyline, s)) {
@@ -90,16 +90,14 @@ std::vector<Control> piece_controls(const Network& net, int32_t piece_index, con
         // plane normal as tangent gives the same), its sign a variable of its own.
         controls.push_back({0.0, in_section, ControlKind::free_piece, own_variable, 0.0, piece.segment(0, segments)});
     }
-    return controls;
 }
 
 void interpolate_piece(const Network& net, int32_t piece_index, const std::vector<Control>& oriented,
-                       const PieceFrame& frame, const PinLookup& pins, std::vector<Vec3>& out)
+                       const PieceFrame& frame, const PinLookup& pins, std::span<Vec3> out)
 {
     const Piece& piece = net.pieces[static_cast<size_t>(piece_index)];
     const WorkingPolyline& w = net.polylines[static_cast<size_t>(piece.polyline)];
     const int32_t segments = w.segment_count();
-    out.resize(static_cast<size_t>(piece.segment_count));
     const bool wraps = w.closed && piece.node_begin < 0 && oriented.size() > 1;
     double arc = 0.0;
     size_t next = 0;  // first control with arc > the current position

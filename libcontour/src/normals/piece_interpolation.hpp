@@ -13,6 +13,7 @@
 #include "network.hpp"
 #include "node_pca.hpp"
 
+#include <span>
 #include <vector>
 
 namespace contour::normals {
@@ -38,17 +39,19 @@ PieceFrame frame_of(const WorkingPolyline& w, bool improved);
 Vec3 encode_normal(const Vec3& normal, const Vec3& direction, const PieceFrame& frame);
 Vec3 decode_normal(const Vec3& code, const Vec3& direction, const PieceFrame& frame);
 
-// The controls of a piece in arc order. `own_variable` is used for a piece
-// with no node and no pin, whose orientation is then a variable of its own.
-std::vector<Control> piece_controls(const Network& net, int32_t piece, const std::vector<NodeEstimate>& nodes,
-                                    const PinLookup& pins, const PieceFrame& frame, int32_t own_variable);
+// The controls of a piece in arc order, into `controls` (cleared first).
+// `own_variable` is used for a piece with no node and no pin, whose
+// orientation is then a variable of its own.
+void piece_controls(const Network& net, int32_t piece, const std::vector<NodeEstimate>& nodes, const PinLookup& pins,
+                    const PieceFrame& frame, int32_t own_variable, std::vector<Control>& controls);
 
-// Segment normals of the piece (one per segment, in piece order) from
+// Segment normals of the piece (one per segment, in piece order: the span
+// holds the piece's segment count) from
 // controls whose codes are already oriented (multiplied by their signs),
 // weighted by distance and reliability.
 // Where two neighbouring controls disagree in sign, the less reliable one
 // is flipped for that stretch: the disagreement is reported elsewhere.
 void interpolate_piece(const Network& net, int32_t piece, const std::vector<Control>& oriented, const PieceFrame& frame,
-                       const PinLookup& pins, std::vector<Vec3>& segment_normals);
+                       const PinLookup& pins, std::span<Vec3> segment_normals);
 
 }  // namespace contour::normals
