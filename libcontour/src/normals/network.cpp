@@ -81,6 +81,10 @@ void fit_plane(WorkingPolyline& w)
 
 void subdivide_long_segments(WorkingPolyline& w, double max_length)
 {
+    bool any_long = false;
+    for (int32_t s = 0; s < w.segment_count() && !any_long; ++s)
+        any_long = (w.segment_end(s) - w.segment_start(s)).norm() > max_length;
+    if (!any_long) return;  // the usual case for digitised sections: nothing to copy
     std::vector<Vec3> points;
     std::vector<int32_t> origin;
     points.reserve(w.points.size());
@@ -118,9 +122,14 @@ struct Crossing {
 
 std::vector<Crossing> find_crossings(const std::vector<WorkingPolyline>& lines, double tolerance, double cell)
 {
+    size_t count = 0;
+    for (const WorkingPolyline& w : lines) count += static_cast<size_t>(w.segment_count());
     std::vector<SegmentRef> segments;
     std::vector<Eigen::AlignedBox3d> boxes;
     std::vector<int32_t> group;
+    segments.reserve(count);
+    boxes.reserve(count);
+    group.reserve(count);
     for (int32_t l = 0; l < static_cast<int32_t>(lines.size()); ++l) {
         const WorkingPolyline& w = lines[static_cast<size_t>(l)];
         for (int32_t s = 0; s < w.segment_count(); ++s) {
@@ -251,12 +260,17 @@ void measure_segments(WorkingPolyline& w)
 
 void split_into_pieces(Network& net)
 {
+    std::vector<int32_t> cuts;  // of one polyline: vertices carrying a node
+    size_t pieces = 0;
+    for (const WorkingPolyline& w : net.polylines)
+        for (int32_t node : w.node_of_vertex) pieces += node >= 0 ? 1 : 0;
+    net.pieces.reserve(pieces + net.polylines.size());
     for (int32_t l = 0; l < static_cast<int32_t>(net.polylines.size()); ++l) {
         WorkingPolyline& w = net.polylines[static_cast<size_t>(l)];
         const int32_t segments = w.segment_count();
         const auto n = static_cast<int32_t>(w.points.size());
         w.piece_of_segment.assign(static_cast<size_t>(segments), -1);
-        std::vector<int32_t> cuts;  // vertices carrying a node
+        cuts.clear();
         for (int32_t v = 0; v < n; ++v)
             if (w.node_of_vertex[static_cast<size_t>(v)] >= 0) cuts.push_back(v);
 
@@ -295,6 +309,12 @@ void split_into_pieces(Network& net)
             add_piece(from, segments - from);
         }
     }
+    std::vector<int32_t> degree(net.nodes.size(), 0);
+    for (const Piece& piece : net.pieces) {
+        if (piece.node_begin >= 0) ++degree[static_cast<size_t>(piece.node_begin)];
+        if (piece.node_end >= 0) ++degree[static_cast<size_t>(piece.node_end)];
+    }
+    for (size_t n = 0; n < net.nodes.size(); ++n) net.nodes[n].ends.reserve(static_cast<size_t>(degree[n]));
     for (int32_t p = 0; p < static_cast<int32_t>(net.pieces.size()); ++p) {
         const Piece& piece = net.pieces[static_cast<size_t>(p)];
         if (piece.node_begin >= 0) net.nodes[static_cast<size_t>(piece.node_begin)].ends.push_back({p, true});
