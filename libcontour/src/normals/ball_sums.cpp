@@ -12,9 +12,10 @@ namespace {
 // rounding can never admit a point that the exact per-point test refuses.
 constexpr double kInsideMargin = 1.0 - 1e-12;
 constexpr int32_t kLeafSize = 16;
-// Up to this many points a scan per query costs less than building the tree
-// (a network asks a handful of balls per hundred nodes).
-constexpr size_t kScanLimit = 4096;
+// Up to this many points the tree keeps them in polyline order: runs of
+// consecutive vertices have tight boxes, and sorting would cost more than it
+// saves on the handful of balls a small network asks for.
+constexpr size_t kPolylineOrderLimit = 4096;
 
 // Spreads the low 10 bits of v to every third bit, for a Morton code.
 uint64_t spread_bits(uint64_t v)
@@ -37,35 +38,39 @@ double farthest_squared(const Eigen::AlignedBox3d& box, const Vec3& p)
 BallSums::BallSums(const std::vector<WorkingPolyline>& polylines)
 {
     for (const WorkingPolyline& w : polylines) points_.insert(points_.end(), w.points.begin(), w.points.end());
-    if (points_.size() <= kScanLimit) return;
+    if (points_.empty()) return;
     Eigen::AlignedBox3d all;
     for (const Vec3& q : points_) all.extend(q);
     origin_ = all.center();
-    // Points in Morton order (a radix sort, linear), so that halving a range of
-    // them halves space as a median split would, without a selection per node.
-    const Vec3 scale = Vec3::Constant(1023.0).cwiseQuotient(all.diagonal().cwiseMax(1e-300));
-    std::vector<std::pair<uint64_t, int32_t>> order(points_.size());
-    for (size_t i = 0; i < points_.size(); ++i) {
-        const Vec3 q = (points_[i] - all.min()).cwiseProduct(scale);
-        const uint64_t code = spread_bits(static_cast<uint64_t>(q.x())) | (spread_bits(static_cast<uint64_t>(q.y())) << 1) |
-                              (spread_bits(static_cast<uint64_t>(q.z())) << 2);
-        order[i] = {code, static_cast<int32_t>(i)};
+    std::vector<uint64_t> codes;
+    if (points_.size() > kPolylineOrderLimit) {
+        // Points in Morton order (a radix sort, linear), so that splitting a
+        // range splits space as a median split would, without a selection per node.
+        const Vec3 scale = Vec3::Constant(1023.0).cwiseQuotient(all.diagonal().cwiseMax(1e-300));
+        std::vector<std::pair<uint64_t, int32_t>> order(points_.size());
+        for (size_t i = 0; i < points_.size(); ++i) {
+            const Vec3 q = (points_[i] - all.min()).cwiseProduct(scale);
+            const uint64_t code = spread_bits(static_cast<uint64_t>(q.x())) |
+                                  (spread_bits(static_cast<uint64_t>(q.y())) << 1) |
+                                  (spread_bits(static_cast<uint64_t>(q.z())) << 2);
+            order[i] = {code, static_cast<int32_t>(i)};
+        }
+        sort_entries_by_cell(order, uint64_t{1} << 30);
+        std::vector<Vec3> sorted(points_.size());
+        codes.resize(points_.size());
+        for (size_t i = 0; i < order.size(); ++i) {
+            sorted[i] = points_[static_cast<size_t>(order[i].second)];
+            codes[i] = order[i].first;
+        }
+        points_ = std::move(sorted);
     }
-    sort_entries_by_cell(order, uint64_t{1} << 30);
-    std::vector<Vec3> sorted(points_.size());
-    std::vector<uint64_t> codes(points_.size());
-    for (size_t i = 0; i < order.size(); ++i) {
-        sorted[i] = points_[static_cast<size_t>(order[i].second)];
-        codes[i] = order[i].first;
-    }
-    points_ = std::move(sorted);
     nodes_.reserve(2 * points_.size() / kLeafSize + 2);
     build(codes, 0, static_cast<int32_t>(points_.size()));
 }
 
 // Splits a Morton-ordered range where its highest differing code bit turns
 // on: the halves are the two octree cells it spans, with tight, disjoint
-// boxes. Equal codes are halved. Children are built first, so a node's
+// boxes. Equal codes, and points in polyline order (no codes), are halved. Children are built first, so a node's
 // exact box and sum are merged from theirs; only leaves read points.
 int32_t BallSums::build(const std::vector<uint64_t>& codes, int32_t begin, int32_t end)
 {
@@ -80,10 +85,10 @@ int32_t BallSums::build(const std::vector<uint64_t>& codes, int32_t begin, int32
             node.sum += points_[static_cast<size_t>(i)] - origin_;
         }
     } else {
-        const uint64_t first = codes[static_cast<size_t>(begin)];
-        const uint64_t last = codes[static_cast<size_t>(end) - 1];
+        const uint64_t first = codes.empty() ? 0 : codes[static_cast<size_t>(begin)];
+        const uint64_t last = codes.empty() ? 0 : codes[static_cast<size_t>(end) - 1];
         int32_t middle = begin + (end - begin) / 2;
-        if (first != last) {
+        if (!codes.empty() && first != last) {
             const uint64_t bit = uint64_t{1} << (63 - __builtin_clzll(first ^ last));
             middle = static_cast<int32_t>(std::partition_point(codes.begin() + begin, codes.begin() + end,
                                                                [&](uint64_t c) { return (c & bit) == 0; }) -
@@ -105,14 +110,7 @@ BallSum BallSums::within(const Vec3& centre, double radius) const
     BallSum out;
     if (!(radius >= 0.0)) return out;
     const double r2 = radius * radius;
-    if (nodes_.empty()) {
-        for (const Vec3& q : points_)
-            if ((q - centre).squaredNorm() <= r2) {
-                out.sum += q;
-                ++out.count;
-            }
-        return out;
-    }
+    if (nodes_.empty()) return out;  // no points
     int32_t stack[128];
     int top = 0;
     stack[top++] = 0;

@@ -2,9 +2,9 @@
 // scan of every point would find them. The local-centre rule of the global
 // sign asks this once per weakly linked cluster; a scan per cluster made the
 // estimator quadratic on large networks. A bounding-box tree over the points
-// in Morton order, whose nodes carry the sums of their points, answers in time
-// that grows with the number of places where the polylines cross the ball's
-// surface, not with the data.
+// (in polyline order, or Morton order for many), whose nodes carry the sums of
+// their points, answers in time that grows with the number of places where the
+// polylines cross the ball's surface, not with the data.
 #pragma once
 
 #include "network.hpp"
