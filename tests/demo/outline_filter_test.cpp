@@ -66,7 +66,8 @@ TEST(OutlineFilter, AnArcAcrossACornerIsAContactThoughItsVerticesAllLieNearTheOu
     const demo::FilteredLines kept = demo::keep_contacts(lines, f.sketch, f.placement);
     EXPECT_EQ(kept.outline, 0);
     ASSERT_EQ(kept.contacts.size(), 1u);
-    EXPECT_EQ(kept.contacts[0].points.size(), 3u) << "its ends meet the walls: nothing to trim";
+    ASSERT_EQ(kept.contacts[0].points.size(), 2u) << "the 4 cm hook at the wall goes, the rest stays";
+    EXPECT_LT((kept.contacts[0].points.back() - f.placement.frame.to_grid({-1.9, 0.0})).norm(), 1e-9);
 }
 
 TEST(OutlineFilter, ThePreciseOutlineOfASketchTightensTheTolerance)

@@ -33,16 +33,22 @@ double length_on_polygon(const Vec2& a, const Vec2& b, const std::vector<Vec2>& 
 
 // A contact traced on past its junction with the outline carries a piece of
 // outline at its end: cut it back to the junction, the last vertex on the outline.
+// Then an end segment shorter than `hook` goes too: where the stroke merged with
+// the outline's it bends along it, and that hook would turn the end's normal.
 void trim_outline_ends(Polyline3& line, const georef::SketchFrame& frame, const std::vector<Vec2>& pegs,
-                       double tolerance)
+                       double tolerance, double hook)
 {
     if (pegs.size() < 2) return;
     const auto off_outline = [&](const Vec3& p) { return distance_to_polygon(frame.to_sketch(p), pegs) > tolerance; };
-    const auto first = std::find_if(line.points.begin(), line.points.end(), off_outline);
-    if (first == line.points.end()) return;
-    const auto last = std::find_if(line.points.rbegin(), line.points.rend(), off_outline).base();
-    const auto from = first == line.points.begin() ? first : first - 1;
-    const auto to = last == line.points.end() ? last : last + 1;
+    auto from = line.points.begin(), to = line.points.end();
+    const auto first_off = std::find_if(line.points.begin(), line.points.end(), off_outline);
+    if (first_off != line.points.end()) {  // else every vertex is near it: an arc across a corner
+        from = first_off == line.points.begin() ? first_off : first_off - 1;
+        const auto after_last_off = std::find_if(line.points.rbegin(), line.points.rend(), off_outline).base();
+        to = after_last_off == line.points.end() ? after_last_off : after_last_off + 1;
+    }
+    if (to - from > 2 && (from[1] - from[0]).norm() < hook) ++from;
+    if (to - from > 2 && (to[-1] - to[-2]).norm() < hook) --to;
     line.points = std::vector<Vec3>(from, to);
 }
 
@@ -95,7 +101,7 @@ FilteredLines keep_contacts(std::span<const Polyline3> lines, const georef::Sket
         }
         Polyline3 contact = line;
         contact.kind = LineKind::contact;
-        if (!contact.closed) trim_outline_ends(contact, placement.frame, pegs, out.tolerance_m);
+        if (!contact.closed) trim_outline_ends(contact, placement.frame, pegs, out.tolerance_m, options.max_hook_m);
         // A loop traced from a junction back to it: closed, each vertex once (as P.csv requires).
         if (!contact.closed && contact.points.size() >= 4 && contact.points.front() == contact.points.back()) {
             contact.points.pop_back();

@@ -20,6 +20,7 @@ struct OutlineFilterOptions {
     double max_tolerance_m = 0.12;
     double min_outline_sample_m = 1.0;
     double outline_share = 0.7;         // lines with at least this share of their length on it are outline
+    double max_hook_m = 0.12;           // a contact's end segment shorter than this is its junction's hook
     double min_contact_length_m = 0.4;  // shorter remnants (a corner's stub) are dropped as well
 };
 
