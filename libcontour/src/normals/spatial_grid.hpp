@@ -28,9 +28,12 @@ inline int32_t floor_to_int(double v)
     return v < static_cast<double>(i) ? i - 1 : i;
 }
 
-inline CellCoord cell_of(const Vec3& p, const Vec3& origin, double cell)
+// The cell holding p, for cells of size 1 / inverse_cell from origin. Every
+// lookup of one grid goes through here, so a point is always found in the
+// cell it was filed in.
+inline CellCoord cell_of(const Vec3& p, const Vec3& origin, double inverse_cell)
 {
-    const Vec3 q = (p - origin) / cell;
+    const Vec3 q = (p - origin) * inverse_cell;
     return {floor_to_int(q.x()), floor_to_int(q.y()), floor_to_int(q.z())};
 }
 
@@ -71,13 +74,14 @@ void for_each_overlapping_pair(const std::vector<Eigen::AlignedBox3d>& boxes, co
     const Vec3 origin = all.min();
     constexpr double kMaxCells = double(1 << 20);
     cell = std::max(cell, all.diagonal().maxCoeff() / kMaxCells);
+    const double inverse_cell = 1.0 / cell;
     std::vector<CellCoord> lo(boxes.size());
     std::vector<CellCoord> hi(boxes.size());
     for (size_t i = 0; i < boxes.size(); ++i) {
-        lo[i] = cell_of(boxes[i].min(), origin, cell);
-        hi[i] = cell_of(boxes[i].max(), origin, cell);
+        lo[i] = cell_of(boxes[i].min(), origin, inverse_cell);
+        hi[i] = cell_of(boxes[i].max(), origin, inverse_cell);
     }
-    const CellCoord top = cell_of(all.max(), origin, cell);
+    const CellCoord top = cell_of(all.max(), origin, inverse_cell);
     const auto ey = static_cast<uint64_t>(top.y) + 1;
     const auto ez = static_cast<uint64_t>(top.z) + 1;
     auto key_of = [&](const CellCoord& c) {
@@ -85,10 +89,15 @@ void for_each_overlapping_pair(const std::vector<Eigen::AlignedBox3d>& boxes, co
     };
     std::vector<std::pair<uint64_t, int32_t>> entries;
     entries.reserve(boxes.size() * 3);
-    for (size_t i = 0; i < boxes.size(); ++i)
+    for (size_t i = 0; i < boxes.size(); ++i) {
+        if (lo[i] == hi[i]) {  // most boxes: a segment shorter than a cell
+            entries.emplace_back(key_of(lo[i]), static_cast<int32_t>(i));
+            continue;
+        }
         for (int32_t x = lo[i].x; x <= hi[i].x; ++x)
             for (int32_t y = lo[i].y; y <= hi[i].y; ++y)
                 for (int32_t z = lo[i].z; z <= hi[i].z; ++z) entries.emplace_back(key_of({x, y, z}), static_cast<int32_t>(i));
+    }
     sort_entries_by_cell(entries, key_of(top) + 1);
     for (size_t begin = 0; begin < entries.size();) {
         size_t end = begin + 1;
@@ -105,7 +114,7 @@ void for_each_overlapping_pair(const std::vector<Eigen::AlignedBox3d>& boxes, co
                 const auto ib = static_cast<size_t>(entries[b].second);
                 if (!boxes[ia].intersects(boxes[ib])) continue;
                 const Vec3 low = boxes[ia].min().cwiseMax(boxes[ib].min());
-                if (key_of(cell_of(low, origin, cell)) != entries[begin].first) continue;
+                if (key_of(cell_of(low, origin, inverse_cell)) != entries[begin].first) continue;
                 visit(ia, ib);
             }
         }
@@ -119,7 +128,7 @@ void for_each_overlapping_pair(const std::vector<Eigen::AlignedBox3d>& boxes, co
 // a network's thousands of seeds cost no allocation each.
 class PointGrid {
 public:
-    PointGrid(double radius, size_t expected) : cell_(2.0 * radius)
+    PointGrid(double radius, size_t expected) : inverse_cell_(1.0 / (2.0 * radius))
     {
         size_t capacity = 16;
         while (capacity < 2 * expected) capacity *= 2;
@@ -132,7 +141,7 @@ public:
     void insert(const Vec3& p, int32_t index)
     {
         if (2 * (used_ + 1) > keys_.size()) grow();
-        const size_t slot = slot_of(key(cell_of(p, Vec3::Zero(), cell_)));
+        const size_t slot = slot_of(key(cell_of(p, Vec3::Zero(), inverse_cell_)));
         if (heads_[slot] < 0) ++used_;
         next_.resize(static_cast<size_t>(index) + 1, -1);
         next_[static_cast<size_t>(index)] = heads_[slot];
@@ -142,8 +151,8 @@ public:
     // The lowest-index point within radius of p (radius at most the one the grid was made for), or -1.
     int32_t nearest_within(const Vec3& p, double radius, const std::vector<Vec3>& points) const
     {
-        const CellCoord lo = cell_of(p - Vec3::Constant(radius), Vec3::Zero(), cell_);
-        const CellCoord hi = cell_of(p + Vec3::Constant(radius), Vec3::Zero(), cell_);
+        const CellCoord lo = cell_of(p - Vec3::Constant(radius), Vec3::Zero(), inverse_cell_);
+        const CellCoord hi = cell_of(p + Vec3::Constant(radius), Vec3::Zero(), inverse_cell_);
         int32_t best = -1;
         double best_distance = radius;
         for (int32_t x = lo.x; x <= hi.x; ++x)
@@ -194,7 +203,7 @@ private:
         }
     }
 
-    double cell_;
+    double inverse_cell_;
     std::vector<uint64_t> keys_;
     std::vector<int32_t> heads_;  // per slot: the newest point of its cell, -1 for an empty slot
     std::vector<int32_t> next_;   // per point: the next older point of its cell, -1 at the end
