@@ -1,16 +1,6 @@
 #include "model_worker.hpp"
 
-#include <sys/resource.h>
-#include <unistd.h>
-
 namespace contour::tablet {
-
-namespace {
-
-// As Android's THREAD_PRIORITY_BACKGROUND: the work goes on, but after the UI.
-constexpr int kWorkerNice = 10;
-
-}  // namespace
 
 ModelWorker::~ModelWorker()
 {
@@ -74,9 +64,6 @@ int ModelWorker::progress(void* user, const char* stage, double fraction)
 
 void ModelWorker::run(ModelInput input)
 {
-    // Background priority: Linux keeps nice values per thread and ct_model_update's own threads
-    // inherit this one's, so the UI thread wins the cores whenever it has a frame to draw.
-    (void)setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), kWorkerNice);
     const auto fail = [this](const std::string& what) {
         std::lock_guard lock(mutex_);
         error_ = what + ": " + ct_last_error();
