@@ -56,11 +56,12 @@ TEST(FieldRun, ThreeDriftsOfPhotosBecomeAWatertightModelOnTheTrueContact)
         kept_length += line.length();
         for (const Vec3& p : line.points) worst = std::max(worst, synth::distance_to_surface(*body, p));
     }
-    // Arcs shorter than the stub limit at window corners go; the rest is traced.
-    EXPECT_GT(kept_length, 0.85 * set->contact_length_m);
+    // Arcs shorter than the stub limit at window corners go; the rest is traced (94 %).
+    EXPECT_GT(kept_length, 0.90 * set->contact_length_m);
     EXPECT_LT(kept_length, 1.05 * set->contact_length_m);
-    // 5 cm of hand wobble, drawn, photographed at an angle and traced back: on the true contact.
-    EXPECT_LT(worst, 0.35);
+    // 5 cm of hand wobble, drawn, photographed at an angle and traced back: on the true contact
+    // (0.15 m at worst).
+    EXPECT_LT(worst, 0.25);
 
     // The files, read back.
     for (const char* name : {"P.csv", "PINS.csv", "N.csv", "orebody.ply", "orebody.obj", "orebody.png"})
