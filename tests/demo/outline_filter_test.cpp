@@ -77,7 +77,8 @@ TEST(OutlineFilter, ThePreciseOutlineOfASketchTightensTheTolerance)
     const Polyline3 along_the_back = line_through(f, {{-2.5, 4.92}, {0.5, 4.92}, {1.0, 4.5}}, 2);
     // Alone, nothing shows how closely this sketch's outline follows the pegs: the loose tolerance
     // takes the contact for outline.
-    const demo::FilteredLines alone = demo::keep_contacts(std::vector<Polyline3>{along_the_back}, f.sketch, f.placement);
+    const demo::FilteredLines alone =
+        demo::keep_contacts(std::vector<Polyline3>{along_the_back}, f.sketch, f.placement);
     EXPECT_DOUBLE_EQ(alone.tolerance_m, demo::OutlineFilterOptions{}.max_tolerance_m);
     EXPECT_EQ(alone.outline, 1);
     // With the traced outline on the pegs to within a centimetre, the tolerance is the smallest.

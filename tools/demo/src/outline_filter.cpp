@@ -74,7 +74,8 @@ double measured_tolerance(std::span<const Polyline3> lines, const georef::Sketch
         if (length < options.min_outline_sample_m ||
             length_on_outline(line, frame, pegs, options.max_tolerance_m) < 0.99 * length)
             continue;
-        for (const Vec3& p : line.points) deviation = std::max(deviation, distance_to_polygon(frame.to_sketch(p), pegs));
+        for (const Vec3& p : line.points)
+            deviation = std::max(deviation, distance_to_polygon(frame.to_sketch(p), pegs));
     }
     if (deviation < 0.0) return options.max_tolerance_m;
     return std::clamp(2.0 * deviation, options.min_tolerance_m, options.max_tolerance_m);
