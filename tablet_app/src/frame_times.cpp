@@ -10,7 +10,10 @@ namespace contour::tablet {
 
 namespace {
 
-double ms(FrameTimes::Clock::duration d) { return std::chrono::duration<double, std::milli>(d).count(); }
+double ms(FrameTimes::Clock::duration d)
+{
+    return std::chrono::duration<double, std::milli>(d).count();
+}
 
 double thread_cpu_ms()
 {
@@ -31,8 +34,8 @@ double percentile(std::vector<double> values, double p)
 std::string summary(const std::vector<double>& values)
 {
     char text[160];
-    std::snprintf(text, sizeof text, "{\"median\": %.3f, \"p95\": %.3f, \"max\": %.3f, \"each\": [", percentile(values, 50),
-                  percentile(values, 95), percentile(values, 100));
+    std::snprintf(text, sizeof text, "{\"median\": %.3f, \"p95\": %.3f, \"max\": %.3f, \"each\": [",
+                  percentile(values, 50), percentile(values, 95), percentile(values, 100));
     std::string out = text;
     for (size_t i = 0; i < values.size(); ++i) {
         std::snprintf(text, sizeof text, "%s%.3f", i ? ", " : "", values[i]);
@@ -70,6 +73,9 @@ std::string FrameTimes::json() const
            ", \"interval_ms\": " + summary(interval_ms_) + "}\n";
 }
 
-Status FrameTimes::write(const std::string& path) const { return write_file_atomically(path, json()); }
+Status FrameTimes::write(const std::string& path) const
+{
+    return write_file_atomically(path, json());
+}
 
 }  // namespace contour::tablet

@@ -27,8 +27,8 @@ public:
     Status write(const std::string& path) const;
 
 private:
-    std::vector<double> frame_ms_;     // drawing one frame, wall time
-    std::vector<double> cpu_ms_;       // of that, the UI thread's own CPU time (the rest: waiting for a core or the GPU)
+    std::vector<double> frame_ms_;  // drawing one frame, wall time
+    std::vector<double> cpu_ms_;    // of that, the UI thread's own CPU time (the rest: waiting for a core or the GPU)
     std::vector<double> interval_ms_;  // from one frame's start to the next's
     Clock::time_point start_{};
     double start_cpu_ms_ = 0;
