@@ -55,7 +55,7 @@ BallSums::BallSums(const std::vector<WorkingPolyline>& polylines)
                                   (spread_bits(static_cast<uint64_t>(q.z())) << 2);
             order[i] = {code, static_cast<int32_t>(i)};
         }
-        sort_entries_by_cell(order, uint64_t{1} << 30);
+        radix_sort_by_key(order, uint64_t{1} << 30);
         std::vector<Vec3> sorted(points_.size());
         codes.resize(points_.size());
         for (size_t i = 0; i < order.size(); ++i) {

@@ -143,6 +143,7 @@ std::vector<Crossing> find_crossings(const std::vector<WorkingPolyline>& lines, 
         }
     }
     std::vector<Crossing> crossings;
+    std::vector<std::pair<uint64_t, int32_t>> order;  // (i * count + j, crossing)
     for_each_overlapping_pair(boxes, group, cell, [&](size_t i, size_t j) {
         const SegmentRef a = segments[i];
         const SegmentRef b = segments[j];
@@ -153,14 +154,16 @@ std::vector<Crossing> find_crossings(const std::vector<WorkingPolyline>& lines, 
         if (c.distance > tolerance) return;
         const Vec3 pa = la.segment_start(a.segment) + c.s * (la.segment_end(a.segment) - la.segment_start(a.segment));
         const Vec3 pb = lb.segment_start(b.segment) + c.t * (lb.segment_end(b.segment) - lb.segment_start(b.segment));
+        order.emplace_back(static_cast<uint64_t>(i) * count + j, static_cast<int32_t>(crossings.size()));
         crossings.push_back({a, b, c.s, c.t, 0.5 * (pa + pb)});
     });
-    // The pair enumeration order depends on hashing; sort for determinism.
-    std::sort(crossings.begin(), crossings.end(), [](const Crossing& x, const Crossing& y) {
-        return std::tie(x.a.polyline, x.a.segment, x.b.polyline, x.b.segment, x.sa) <
-               std::tie(y.a.polyline, y.a.segment, y.b.polyline, y.b.segment, y.sa);
-    });
-    return crossings;
+    // Into (polyline, segment) order of both segments, whatever the grid's
+    // order: boxes are numbered that way, each pair comes once, with i < j.
+    radix_sort_by_key(order, static_cast<uint64_t>(count) * count);
+    std::vector<Crossing> sorted;
+    sorted.reserve(crossings.size());
+    for (const auto& entry : order) sorted.push_back(crossings[static_cast<size_t>(entry.second)]);
+    return sorted;
 }
 
 struct SplitRequest {
@@ -452,9 +455,28 @@ Result<Network> build_network(const std::vector<Polyline3>& polylines, const Net
             incidences.push_back({node_of[c], ref.polyline, ref.segment, t, at, (p - seeds[static_cast<size_t>(node_of[c])]).norm()});
         }
     }
-    std::sort(incidences.begin(), incidences.end(), [](const Incidence& x, const Incidence& y) {
-        return std::tie(x.node, x.polyline, x.arc) < std::tie(y.node, y.polyline, y.arc);
-    });
+    {
+        // By (node, polyline) in linear time, then by arc within each of those
+        // (a polyline passes a node once or twice: tiny runs).
+        const auto lines = static_cast<uint64_t>(net.polylines.size());
+        std::vector<std::pair<uint64_t, int32_t>> order(incidences.size());
+        for (size_t i = 0; i < incidences.size(); ++i)
+            order[i] = {static_cast<uint64_t>(incidences[i].node) * lines + static_cast<uint64_t>(incidences[i].polyline),
+                        static_cast<int32_t>(i)};
+        radix_sort_by_key(order, std::max<uint64_t>(1, seeds.size() * lines));
+        std::vector<Incidence> sorted;
+        sorted.reserve(incidences.size());
+        for (const auto& entry : order) sorted.push_back(incidences[static_cast<size_t>(entry.second)]);
+        for (size_t i = 0; i < sorted.size();) {
+            size_t j = i + 1;
+            while (j < sorted.size() && sorted[j].node == sorted[i].node && sorted[j].polyline == sorted[i].polyline) ++j;
+            if (j - i > 1)
+                std::sort(sorted.begin() + static_cast<std::ptrdiff_t>(i), sorted.begin() + static_cast<std::ptrdiff_t>(j),
+                          [](const Incidence& x, const Incidence& y) { return x.arc < y.arc; });
+            i = j;
+        }
+        incidences = std::move(sorted);
+    }
     std::vector<std::vector<SplitRequest>> splits(net.polylines.size());
     for (size_t i = 0; i < incidences.size();) {
         size_t best = i;

@@ -37,14 +37,20 @@ inline CellCoord cell_of(const Vec3& p, const Vec3& origin, double inverse_cell)
     return {floor_to_int(q.x()), floor_to_int(q.y()), floor_to_int(q.z())};
 }
 
-// Sorts (cell, box) entries by cell, keeping box order within a cell: an LSD
-// radix sort over only the bits the grid's cell numbers use, so linear in the
-// entries for any grid (a comparison sort was most of network construction).
-inline void sort_entries_by_cell(std::vector<std::pair<uint64_t, int32_t>>& entries, uint64_t cell_count)
+// Sorts (key, index) entries by key (every key below key_count), keeping
+// their order within a key: an LSD radix sort over only the bits the keys use,
+// so linear in the entries (comparison sorts were most of network construction).
+// The indices must ascend as given: then the result is the pairs' sorted order.
+inline void radix_sort_by_key(std::vector<std::pair<uint64_t, int32_t>>& entries, uint64_t key_count)
 {
     int bits = 0;
-    while (bits < 64 && (cell_count - 1) >> bits) ++bits;
-    if (bits == 0) return;  // one cell: already in box order
+    while (bits < 64 && (key_count - 1) >> bits) ++bits;
+    if (bits == 0) return;  // one key: already in order
+    // Few entries: clearing the buckets would cost more than comparing.
+    if (entries.size() < 512 && entries.size() < (size_t{1} << std::min(bits, 20))) {
+        std::sort(entries.begin(), entries.end());
+        return;
+    }
     // Digits of at most 11 bits (the counts stay in cache), as few passes as that allows.
     const int passes = (bits + 10) / 11;
     const int digit = (bits + passes - 1) / passes;
@@ -98,7 +104,7 @@ void for_each_overlapping_pair(const std::vector<Eigen::AlignedBox3d>& boxes, co
             for (int32_t y = lo[i].y; y <= hi[i].y; ++y)
                 for (int32_t z = lo[i].z; z <= hi[i].z; ++z) entries.emplace_back(key_of({x, y, z}), static_cast<int32_t>(i));
     }
-    sort_entries_by_cell(entries, key_of(top) + 1);
+    radix_sort_by_key(entries, key_of(top) + 1);
     for (size_t begin = 0; begin < entries.size();) {
         size_t end = begin + 1;
         while (end < entries.size() && entries[end].first == entries[begin].first) ++end;
