@@ -15,12 +15,14 @@ namespace contour::normals {
 template <class T>
 class FlatLists {
 public:
-    // `lists` empty lists; `expected` elements in all may be reserved up front.
+    // `lists` empty lists; `expected` elements in all are reserved up front,
+    // with room to spare for lists that move (a pin after the first estimate
+    // should not copy the whole array to move one list).
     void reset(size_t lists, size_t expected = 0)
     {
         slots_.assign(lists, {});
         data_.clear();
-        data_.reserve(expected);
+        data_.reserve(expected + expected / 8 + 64);
         garbage_ = 0;
     }
 
