@@ -64,6 +64,9 @@ Result<ModelPipelineResult> run_model_pipeline(const std::vector<Polyline3>& pol
     start = std::chrono::steady_clock::now();
     ModelOptions model_options = options.model;
     if (options.progress) model_options.solve.progress = stage_progress(options, "solve");
+    // This model is meshed and dropped, never updated: factors kept for updates
+    // would only cost memory (about 80 MB on a paper-sized body) and page faults.
+    model_options.solve.partition.factor_budget = 0;
     const std::vector<OrientedPolyline> oriented = oriented_polylines(polylines, out.normals);
     CT_ASSIGN_OR_RETURN(RbfModel model, RbfModel::build(oriented, model_options));
     out.model = model.stats();
