@@ -7,6 +7,7 @@ contour_add_gtest(vectorize_tests PREFIX vectorize.
     polyline_steps_test.cpp
     sketch_quality_test.cpp
     sketchsim_write_test.cpp
+    spur_join_test.cpp
     text_and_dirt_test.cpp
     thinning_test.cpp
     tracing_test.cpp

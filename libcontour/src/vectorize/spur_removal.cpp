@@ -75,19 +75,21 @@ std::vector<Chain> prune_spurs_and_join(SkeletonGraph g, double spur_length, dou
     };
     for (size_t e0 = 0; e0 < g.edges.size(); ++e0) {
         if (!alive[e0] || used[e0]) continue;
-        used[e0] = 1;
         const SkeletonGraph::Edge& first = g.edges[e0];
         Chain chain;
         if (first.from < 0) {
+            used[e0] = 1;
             chain.points = first.points;
             chain.closed = true;
         } else {
-            // Walk back to where the chain begins, then forward to its end.
+            // Walk back to where the chain begins: a node not of two, or e0
+            // again round a ring. Nothing is marked used yet, so that the walk
+            // forward takes every edge it passes (an outline parallel to a
+            // crossing's link is met again from the other side).
             int32_t edge = static_cast<int32_t>(e0), node = first.from;
-            while (passes_through(node) &&
-                   g.edges[static_cast<size_t>(edge)].from != g.edges[static_cast<size_t>(edge)].to) {
+            while (passes_through(node)) {
                 const int32_t next = other_edge(node, edge);
-                if (next == static_cast<int32_t>(e0)) break;  // a cycle of degree-two nodes
+                if (next == static_cast<int32_t>(e0)) break;  // a ring of nodes of two
                 const SkeletonGraph::Edge& n = g.edges[static_cast<size_t>(next)];
                 node = n.from == node ? n.to : n.from;
                 edge = next;
@@ -95,20 +97,21 @@ std::vector<Chain> prune_spurs_and_join(SkeletonGraph g, double spur_length, dou
             const int32_t start_edge = edge;
             const int32_t start_node = node;
             chain.points.push_back(g.nodes[static_cast<size_t>(start_node)]);
-            node = start_node;
-            edge = start_edge;
             while (true) {
                 used[static_cast<size_t>(edge)] = 1;
                 node = append_from(chain.points, g.edges[static_cast<size_t>(edge)], node);
                 if (!passes_through(node)) break;
                 const int32_t next = other_edge(node, edge);
-                if (next == start_edge) {  // back at the start: a closed curve
-                    chain.closed = true;
-                    chain.points.pop_back();
-                    break;
-                }
-                if (used[static_cast<size_t>(next)]) break;
+                if (next == start_edge) break;  // round the ring, back at its start
                 edge = next;
+            }
+            // Back where it began (round a ring, or out of a junction and into
+            // it again): a closed curve through that node, stored once.
+            if (node == start_node) {
+                chain.closed = true;
+                chain.points.pop_back();
+                // A ring shorter than a line is a speck (or the eye of a crossing).
+                if (chain_length(chain.points, true) < min_length) continue;
             }
         }
         if (chain.points.size() >= (chain.closed ? 3u : 2u)) chains.push_back(std::move(chain));
