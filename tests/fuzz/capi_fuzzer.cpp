@@ -230,6 +230,26 @@ void read_mesh(ct_model* model, Bytes& in) {
     ct_mesh_free(mesh);
 }
 
+// A sketch description of fuzzed text (length from the input) fitted on its
+// own: the residual count is reported whatever the buffer, and is what fits.
+void georef_residuals(Bytes& in) {
+    std::string description;
+    for (size_t length = in.u8() * 4u; length > 0 && !in.empty(); --length) description.push_back(static_cast<char>(in.u8()));
+    size_t count = 0;
+    const int probe = ct_georef_residuals(description.c_str(), nullptr, 0, &count);
+    check_status(probe);
+    if (probe != CT_OK && probe != CT_EINVAL) return;
+    const size_t capacity = in.u8() % 2 == 0 ? count : in.u8() % (count + 2);
+    std::vector<ct_georef_residual> residuals(capacity);
+    size_t again = 0;
+    const int status = ct_georef_residuals(description.c_str(), capacity == 0 ? nullptr : residuals.data(), capacity, &again);
+    check_status(status);
+    if (status == CT_OK) {
+        FUZZ_CHECK(again <= capacity);
+        for (size_t i = 0; i < again; ++i) FUZZ_CHECK(std::isfinite(residuals[i].in_plane) && residuals[i].in_plane >= 0.0);
+    }
+}
+
 // Every entry point must refuse NULL handles and outputs.
 void null_arguments() {
     size_t n = 0;
@@ -255,6 +275,8 @@ void null_arguments() {
     check_status(ct_mesh_triangles(nullptr, nullptr, 0));
     check_status(ct_mesh_save(nullptr, nullptr));
     check_status(ct_mesh_load(nullptr, nullptr));
+    check_status(ct_georef_residuals(nullptr, nullptr, 0, &n));
+    check_status(ct_georef_residuals("{}", nullptr, 0, nullptr));
     ct_model_free(nullptr);
     ct_mesh_free(nullptr);
 }
@@ -268,7 +290,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (model == nullptr) return 0;
     int updates = 0;  // each update is a full solve: a few per input keep runs fast
     while (!in.empty()) {
-        switch (in.u8() % 10) {
+        switch (in.u8() % 11) {
         case 0:
         case 1:
         case 2: add_polyline(model, in); break;
@@ -281,6 +303,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         case 7: read_mesh(model, in); break;
         case 8: null_arguments(); break;
         case 9: FUZZ_CHECK(ct_status_name(static_cast<int8_t>(in.u8())) != nullptr); break;
+        case 10: georef_residuals(in); break;
         }
     }
     ct_model_free(model);
