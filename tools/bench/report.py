@@ -287,6 +287,13 @@ def main():
     print("\nWhat each row answers:\n")
     for prefix, what, target in TARGETS:
         print(f"- `{prefix}`: {what} (target {target}).")
+    print("\n## Measured elsewhere\n")
+    print("Figures that need their own set-up, each with the machine and commit it came from:\n")
+    print("- the tablet app's frame times during a model update (scripted `update_timed`, Xvfb + Mesa): "
+          "docs/TABLET_APP.md;")
+    print("- the update's cost against a rebuild in instructions, and the memory its kept factors take: "
+          "docs/MODEL_QUALITY.md (\"Updates\");")
+    print("- the arm64 build and test times under qemu, cold and warm: docs/ARM.md.")
 
 
 if __name__ == "__main__":
