@@ -363,14 +363,10 @@ Status ProjectStore::save_georef(int64_t sketch_id, const Georef& georef, const 
     return tx.commit();
 }
 
-Result<std::optional<Georef>> ProjectStore::georef(int64_t sketch_id)
+// The placement's columns, as both georefs and georef_drafts keep them first
+// (station_id, kind, fit, azimuth_deg, plunge_deg, face_distance, width, height).
+static Georef georef_columns(const SqliteStatement& stmt)
 {
-    CT_ASSIGN_OR_RETURN(SqliteStatement stmt,
-                        db_.prepare("SELECT station_id, kind, fit, azimuth_deg, plunge_deg, face_distance, width, "
-                                    "height FROM georefs WHERE sketch_id = ?"));
-    stmt.bind(1, sketch_id);
-    CT_ASSIGN_OR_RETURN(const bool row, stmt.step());
-    if (!row) return std::optional<Georef>();
     Georef g;
     g.station_id = stmt.column_int(0);
     g.kind = stmt.column_text(1);
@@ -380,7 +376,18 @@ Result<std::optional<Georef>> ProjectStore::georef(int64_t sketch_id)
     g.face_distance = stmt.column_double(5);
     g.width = stmt.column_double(6);
     g.height = stmt.column_double(7);
-    return std::optional<Georef>(g);
+    return g;
+}
+
+Result<std::optional<Georef>> ProjectStore::georef(int64_t sketch_id)
+{
+    CT_ASSIGN_OR_RETURN(SqliteStatement stmt,
+                        db_.prepare("SELECT station_id, kind, fit, azimuth_deg, plunge_deg, face_distance, width, "
+                                    "height FROM georefs WHERE sketch_id = ?"));
+    stmt.bind(1, sketch_id);
+    CT_ASSIGN_OR_RETURN(const bool row, stmt.step());
+    if (!row) return std::optional<Georef>();
+    return std::optional<Georef>(georef_columns(stmt));
 }
 
 Result<std::vector<ControlPoint>> ProjectStore::control_points(int64_t sketch_id)
@@ -420,15 +427,7 @@ Result<std::optional<GeorefDraft>> ProjectStore::georef_draft(int64_t sketch_id)
     CT_ASSIGN_OR_RETURN(const bool row, stmt.step());
     if (!row) return std::optional<GeorefDraft>();
     GeorefDraft draft;
-    Georef& g = draft.georef;
-    g.station_id = stmt.column_int(0);
-    g.kind = stmt.column_text(1);
-    g.fit = stmt.column_text(2);
-    g.azimuth_deg = stmt.column_double(3);
-    g.plunge_deg = stmt.column_double(4);
-    g.face_distance = stmt.column_double(5);
-    g.width = stmt.column_double(6);
-    g.height = stmt.column_double(7);
+    draft.georef = georef_columns(stmt);
     const std::vector<double> points = stmt.column_doubles(8);
     if (points.size() % 5 != 0) return Status::error(Errc::parse, "sketch " + std::to_string(sketch_id) +
                                                                        ": the saved control points are damaged");
