@@ -138,8 +138,15 @@ CT_API int ct_model_add_pins_csv(ct_model *model, const char *path);
  * fraction in 0..1. Return non-zero to go on, 0 to cancel (CT_ECANCELLED). */
 typedef int (*ct_progress_fn)(void *user, const char *stage, double fraction);
 
-/* Estimates normals and rebuilds the orebody surface. progress may be NULL.
- * On failure or cancellation the previous result is kept. */
+/* Estimates normals and brings the orebody surface up to date. progress may be NULL.
+ * On failure or cancellation the previous result is kept.
+ * The model keeps its implicit function between updates: normals are estimated
+ * again for every polyline (a new line or pin can turn old ones), and only where
+ * the interpolation constraints changed is the function solved again. The result
+ * equals that of a new model given the same polylines and pins (to 1e-6 of the
+ * function's values); when new data moves the model's frame (its origin, sample
+ * spacing and offset, rounded so that data added within the body leaves them be),
+ * the update solves afresh. ct_model_stats tells which it did. */
 CT_API int ct_model_update(ct_model *model, ct_progress_fn progress, void *user);
 
 typedef struct ct_model_stats {
@@ -152,9 +159,18 @@ typedef struct ct_model_stats {
     int32_t constraints;     /* interpolation constraints of the implicit model */
     double cell_size;        /* metres */
     double seconds_normals, seconds_solve, seconds_mesh, seconds_remesh;
+    /* Added after the first release (not written for a caller whose struct_size
+     * ends before them): how the last update solved the implicit function. */
+    int32_t update_incremental;  /* 1: the previous solution was updated in place; 0: solved afresh */
+    int32_t constraints_added;   /* constraints new to this update (all of them when solved afresh) */
+    int32_t constraints_removed; /* constraints of the previous solution this update dropped or changed */
+    int32_t cells;               /* local systems of the partition of unity (0: one dense system) */
+    int32_t cells_solved;        /* of those, solved by this update: afresh ... */
+    int32_t cells_bordered;      /* ... or (counted in cells_solved too) by bordering a kept factor */
+    int32_t cells_reused;        /* kept from the previous solution unchanged */
 } ct_model_stats;
 
-#define CT_MODEL_STATS_INIT { sizeof(ct_model_stats), 0, 0, 0, 0, 0, 0, 0.0, 0.0, 0.0, 0.0, 0.0 }
+#define CT_MODEL_STATS_INIT { sizeof(ct_model_stats), 0, 0, 0, 0, 0, 0, 0.0, 0.0, 0.0, 0.0, 0.0, 0, 0, 0, 0, 0, 0, 0 }
 
 /* CT_EINVAL if the model was never updated. Set stats->struct_size first. */
 CT_API int ct_model_stats_get(const ct_model *model, ct_model_stats *stats);
@@ -194,6 +210,14 @@ CT_API int ct_model_suggested_pins(const ct_model *model, ct_pin_suggestion *sug
 /* A copy of the current surface (outward triangles, shared vertices); the
  * caller frees it with ct_mesh_free. CT_EINVAL if never updated. */
 CT_API int ct_model_mesh(const ct_model *model, ct_mesh **out);
+
+/* The implicit function of the last successful update at `count` points, vertex
+ * i at (xyz + i * stride), three doubles (stride 0 means 3), into values[0 .. count):
+ * metres, < 0 inside the body, > 0 outside, 0 on the surface the mesh follows.
+ * Coordinates must be finite. CT_EINVAL if never updated, or if the last update
+ * failed after its solve (cancelled while meshing): update again. Added after the
+ * first release. */
+CT_API int ct_model_values(const ct_model *model, const double *xyz, size_t count, size_t stride, double *values);
 
 /* ------------------------------------------------------------------------
  * Meshes.

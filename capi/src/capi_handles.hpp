@@ -17,6 +17,11 @@ struct ct_model {
     // queries describe these, whatever was edited since).
     std::optional<contour::ModelPipelineResult> result;
     std::vector<contour::Polyline3> result_polylines;
+    // The implicit function, kept so that the next update solves only what changed.
+    std::optional<contour::RbfModel> field;
+    // false once an update has changed the field but failed before it committed (while meshing):
+    // the field is then newer than `result`.
+    bool field_is_result = false;
 };
 
 struct ct_mesh {

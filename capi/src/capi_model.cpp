@@ -6,8 +6,10 @@
 #include "contour/io/normals_csv.hpp"
 #include "contour/io/pins_csv.hpp"
 #include "contour/io/polyline_csv.hpp"
+#include "contour/normals/network_bounds.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <new>
@@ -46,6 +48,8 @@ Status to_pipeline_options(const ct_model_options& in, contour::ModelPipelineOpt
     out.cell_fraction = in.cell_fraction;
     out.simplify_error_fraction = in.simplify_error_fraction;
     out.model.solve.threads = static_cast<unsigned>(in.threads);
+    // The model is kept and updated: its frame must be the one a new model of the same data gets.
+    out.model.constraints.stable_frame = true;
     return Status::success();
 }
 
@@ -92,6 +96,92 @@ Status need_result(const ct_model* model)
     if (!model->result) return invalid("the model has not been updated yet: call ct_model_update first");
     return Status::success();
 }
+
+using StageProgress = std::function<bool(const char* stage, double fraction)>;
+
+double seconds_since(std::chrono::steady_clock::time_point start)
+{
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+Status cancelled(const char* stage) { return Status::error(Errc::cancelled, std::string("cancelled during ") + stage); }
+
+bool same_frame(const contour::ModelFrame& a, const contour::ModelFrame& b)
+{
+    return a.origin == b.origin && a.scale == b.scale && a.spacing == b.spacing && a.offset == b.offset &&
+           a.merge_radius == b.merge_radius && a.coarsest_cell == b.coarsest_cell;
+}
+
+// In place while the data gives the kept field's frame (only the changed constraints are solved
+// again), else afresh in the new frame: either way what a new model of this data would solve.
+Status solve_field(ct_model& m, const std::vector<contour::OrientedPolyline>& oriented,
+                   const contour::ProgressFn& progress)
+{
+    contour::ModelOptions options = m.options.model;
+    CT_ASSIGN_OR_RETURN(contour::ModelFrame frame, contour::make_model_frame(oriented, options.constraints));
+    if (m.field && same_frame(m.field->frame(), frame)) {
+        CT_RETURN_IF_ERROR(m.field->replace_polylines(oriented, progress));
+        m.field_is_result = false;
+        return Status::success();
+    }
+    options.frame = frame;
+    options.solve.progress = progress;
+    CT_ASSIGN_OR_RETURN(contour::RbfModel fresh, contour::RbfModel::build(oriented, options));
+    m.field = std::move(fresh);
+    m.field_is_result = false;
+    return Status::success();
+}
+
+// The stages of run_model_pipeline, with the field kept in `m` instead of built and dropped.
+contour::Result<contour::ModelPipelineResult> update_model(ct_model& m, const StageProgress& progress)
+{
+    const auto go_on = [&](const char* stage, double fraction) { return !progress || progress(stage, fraction); };
+    const auto stage_progress = [&](const char* stage) {
+        return progress ? contour::ProgressFn([&progress, stage](double f) { return progress(stage, f); })
+                        : contour::ProgressFn();
+    };
+    contour::ModelPipelineResult out;
+
+    auto start = std::chrono::steady_clock::now();
+    if (!go_on("normals", 0.0)) return cancelled("normals");
+    CT_ASSIGN_OR_RETURN(contour::NormalEstimator estimator,
+                        contour::NormalEstimator::create(m.polylines, m.options.normals));
+    for (const contour::SegmentPin& pin : m.pins) CT_RETURN_IF_ERROR(estimator.pin(pin));
+    out.normals = estimator.result();
+    out.seconds.normals = seconds_since(start);
+    if (!go_on("normals", 1.0)) return cancelled("normals");
+
+    start = std::chrono::steady_clock::now();
+    CT_RETURN_IF_ERROR(solve_field(m, contour::oriented_polylines(m.polylines, out.normals), stage_progress("solve")));
+    out.model = m.field->stats();
+    out.seconds.solve = seconds_since(start);
+
+    start = std::chrono::steady_clock::now();
+    out.cell_size = m.options.cell_size > 0.0 ? m.options.cell_size
+                                              : m.options.cell_fraction * contour::polyline_diagonal(m.polylines);
+    contour::MarchingCubesOptions mc;
+    mc.cell_size = out.cell_size;
+    mc.progress = stage_progress("mesh");
+    CT_ASSIGN_OR_RETURN(contour::Mesh raw, contour::marching_cubes(*m.field, mc, &out.isosurface));
+    out.seconds.mesh = seconds_since(start);
+    if (raw.empty()) return Status::error(Errc::degenerate, "the model encloses no volume inside its bounds");
+
+    start = std::chrono::steady_clock::now();
+    if (!go_on("remesh", 0.0)) return cancelled("remesh");
+    if (m.options.simplify_error_fraction > 0.0) {
+        contour::RemeshOptions remesh;
+        remesh.simplify.max_error = m.options.simplify_error_fraction * out.cell_size;
+        remesh.simplify.threads = m.options.model.solve.threads;
+        CT_ASSIGN_OR_RETURN(out.mesh, contour::remesh(raw, remesh, &out.simplify));
+    } else {
+        out.mesh = std::move(raw);
+    }
+    out.seconds.remesh = seconds_since(start);
+    if (!go_on("remesh", 1.0)) return cancelled("remesh");
+    return out;
+}
+
+int32_t clamp_count(size_t n) { return static_cast<int32_t>(std::min<size_t>(n, INT32_MAX)); }
 
 // Copies `n` items into a caller's buffer of `capacity`, always telling the count.
 template <class Fill>
@@ -253,13 +343,14 @@ int ct_model_update(ct_model* model, ct_progress_fn progress, void* user)
 {
     if (model == nullptr) return report(invalid("model is NULL"));
     if (model->polylines.empty()) return report(invalid("the model has no polylines"));
-    contour::ModelPipelineOptions options = model->options;
+    StageProgress stages;
     if (progress != nullptr)
-        options.progress = [progress, user](const char* stage, double fraction) { return progress(user, stage, fraction) != 0; };
-    auto result = contour::run_model_pipeline(model->polylines, model->pins, options);
+        stages = [progress, user](const char* stage, double fraction) { return progress(user, stage, fraction) != 0; };
+    auto result = update_model(*model, stages);
     if (!result.ok()) return report(result.status());
     model->result = std::move(result).value();
     model->result_polylines = model->polylines;
+    model->field_is_result = true;
     return report(Status::success());
 }
 
@@ -274,12 +365,20 @@ int ct_model_stats_get(const ct_model* model, ct_model_stats* stats)
     s.pieces = r.normals.stats.pieces;
     s.components = r.normals.stats.components;
     s.pinned_segments = r.normals.stats.pinned_segments;
-    s.constraints = static_cast<int32_t>(std::min<size_t>(r.model.constraints, INT32_MAX));
+    s.constraints = clamp_count(r.model.constraints);
     s.cell_size = r.cell_size;
     s.seconds_normals = r.seconds.normals;
     s.seconds_solve = r.seconds.solve;
     s.seconds_mesh = r.seconds.mesh;
     s.seconds_remesh = r.seconds.remesh;
+    const contour::UpdateStats& u = r.model.last_update;
+    s.update_incremental = u.incremental ? 1 : 0;
+    s.constraints_added = clamp_count(u.constraints_added);
+    s.constraints_removed = clamp_count(u.constraints_removed);
+    s.cells = clamp_count(r.model.cells);
+    s.cells_solved = clamp_count(u.cells_solved);
+    s.cells_bordered = clamp_count(u.cells_bordered);
+    s.cells_reused = clamp_count(u.cells_reused);
     return report(contour::capi::write_versioned(s, stats, "stats"));
 }
 
@@ -342,6 +441,36 @@ int ct_model_mesh(const ct_model* model, ct_mesh** out)
     if (mesh == nullptr) return report(Status::error(Errc::out_of_memory, "no memory for a mesh"));
     mesh->mesh = model->result->mesh;
     *out = mesh;
+    return report(Status::success());
+}
+
+int ct_model_values(const ct_model* model, const double* xyz, size_t count, size_t stride, double* values)
+{
+    const Status ready = need_result(model);
+    if (!ready.ok()) return report(ready);
+    if (!model->field_is_result)
+        return report(invalid("the last update failed after its solve: call ct_model_update again"));
+    if (count == 0) return report(Status::success());
+    if (xyz == nullptr || values == nullptr) return report(invalid("xyz and values must not be NULL"));
+    if (stride == 0) stride = 3;
+    if (stride < 3) return report(invalid("stride must be 0 or at least 3 doubles"));
+    if (stride > std::numeric_limits<size_t>::max() / count)
+        return report(invalid("count * stride overflows"));
+    for (size_t i = 0; i < count; ++i)
+        for (size_t k = 0; k < 3; ++k)
+            if (!std::isfinite(xyz[i * stride + k]))
+                return report(invalid("point " + std::to_string(i) + " has a non-finite coordinate"));
+    // In chunks: a caller's count never decides how much is allocated.
+    constexpr size_t kChunk = size_t{1} << 14;
+    std::vector<contour::Vec3> points;
+    points.reserve(std::min(count, kChunk));
+    for (size_t start = 0; start < count; start += kChunk) {
+        const size_t n = std::min(kChunk, count - start);
+        points.clear();
+        for (size_t i = start; i < start + n; ++i)
+            points.emplace_back(xyz[i * stride], xyz[i * stride + 1], xyz[i * stride + 2]);
+        model->field->values(points, std::span<double>(values + start, n));
+    }
     return report(Status::success());
 }
 

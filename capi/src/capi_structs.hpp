@@ -19,6 +19,8 @@ inline constexpr size_t kFirstSize = sizeof(T);
 // Structs that grew since: the size of their first published version.
 template <>
 inline constexpr size_t kFirstSize<ct_model_options> = offsetof(ct_model_options, threads);
+template <>
+inline constexpr size_t kFirstSize<ct_model_stats> = offsetof(ct_model_stats, update_incremental);
 
 // Reads a caller's input struct over the defaults.
 template <class T>

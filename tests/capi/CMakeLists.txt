@@ -19,6 +19,7 @@ contour_add_gtest(capi_model_tests PREFIX capi.
   SOURCES
     georef_residuals_test.cpp
     model_api_test.cpp
+    model_update_test.cpp
     sketch_api_test.cpp
     ../normals/ellipsoid_sections.cpp
   LIBS contour_capi contour_core)

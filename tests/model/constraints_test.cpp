@@ -62,6 +62,44 @@ TEST(Constraints, FrameIsCentredAndScaledFromTheData)
     EXPECT_LT((frame->to_world(frame->to_local(p)) - p).norm(), 1e-8);
 }
 
+bool same_frame(const ModelFrame& a, const ModelFrame& b)
+{
+    return a.origin == b.origin && a.scale == b.scale && a.spacing == b.spacing && a.offset == b.offset &&
+           a.merge_radius == b.merge_radius && a.coarsest_cell == b.coarsest_cell;
+}
+
+TEST(Constraints, AStableFrameStaysWhileDataArrivesWithinTheBody)
+{
+    const testing::Ellipsoid body{Vec3(520000, 6700000, 1000), Vec3(75, 25, 12)};
+    const auto all = testing::mine_sections(body, 12, 15, 120);
+    // Without the cross-cut 7.5 m east of the centre: the levels still span the same box.
+    std::vector<OrientedPolyline> fewer;
+    for (const OrientedPolyline& s : all)
+        if (std::abs(s.line.points.front().x() - (body.centre.x() + 7.5)) > 1e-6) fewer.push_back(s);
+    ASSERT_EQ(fewer.size() + 1, all.size());
+
+    ConstraintOptions stable;
+    stable.stable_frame = true;
+    auto frame = make_model_frame(all, stable);
+    auto before = make_model_frame(fewer, stable);
+    ASSERT_TRUE(frame.ok() && before.ok());
+    EXPECT_TRUE(same_frame(*frame, *before));
+    // The centroid frame moves with the data.
+    EXPECT_FALSE(same_frame(*make_model_frame(all, {}), *make_model_frame(fewer, {})));
+
+    // Within 9 % of the fractions of the true diagonal; local coordinates stay small.
+    Eigen::AlignedBox3d box;
+    for (const auto& s : all)
+        for (const Vec3& p : s.line.points) box.extend(p);
+    const double diagonal = box.diagonal().norm();
+    EXPECT_NEAR(frame->spacing / (diagonal / 100), 1, 0.091);
+    EXPECT_NEAR(frame->offset / (diagonal / 600), 1, 0.091);
+    EXPECT_NEAR(frame->scale * frame->spacing, 2.0 / 100, 1e-15);
+    EXPECT_LE((frame->origin - box.center()).cwiseAbs().maxCoeff(), 0.25 * 2 / frame->scale);
+    for (const auto& s : all)
+        for (const Vec3& p : s.line.points) ASSERT_LT(frame->to_local(p).norm(), 2.5);
+}
+
 TEST(Constraints, ExplicitDistancesOverrideTheFractions)
 {
     ConstraintOptions options;

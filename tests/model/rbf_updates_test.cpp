@@ -98,6 +98,38 @@ TEST_P(RbfUpdates, RemovingAPolylineEqualsARebuild)
     EXPECT_LT(relative_difference(*model, rebuild(*model, GetParam())), 1e-6);
 }
 
+TEST_P(RbfUpdates, ReplacingThePolylinesEqualsARebuild)
+{
+    const auto sections = testing::mine_sections(kMineBody, 12, 15, 160);
+    const std::span<const OrientedPolyline> all(sections);
+    auto model = RbfModel::build(all.first(sections.size() - 1), options_for(GetParam()));
+    ASSERT_TRUE(model.ok()) << model.status().to_string();
+    // At once: one polyline gone, one new, one with new normals (a re-estimation after an edit).
+    std::vector<OrientedPolyline> next(sections.begin(), sections.end());
+    next.erase(next.begin() + 2);
+    for (Vec3& n : next[5].normals) n = (n + Vec3(0.2, 0, 0.1)).normalized();
+    ASSERT_TRUE(model->replace_polylines(next).ok());
+    const UpdateStats& update = model->stats().last_update;
+    EXPECT_TRUE(update.incremental);
+    EXPECT_GT(update.constraints_added, 0u);
+    EXPECT_GT(update.constraints_removed, 0u);
+    if (GetParam() == RbfSolver::partition_of_unity) {
+        EXPECT_GT(update.cells_reused, 0u);
+    }
+    ASSERT_EQ(model->polylines().size(), next.size());
+    EXPECT_EQ(model->polylines()[5].normals, next[5].normals);
+
+    EXPECT_LT(relative_difference(*model, rebuild(*model, GetParam())), 1e-6);
+
+    // Bad input leaves the model as it was.
+    std::vector<OrientedPolyline> twice = next;
+    twice.push_back(next.front());
+    const double probe = model->value(kMineBody.centre);
+    EXPECT_EQ(model->replace_polylines(twice).code(), Errc::invalid_argument);
+    EXPECT_EQ(model->value(kMineBody.centre), probe);
+    EXPECT_EQ(model->polylines().size(), next.size());
+}
+
 TEST_P(RbfUpdates, ACancelledUpdateLeavesTheModelUnchanged)
 {
     const auto sections = testing::mine_sections(kMineBody, 12, 15, 160);

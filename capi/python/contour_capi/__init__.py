@@ -44,7 +44,10 @@ class _ModelStats(ctypes.Structure):
     _fields_ = [("struct_size", ctypes.c_uint32), ("polylines", ctypes.c_int32), ("nodes", ctypes.c_int32),
                 ("pieces", ctypes.c_int32), ("components", ctypes.c_int32), ("pinned_segments", ctypes.c_int32),
                 ("constraints", ctypes.c_int32), ("cell_size", ctypes.c_double), ("seconds_normals", ctypes.c_double),
-                ("seconds_solve", ctypes.c_double), ("seconds_mesh", ctypes.c_double), ("seconds_remesh", ctypes.c_double)]
+                ("seconds_solve", ctypes.c_double), ("seconds_mesh", ctypes.c_double), ("seconds_remesh", ctypes.c_double),
+                ("update_incremental", ctypes.c_int32), ("constraints_added", ctypes.c_int32),
+                ("constraints_removed", ctypes.c_int32), ("cells", ctypes.c_int32), ("cells_solved", ctypes.c_int32),
+                ("cells_bordered", ctypes.c_int32), ("cells_reused", ctypes.c_int32)]
 
 
 class _Node(ctypes.Structure):
@@ -102,6 +105,7 @@ def _declare(lib):
         "ct_model_nodes": (i, [p, ctypes.POINTER(_Node), sz, psz]),
         "ct_model_suggested_pins": (i, [p, ctypes.POINTER(_PinSuggestion), sz, psz]),
         "ct_model_mesh": (i, [p, ctypes.POINTER(p)]),
+        "ct_model_values": (i, [p, ctypes.POINTER(dbl), sz, sz, ctypes.POINTER(dbl)]),
         "ct_mesh_free": (None, [p]), "ct_mesh_counts": (i, [p, psz, psz]),
         "ct_mesh_vertices": (i, [p, ctypes.POINTER(dbl), sz]),
         "ct_mesh_triangles": (i, [p, ctypes.POINTER(ctypes.c_uint32), sz]),
@@ -369,8 +373,9 @@ class Model:
         _check(_lib().ct_model_add_pins_csv(self._handle, os.fsencode(path)))
 
     def update(self, progress=None):
-        """Rebuilds normals and surface. progress(stage, fraction) returning False cancels
-        (ContourError with code ECANCELLED); an exception in it cancels too and is re-raised."""
+        """Estimates normals again and updates the surface, solving only what changed (stats() says
+        what it did). progress(stage, fraction) returning False cancels (ContourError with code
+        ECANCELLED); an exception in it cancels too and is re-raised."""
         raised = []
 
         def trampoline(_user, stage, fraction):
@@ -417,6 +422,16 @@ class Model:
                     "settled_length": s.settled_length, "score": s.score}
         return _read_counted(lambda b, c, n: _lib().ct_model_suggested_pins(self._handle, b, c, n), _PinSuggestion,
                              convert)
+
+    def values(self, points):
+        """The implicit function at [(x, y, z), ...]: metres, < 0 inside, > 0 outside."""
+        flat = [float(c) for p in points for c in p]
+        if len(flat) != 3 * len(points):
+            raise ValueError("every point needs three coordinates")
+        buffer = (ctypes.c_double * max(len(flat), 1))(*flat)
+        out = (ctypes.c_double * max(len(points), 1))()
+        _check(_lib().ct_model_values(self._handle, buffer, len(points), 0, out))
+        return list(out[:len(points)])
 
     def mesh(self):
         handle = ctypes.c_void_p()

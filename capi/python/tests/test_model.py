@@ -123,6 +123,35 @@ class ModelTest(unittest.TestCase):
             with self.assertRaises(ct.ContourError):
                 model.vertex_normals(3)
 
+    def test_an_update_solves_only_what_changed_and_equals_a_new_model(self):
+        model, sections = lens_model()
+        with model:
+            model.remove_polyline(3)  # the cross-cut at +20 m comes later
+            model.update()
+            model.add_polyline(3, sections[3], closed=True)
+            model.update()
+            stats = model.stats()
+            self.assertEqual(stats["update_incremental"], 1)
+            self.assertGreater(stats["constraints_added"], 0)
+            self.assertGreater(stats["cells_reused"], 0)
+            self.assertLess(stats["cells_solved"], stats["cells"])
+            probes = []
+            for points in sections.values():
+                for p in points[::4]:
+                    n = outward(p)
+                    probes += [tuple(c + d * k for c, k in zip(p, n)) for d in (-2.0, 0.0, 2.0)]
+            updated = model.values(probes)
+        fresh = ct.Model(cell_fraction=1.0 / 50.0)
+        with fresh:
+            for polyline_id in [k for k in sections if k != 3] + [3]:  # the same order
+                fresh.add_polyline(polyline_id, sections[polyline_id], closed=True)
+            fresh.update()
+            self.assertEqual(fresh.stats()["update_incremental"], 0)
+            rebuilt = fresh.values(probes)
+        scale = max(abs(f) for f in rebuilt)
+        self.assertGreater(scale, 1.0)
+        self.assertLess(max(abs(a - b) for a, b in zip(updated, rebuilt)) / scale, 1e-6)
+
 
 if __name__ == "__main__":
     unittest.main()

@@ -155,11 +155,19 @@ Result<ModelFrame> make_model_frame(std::span<const OrientedPolyline> polylines,
             sum += p - reference;
             ++count;
         }
-    const double diagonal = box.diagonal().norm();
+    double diagonal = box.diagonal().norm();
     if (!(diagonal > 0)) return Status::error(Errc::degenerate, "all polyline vertices coincide");
 
     ModelFrame frame;
     frame.origin = reference + sum / static_cast<double>(count);
+    if (options.stable_frame) {
+        // Spacing and eps stay within 9 % of the tuned fractions of the true diagonal; the origin
+        // lies within a quarter of the rounded diagonal of the box's centre on each axis.
+        diagonal = std::exp2(std::round(4 * std::log2(diagonal)) / 4);
+        const double step = diagonal / 2;
+        const Vec3 centre = reference + box.center();
+        frame.origin = (centre / step).array().round().matrix() * step;
+    }
     frame.scale = options.normalize_scale ? 2 / diagonal : 1;
     frame.spacing = options.spacing > 0 ? options.spacing : options.spacing_fraction * diagonal;
     frame.offset = options.offset > 0 ? options.offset : options.offset_fraction * diagonal;

@@ -305,6 +305,11 @@ Status RbfModel::remove_polyline(int64_t polyline_id, const ProgressFn& progress
     return solve(std::move(next), true, progress ? &progress : nullptr);
 }
 
+Status RbfModel::replace_polylines(std::span<const OrientedPolyline> polylines, const ProgressFn& progress)
+{
+    return solve({polylines.begin(), polylines.end()}, true, progress ? &progress : nullptr);
+}
+
 double RbfModel::value(const Vec3& point) const
 {
     const Vec3 local = state_->frame.to_local(point);

@@ -34,6 +34,10 @@ struct ConstraintOptions {
     double merge_fraction = 0.5;
     // Scale local coordinates so that the data's diagonal is 2: better conditioned kernel matrices.
     bool normalize_scale = true;
+    // Round the frame so that data added within the body leaves it unchanged: the diagonal the
+    // fractions apply to goes to the nearest quarter octave, the origin to a lattice of half that
+    // diagonal. What a model kept and updated in place needs to equal a fresh build of the same data.
+    bool stable_frame = false;
 };
 
 // Where a model works: local = (world - origin) * scale. Resolved once when a model is created and
@@ -89,7 +93,8 @@ inline constexpr size_t kMaxConstraintSamples = 2'000'000;
 // Every vertex and normal finite, every normal non-zero, one normal per vertex, ids unique.
 Status validate_oriented_polylines(std::span<const OrientedPolyline> polylines);
 
-// The frame for new data: origin at the vertices' centroid, distances resolved from the options.
+// The frame for new data: origin at the vertices' centroid (options.stable_frame: rounded as said
+// there), distances resolved from the options.
 Result<ModelFrame> make_model_frame(std::span<const OrientedPolyline> polylines, const ConstraintOptions& options);
 
 // Deterministic in the order of `polylines`: appending polylines never changes the samples of earlier

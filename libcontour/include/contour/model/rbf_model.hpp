@@ -72,6 +72,10 @@ public:
     // New per-vertex normals for one polyline (a pin changed, the normals were re-estimated).
     Status set_normals(int64_t polyline_id, std::span<const Vec3> normals, const ProgressFn& progress = {});
     Status remove_polyline(int64_t polyline_id, const ProgressFn& progress = {});
+    // All of the above at once: the model's polylines become these (new ids added, missing ones
+    // removed, the others with their vertices and normals as given), solved again only where their
+    // constraints changed. What a caller that re-estimates every normal after an edit needs.
+    Status replace_polylines(std::span<const OrientedPolyline> polylines, const ProgressFn& progress = {});
 
     // Thread-safe: evaluation reads only.
     double value(const Vec3& point) const override;
