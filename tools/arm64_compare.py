@@ -1,12 +1,13 @@
 #!/usr/bin/env python3
-"""Compare one `contour model` run of the x86-64 and the arm64 build (docs/ARM.md).
+"""Compare one model of the x86-64 and the arm64 build (docs/ARM.md).
 
     arm64_compare.py X86_DIR ARM64_DIR
 
-Each folder holds what `contour model` wrote for the same input: the normals
-(normals.csv), the mesh (mesh.obj) and its summary (standard output, in
-summary.txt). Exits 1 when a check fails:
+Each folder holds what one build wrote for the same input, and is compared by
+what it holds (the other folder must hold the same files); exits 1 when a check
+fails, 2 when there is nothing to compare.
 
+`contour model` (summary.txt: its standard output; normals.csv; mesh.obj):
 - equal: every input vertex and its normal, bit for bit (our own arithmetic,
   with no fused multiply-add on either machine); the model's counts of nodes,
   pieces and constraints, and the cell;
@@ -17,9 +18,19 @@ summary.txt). Exits 1 when a check fails:
   marching-cubes mesh, and the two marching-cubes meshes agree to about 1e-11
   of the diagonal; how meshoptimizer collapses edges within that error differs
   between the two machines (docs/ARM.md).
+
+`model_probe` (model.txt, constraints.csv, field.csv):
+- equal, bit for bit: the model's frame and statistics but its condition
+  estimate, and every constraint (key, position, value);
+- equal, bit for bit: the probe points;
+- within FIELD_TOLERANCE times |f| + eps (eps: the off-surface constraints'
+  distance) of each other: the field at every probe point. Eigen's arm64
+  kernels fuse multiply-adds and block products differently, so the solve
+  rounds differently, by up to the system's condition number times that.
 """
 import csv
 import math
+import os
 import re
 import sys
 from collections import defaultdict
@@ -27,6 +38,10 @@ from collections import defaultdict
 # ModelPipelineOptions::simplify_error_fraction: the remeshed surface is within this fraction
 # of the cell of the marching-cubes one.
 SIMPLIFY_ERROR_FRACTION = 0.25
+# The field on the two machines differs by at most this fraction of |f| + eps (eps: the
+# off-surface constraints' distance, so that values near zero are not held to zero).
+# Measured: 6e-8 with the dense solver, 1e-10 with the partition of unity (docs/ARM.md).
+FIELD_TOLERANCE = 1e-6
 SUMMARY = re.compile(r"model: (\d+) polylines, (\d+) nodes, (\d+) pieces, (\d+) pinned segments; "
                      r"(\d+) constraints; (\d+) triangles \(cell (\S+) m\)")
 
@@ -132,7 +147,7 @@ def farthest_vertex(from_vertices, to_vertices, to_faces, reach):
     return farthest
 
 
-def main(x86_dir, arm_dir):
+def compare_contour_model(x86_dir, arm_dir):
     ok = True
     x86_counts, x86_cell = read_summary(f"{x86_dir}/summary.txt")
     arm_counts, arm_cell = read_summary(f"{arm_dir}/summary.txt")
@@ -161,6 +176,67 @@ def main(x86_dir, arm_dir):
     print(f"mesh: farthest vertex from the other mesh {distance:.3g} m (tolerance {tolerance:.3g} m:"
           f" twice the remeshing error)")
     ok &= distance <= tolerance
+    return ok
+
+
+def read_model_stats(path):
+    with open(path) as f:
+        return dict(line.split(" ", 1) for line in f.read().splitlines())
+
+
+def read_rows(path):
+    with open(path, newline="") as f:
+        return list(csv.reader(f))
+
+
+def compare_probe(x86_dir, arm_dir):
+    ok = True
+    x86_stats = read_model_stats(f"{x86_dir}/model.txt")
+    arm_stats = read_model_stats(f"{arm_dir}/model.txt")
+    # The condition estimate comes from the factor itself: it rounds as the solve does.
+    exact = {key: value for key, value in x86_stats.items() if key != "rcond"}
+    differing_stats = sorted(key for key in exact if arm_stats.get(key) != exact[key])
+    print(f"model_probe: {x86_stats['solver']}, {x86_stats['constraints']} constraints, rcond {x86_stats['rcond']}"
+          f" on x86-64, {arm_stats.get('rcond')} on arm64; differing: {differing_stats or 'none'} (all but rcond"
+          " must be equal)")
+    ok &= not differing_stats and x86_stats.keys() == arm_stats.keys()
+
+    x86_constraints = read_rows(f"{x86_dir}/constraints.csv")
+    arm_constraints = read_rows(f"{arm_dir}/constraints.csv")
+    differing = sum(a != b for a, b in zip(x86_constraints, arm_constraints))
+    print(f"constraints: {len(x86_constraints) - 1} on x86-64, {len(arm_constraints) - 1} on arm64, {differing} differ"
+          " (all must be equal)")
+    ok &= len(x86_constraints) == len(arm_constraints) and differing == 0
+
+    x86_field = read_rows(f"{x86_dir}/field.csv")[1:]
+    arm_field = read_rows(f"{arm_dir}/field.csv")[1:]
+    moved = sum(a[:3] != b[:3] for a, b in zip(x86_field, arm_field))
+    ok &= len(x86_field) == len(arm_field) and moved == 0
+    eps = float(x86_stats["offset"])
+    differences = [abs(float(a[3]) - float(b[3])) for a, b in zip(x86_field, arm_field)]
+    relative = [d / (abs(float(a[3])) + eps) for d, a in zip(differences, x86_field)]
+    grid = int(x86_stats["grid_points"])
+    equal = sum(d == 0 for d in differences)
+    print(f"field: {len(x86_field)} probe points ({grid} on a grid, {len(x86_field) - grid} at the constraints),"
+          f" {moved} placed differently, {equal} values equal; largest difference on the grid"
+          f" {max(differences[:grid], default=0):.3g} m, at the constraints {max(differences[grid:], default=0):.3g} m;"
+          f" largest |difference| / (|f| + eps) {max(relative, default=0):.3g} (tolerance {FIELD_TOLERANCE:g},"
+          f" eps {eps:.3g} m)")
+    ok &= bool(relative) and max(relative) <= FIELD_TOLERANCE
+    return ok
+
+
+def main(x86_dir, arm_dir):
+    parts = [(name, compare) for name, marker, compare in (("contour model", "summary.txt", compare_contour_model),
+                                                           ("model_probe", "model.txt", compare_probe))
+             if os.path.exists(f"{x86_dir}/{marker}")]
+    if not parts:
+        print(f"{x86_dir}: neither summary.txt (contour model) nor model.txt (model_probe)", file=sys.stderr)
+        return 2
+    ok = True
+    for name, compare in parts:
+        print(f"== {name}: {x86_dir} against {arm_dir}")
+        ok &= compare(x86_dir, arm_dir)
     print("arm64 and x86-64 agree" if ok else "arm64 and x86-64 DIFFER beyond the tolerances")
     return 0 if ok else 1
 

@@ -3,7 +3,7 @@
 # (issue 11; docs/ARM.md). Debian 12 (bookworm), as root for the installs.
 #
 #   bash tools/build_arm64.sh          install, build everything, run the core and C ABI tests,
-#                                      compare one model with the x86-64 build
+#                                      compare models with the x86-64 build
 #   bash tools/build_arm64.sh ci       the CI subset: build and run the tests of CI_PREFIXES only
 #   bash tools/build_arm64.sh sysroot  install the host tools and make the arm64 sysroot only
 #
@@ -36,7 +36,7 @@ CI_EXCLUDED='^model\.(RbfModel|RbfUpdates|Solvers/RbfUpdates|Solvers/RbfModelVar
 EXCLUDED='^capi\.(python_binding|example_model_from_sections|abi_matches_baseline)$'
 EXCLUDED+='|^georef\.GeorefCommand\.|^vectorize\.(VectorizeCommand|SketchsimWrite)\.|^capture\.CaptureCommand\.'
 
-say() { printf '== arm64: %s\n' "$*"; }
+say() { printf '== arm64: %s (%s s)\n' "$*" "$SECONDS"; }
 fail() { printf 'build_arm64: %s\n' "$*" >&2; exit 1; }
 
 # packages KIND: the packages of one kind in the list.
@@ -140,27 +140,39 @@ run_tests() {
         --tests-regex "^($prefixes)\\." --exclude-regex "$excluded")
 }
 
-# The same model on both machines: `contour model` of the x86-64 build and of
-# the arm64 build (under qemu) on one set of sections, compared by
-# tools/arm64_compare.py (equal normals and topology, meshes within twice the
-# remeshing error: docs/ARM.md).
+# The same models on both machines, compared by tools/arm64_compare.py (docs/ARM.md):
+# `contour model` of the x86-64 and the arm64 build (under qemu) on one set of sections (equal
+# normals and topology, meshes within twice the remeshing error), and model_probe's constraints
+# (equal) and field values (within a relative 1e-6) for the partition of unity on those sections
+# and the dense solver on another body.
 compare_with_x86() {
     local x86="$build/x86-64" out="$build/compare" log="$build/build-arm64.log"
-    say "comparing one model with the x86-64 build"
+    say "comparing the models of the x86-64 and the arm64 build"
     if ! { cmake -S "$root" -B "$x86" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCONTOUR_BUILD_TESTS=OFF \
                -DCONTOUR_BUILD_BENCH=OFF -DCONTOUR_BUILD_CAPTURE=OFF -DCONTOUR_BUILD_APP=OFF &&
-           cmake --build "$x86" --parallel "$jobs" --target contour make_sections; } >>"$log" 2>&1; then
+           cmake --build "$x86" --parallel "$jobs" --target contour make_sections model_probe; } >>"$log" 2>&1; then
         tail -n 60 "$log" >&2
         fail "x86-64 build for the comparison failed (full log: $log)"
     fi
     rm -rf "$out"
-    mkdir -p "$out/x86-64" "$out/arm64"
-    "$x86/tools/demo/make_sections" ellipsoidal_lens "$out/sections.csv" >/dev/null
-    "$x86/tools/contour/contour" model --polylines "$out/sections.csv" --out "$out/x86-64/mesh.obj" \
-        --normals-out "$out/x86-64/normals.csv" >"$out/x86-64/summary.txt" 2>/dev/null
-    qemu-aarch64-static -L "$sysroot" "$build/tools/contour/contour" model --polylines "$out/sections.csv" \
-        --out "$out/arm64/mesh.obj" --normals-out "$out/arm64/normals.csv" >"$out/arm64/summary.txt" 2>/dev/null
-    python3 "$root/tools/arm64_compare.py" "$out/x86-64" "$out/arm64"
+    mkdir -p "$out"
+    local arm=(qemu-aarch64-static -L "$sysroot")
+    "$x86/tools/demo/make_sections" ellipsoidal_lens "$out/lens.csv" >/dev/null
+    "$x86/tools/demo/make_sections" bent_lens "$out/bent_lens.csv" >/dev/null
+    local failed=0
+    for machine in x86-64 arm64; do
+        local dir=$build run=("${arm[@]}")
+        if [ "$machine" = x86-64 ]; then dir=$x86 run=(); fi
+        mkdir -p "$out/$machine/lens" "$out/$machine/bent_lens_dense"
+        "${run[@]}" "$dir/tools/contour/contour" model --polylines "$out/lens.csv" --out "$out/$machine/lens/mesh.obj" \
+            --normals-out "$out/$machine/lens/normals.csv" >"$out/$machine/lens/summary.txt" 2>/dev/null
+        "${run[@]}" "$dir/tools/model_probe/model_probe" "$out/lens.csv" "$out/$machine/lens"
+        "${run[@]}" "$dir/tools/model_probe/model_probe" "$out/bent_lens.csv" "$out/$machine/bent_lens_dense" --solver dense
+    done
+    for case in lens bent_lens_dense; do
+        python3 "$root/tools/arm64_compare.py" "$out/x86-64/$case" "$out/arm64/$case" || failed=1
+    done
+    [ "$failed" -eq 0 ] || fail "the arm64 models differ from the x86-64 ones beyond the tolerances (docs/ARM.md)"
 }
 
 case "$mode" in
