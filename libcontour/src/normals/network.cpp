@@ -3,6 +3,7 @@
 #include "contour/normals/network_bounds.hpp"
 
 #include "segment_distance.hpp"
+#include "segment_pairs.hpp"
 #include "spatial_grid.hpp"
 
 #include <Eigen/Eigenvalues>
@@ -120,46 +121,32 @@ struct Crossing {
     Vec3 point;
 };
 
-std::vector<Crossing> find_crossings(const std::vector<WorkingPolyline>& lines, double tolerance, double cell)
+std::vector<Crossing> find_crossings(const std::vector<WorkingPolyline>& lines, double tolerance)
 {
-    size_t count = 0;
-    for (const WorkingPolyline& w : lines) count += static_cast<size_t>(w.segment_count());
-    std::vector<SegmentRef> segments;
-    std::vector<Eigen::AlignedBox3d> boxes;
-    std::vector<int32_t> group;
-    segments.reserve(count);
-    boxes.reserve(count);
-    group.reserve(count);
-    for (int32_t l = 0; l < static_cast<int32_t>(lines.size()); ++l) {
-        const WorkingPolyline& w = lines[static_cast<size_t>(l)];
-        for (int32_t s = 0; s < w.segment_count(); ++s) {
-            Eigen::AlignedBox3d box(w.segment_start(s));
-            box.extend(w.segment_end(s));
-            box.min().array() -= 0.5 * tolerance;
-            box.max().array() += 0.5 * tolerance;
-            segments.push_back({l, s});
-            boxes.push_back(box);
-            group.push_back(l);
-        }
-    }
+    const std::vector<int32_t> first = first_segments(lines);
+    const auto count = static_cast<uint64_t>(first.back());
+    auto ref_of = [&](int32_t global) {
+        const auto l = static_cast<int32_t>(std::upper_bound(first.begin(), first.end(), global) - first.begin()) - 1;
+        return SegmentRef{l, global - first[static_cast<size_t>(l)]};
+    };
     std::vector<Crossing> crossings;
     std::vector<std::pair<uint64_t, int32_t>> order;  // (i * count + j, crossing)
-    for_each_overlapping_pair(boxes, group, cell, [&](size_t i, size_t j) {
-        const SegmentRef a = segments[i];
-        const SegmentRef b = segments[j];
+    for (const auto& [i, j] : candidate_segment_pairs(lines, tolerance)) {
+        const SegmentRef a = ref_of(i);
+        const SegmentRef b = ref_of(j);
         const WorkingPolyline& la = lines[static_cast<size_t>(a.polyline)];
         const WorkingPolyline& lb = lines[static_cast<size_t>(b.polyline)];
         const SegmentClosest c = closest_points(la.segment_start(a.segment), la.segment_end(a.segment),
                                                 lb.segment_start(b.segment), lb.segment_end(b.segment));
-        if (c.distance > tolerance) return;
+        if (c.distance > tolerance) continue;
         const Vec3 pa = la.segment_start(a.segment) + c.s * (la.segment_end(a.segment) - la.segment_start(a.segment));
         const Vec3 pb = lb.segment_start(b.segment) + c.t * (lb.segment_end(b.segment) - lb.segment_start(b.segment));
-        order.emplace_back(static_cast<uint64_t>(i) * count + j, static_cast<int32_t>(crossings.size()));
+        order.emplace_back(static_cast<uint64_t>(i) * count + static_cast<uint64_t>(j), static_cast<int32_t>(crossings.size()));
         crossings.push_back({a, b, c.s, c.t, 0.5 * (pa + pb)});
-    });
-    // Into (polyline, segment) order of both segments, whatever the grid's
-    // order: boxes are numbered that way, each pair comes once, with i < j.
-    radix_sort_by_key(order, static_cast<uint64_t>(count) * count);
+    }
+    // Into (polyline, segment) order of both segments, whatever order the
+    // search found them in: each pair comes once, with i < j.
+    radix_sort_by_key(order, count * count);
     std::vector<Crossing> sorted;
     sorted.reserve(crossings.size());
     for (const auto& entry : order) sorted.push_back(crossings[static_cast<size_t>(entry.second)]);
@@ -418,18 +405,7 @@ Result<Network> build_network(const std::vector<Polyline3>& polylines, const Net
     }
     net.centroid /= static_cast<double>(vertex_count);
 
-    // Grid cells about the typical segment length keep the candidate lists short.
-    std::vector<double> lengths;
-    for (const WorkingPolyline& w : net.polylines)
-        for (int32_t s = 0; s < w.segment_count(); ++s) lengths.push_back((w.segment_end(s) - w.segment_start(s)).norm());
-    std::nth_element(lengths.begin(), lengths.begin() + static_cast<std::ptrdiff_t>(lengths.size() / 2), lengths.end());
-    // Cells of a few segment lengths: fewer (cell, box) entries to sort, and the
-    // longest segment spans at most about eight cells per axis.
-    const double longest = *std::max_element(lengths.begin(), lengths.end());
-    const double cell =
-        std::max({2.0 * net.tolerance, 3.0 * lengths[lengths.size() / 2], longest / 8.0, 1e-6 * net.diagonal});
-
-    const std::vector<Crossing> crossings = find_crossings(net.polylines, net.tolerance, cell);
+    const std::vector<Crossing> crossings = find_crossings(net.polylines, net.tolerance);
     std::vector<Vec3> seeds;
     const std::vector<int32_t> node_of = cluster_crossings(crossings, net.tolerance, seeds);
 

@@ -8,4 +8,5 @@ target_sources(contour_core PRIVATE
     src/normals/orientation.cpp
     src/normals/piece_interpolation.cpp
     src/normals/segment_distance.cpp
+    src/normals/segment_pairs.cpp
 )

@@ -1,22 +1,19 @@
-// Uniform grids for the two proximity queries of network construction:
-// which segment boxes overlap, and which node seed lies near a point.
+// Which node seed lies near a point (a uniform grid), and the linear sort
+// that orders network construction's pairs and incidences.
 #pragma once
 
 #include "contour/polyline.hpp"
 
-#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <tuple>
 #include <vector>
 
 namespace contour::normals {
 
 struct CellCoord {
     int32_t x, y, z;
-    friend bool operator<(const CellCoord& a, const CellCoord& b) { return std::tie(a.x, a.y, a.z) < std::tie(b.x, b.y, b.z); }
     friend bool operator==(const CellCoord& a, const CellCoord& b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
 };
 
@@ -63,68 +60,6 @@ inline void radix_sort_by_key(std::vector<std::pair<uint64_t, int32_t>>& entries
         for (size_t k = 1; k < start.size(); ++k) start[k] += start[k - 1];
         for (const auto& e : entries) scratch[start[(e.first >> shift) & mask]++] = e;
         entries.swap(scratch);
-    }
-}
-
-// Calls visit(i, j), i < j, once for every pair of boxes of different groups
-// (a polyline does not cross itself) that overlap. The boxes of a group must
-// be consecutive. Each pair is reported from the one cell holding the low
-// corner of its overlap.
-template <class Visit>
-void for_each_overlapping_pair(const std::vector<Eigen::AlignedBox3d>& boxes, const std::vector<int32_t>& group,
-                               double cell, Visit&& visit)
-{
-    if (boxes.empty()) return;
-    Eigen::AlignedBox3d all;
-    for (const auto& b : boxes) all.extend(b);
-    const Vec3 origin = all.min();
-    constexpr double kMaxCells = double(1 << 20);
-    cell = std::max(cell, all.diagonal().maxCoeff() / kMaxCells);
-    const double inverse_cell = 1.0 / cell;
-    std::vector<CellCoord> lo(boxes.size());
-    std::vector<CellCoord> hi(boxes.size());
-    for (size_t i = 0; i < boxes.size(); ++i) {
-        lo[i] = cell_of(boxes[i].min(), origin, inverse_cell);
-        hi[i] = cell_of(boxes[i].max(), origin, inverse_cell);
-    }
-    const CellCoord top = cell_of(all.max(), origin, inverse_cell);
-    const auto ey = static_cast<uint64_t>(top.y) + 1;
-    const auto ez = static_cast<uint64_t>(top.z) + 1;
-    auto key_of = [&](const CellCoord& c) {
-        return (static_cast<uint64_t>(c.x) * ey + static_cast<uint64_t>(c.y)) * ez + static_cast<uint64_t>(c.z);
-    };
-    std::vector<std::pair<uint64_t, int32_t>> entries;
-    entries.reserve(boxes.size() * 3);
-    for (size_t i = 0; i < boxes.size(); ++i) {
-        if (lo[i] == hi[i]) {  // most boxes: a segment shorter than a cell
-            entries.emplace_back(key_of(lo[i]), static_cast<int32_t>(i));
-            continue;
-        }
-        for (int32_t x = lo[i].x; x <= hi[i].x; ++x)
-            for (int32_t y = lo[i].y; y <= hi[i].y; ++y)
-                for (int32_t z = lo[i].z; z <= hi[i].z; ++z) entries.emplace_back(key_of({x, y, z}), static_cast<int32_t>(i));
-    }
-    radix_sort_by_key(entries, key_of(top) + 1);
-    for (size_t begin = 0; begin < entries.size();) {
-        size_t end = begin + 1;
-        while (end < entries.size() && entries[end].first == entries[begin].first) ++end;
-        // Entries of a cell come in box order, and a group's boxes are
-        // consecutive, so each group is one run: pair runs, not entries.
-        size_t other_group = begin;
-        for (size_t a = begin; a < end; ++a) {
-            const auto ia = static_cast<size_t>(entries[a].second);
-            const int32_t ga = group[ia];
-            if (other_group <= a) other_group = a + 1;
-            while (other_group < end && group[static_cast<size_t>(entries[other_group].second)] == ga) ++other_group;
-            for (size_t b = other_group; b < end; ++b) {
-                const auto ib = static_cast<size_t>(entries[b].second);
-                if (!boxes[ia].intersects(boxes[ib])) continue;
-                const Vec3 low = boxes[ia].min().cwiseMax(boxes[ib].min());
-                if (key_of(cell_of(low, origin, inverse_cell)) != entries[begin].first) continue;
-                visit(ia, ib);
-            }
-        }
-        begin = end;
     }
 }
 

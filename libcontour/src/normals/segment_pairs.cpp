@@ -1,0 +1,187 @@
+#include "segment_pairs.hpp"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace contour::normals {
+namespace {
+
+// Segments per leaf: a leaf pair then costs at most 16 box tests, about what
+// one more tree level would.
+constexpr int32_t kLeafSegments = 4;
+
+struct TreeNode {
+    Eigen::AlignedBox3d box;
+    int32_t begin = 0, end = 0;  // global segment numbers
+    int32_t right = -1;          // -1 for a leaf; the left child is the next node
+};
+
+// The points within half_width of the plane normal . x = offset.
+struct Slab {
+    Vec3 normal = Vec3::UnitZ();
+    Vec3 normal_abs = Vec3::UnitZ();
+    double offset = 0.0;
+    double half_width = 0.0;
+};
+
+// Whether a box (or its projection onto the slab's normal) meets the slab.
+bool meets(const Eigen::AlignedBox3d& box, const Slab& slab)
+{
+    const Vec3 centre = box.center();
+    const Vec3 half = 0.5 * box.sizes();
+    return std::abs(slab.normal.dot(centre) - slab.offset) <= half.dot(slab.normal_abs) + slab.half_width;
+}
+
+Slab slab_of(const WorkingPolyline& w, double tolerance)
+{
+    Slab slab;
+    slab.normal = w.plane_normal;
+    slab.normal_abs = w.plane_normal.cwiseAbs();
+    double sum = 0.0;
+    double largest = 0.0;
+    for (const Vec3& p : w.points) {
+        const double h = slab.normal.dot(p);
+        sum += h;
+        largest = std::max(largest, std::abs(h));
+    }
+    slab.offset = sum / static_cast<double>(w.points.size());
+    double spread = 0.0;
+    for (const Vec3& p : w.points) spread = std::max(spread, std::abs(slab.normal.dot(p) - slab.offset));
+    // A point of the polyline lies within `spread` of the plane, so a segment
+    // within the tolerance of it lies within spread + tolerance; the slack
+    // covers the rounding of the projections (points are near the origin).
+    slab.half_width = spread + tolerance + 1e-9 * (largest + tolerance);
+    return slab;
+}
+
+class SegmentForest {
+public:
+    SegmentForest(const std::vector<WorkingPolyline>& lines, double tolerance) : first_(first_segments(lines))
+    {
+        boxes_.reserve(static_cast<size_t>(first_.back()));
+        for (const WorkingPolyline& w : lines)
+            for (int32_t s = 0; s < w.segment_count(); ++s) {
+                Eigen::AlignedBox3d box(w.segment_start(s));
+                box.extend(w.segment_end(s));
+                box.min().array() -= 0.5 * tolerance;
+                box.max().array() += 0.5 * tolerance;
+                boxes_.push_back(box);
+            }
+        nodes_.reserve(2 * boxes_.size() / kLeafSegments + 2 * lines.size());
+        roots_.reserve(lines.size());
+        slabs_.reserve(lines.size());
+        for (size_t l = 0; l < lines.size(); ++l) {
+            roots_.push_back(build(first_[l], first_[l + 1]));
+            slabs_.push_back(slab_of(lines[l], tolerance));
+        }
+    }
+
+    size_t polyline_count() const { return roots_.size(); }
+    const Eigen::AlignedBox3d& box_of_polyline(size_t l) const { return nodes_[static_cast<size_t>(roots_[l])].box; }
+
+    // Appends the candidate pairs between polylines a < b.
+    void pair_up(size_t a, size_t b, std::vector<std::pair<int32_t, int32_t>>& out)
+    {
+        const Slab& slab_a = slabs_[a];
+        const Slab& slab_b = slabs_[b];
+        stack_.clear();
+        stack_.emplace_back(roots_[a], roots_[b]);
+        while (!stack_.empty()) {
+            const auto [na, nb] = stack_.back();
+            stack_.pop_back();
+            const TreeNode& x = nodes_[static_cast<size_t>(na)];
+            const TreeNode& y = nodes_[static_cast<size_t>(nb)];
+            if (!x.box.intersects(y.box) || !meets(x.box, slab_b) || !meets(y.box, slab_a)) continue;
+            const bool x_leaf = x.right < 0;
+            const bool y_leaf = y.right < 0;
+            if (x_leaf && y_leaf) {
+                for (int32_t i = x.begin; i < x.end; ++i) {
+                    const Eigen::AlignedBox3d& bi = boxes_[static_cast<size_t>(i)];
+                    if (!meets(bi, slab_b)) continue;
+                    for (int32_t j = y.begin; j < y.end; ++j) {
+                        const Eigen::AlignedBox3d& bj = boxes_[static_cast<size_t>(j)];
+                        if (bi.intersects(bj) && meets(bj, slab_a)) out.emplace_back(i, j);
+                    }
+                }
+            } else if (y_leaf || (!x_leaf && x.end - x.begin >= y.end - y.begin)) {
+                stack_.emplace_back(na + 1, nb);
+                stack_.emplace_back(x.right, nb);
+            } else {
+                stack_.emplace_back(na, nb + 1);
+                stack_.emplace_back(na, y.right);
+            }
+        }
+    }
+
+private:
+    // Halves the range: consecutive segments of a polyline stay together, so
+    // the boxes are tight without any sorting. Returns the node's index.
+    int32_t build(int32_t begin, int32_t end)
+    {
+        const auto index = static_cast<int32_t>(nodes_.size());
+        nodes_.emplace_back();
+        TreeNode node;
+        node.begin = begin;
+        node.end = end;
+        if (end - begin <= kLeafSegments) {
+            for (int32_t i = begin; i < end; ++i) node.box.extend(boxes_[static_cast<size_t>(i)]);
+        } else {
+            const int32_t middle = begin + (end - begin) / 2;
+            build(begin, middle);  // at index + 1
+            node.right = build(middle, end);
+            node.box = nodes_[static_cast<size_t>(index) + 1].box.merged(nodes_[static_cast<size_t>(node.right)].box);
+        }
+        nodes_[static_cast<size_t>(index)] = node;
+        return index;
+    }
+
+    std::vector<int32_t> first_;
+    std::vector<Eigen::AlignedBox3d> boxes_;  // per segment, grown by half the tolerance
+    std::vector<TreeNode> nodes_;
+    std::vector<int32_t> roots_;
+    std::vector<Slab> slabs_;
+    std::vector<std::pair<int32_t, int32_t>> stack_;
+};
+
+}  // namespace
+
+std::vector<int32_t> first_segments(const std::vector<WorkingPolyline>& lines)
+{
+    std::vector<int32_t> first(lines.size() + 1, 0);
+    for (size_t l = 0; l < lines.size(); ++l) first[l + 1] = first[l] + lines[l].segment_count();
+    return first;
+}
+
+std::vector<std::pair<int32_t, int32_t>> candidate_segment_pairs(const std::vector<WorkingPolyline>& lines,
+                                                                 double tolerance)
+{
+    std::vector<std::pair<int32_t, int32_t>> out;
+    if (lines.size() < 2) return out;
+    SegmentForest forest(lines, tolerance);
+    // Polylines whose boxes overlap, by a sweep along x: a mine's many short
+    // arcs in far-apart clusters never meet most of the others.
+    std::vector<int32_t> by_x(lines.size());
+    std::iota(by_x.begin(), by_x.end(), 0);
+    std::sort(by_x.begin(), by_x.end(), [&](int32_t a, int32_t b) {
+        const double xa = forest.box_of_polyline(static_cast<size_t>(a)).min().x();
+        const double xb = forest.box_of_polyline(static_cast<size_t>(b)).min().x();
+        return xa < xb || (xa == xb && a < b);
+    });
+    for (size_t k = 0; k < by_x.size(); ++k) {
+        const auto a = static_cast<size_t>(by_x[k]);
+        const Eigen::AlignedBox3d& box_a = forest.box_of_polyline(a);
+        for (size_t m = k + 1; m < by_x.size(); ++m) {
+            const auto b = static_cast<size_t>(by_x[m]);
+            const Eigen::AlignedBox3d& box_b = forest.box_of_polyline(b);
+            if (box_b.min().x() > box_a.max().x()) break;
+            if (!box_a.intersects(box_b)) continue;
+            forest.pair_up(std::min(a, b), std::max(a, b), out);
+        }
+    }
+    return out;
+}
+
+}  // namespace contour::normals
