@@ -71,6 +71,10 @@ void report(benchmark::State& state, const contour::NormalResult& r)
     state.counters["nodes"] = r.stats.nodes;
     state.counters["pieces"] = r.stats.pieces;
     state.counters["polylines"] = r.stats.polylines;
+    state.counters["components"] = r.stats.components;
+    size_t vertices = 0;
+    for (const auto& line : r.vertex_normals) vertices += line.size();
+    state.counters["vertices"] = static_cast<double>(vertices);
 }
 
 void BM_normals_paper_size(benchmark::State& state)
