@@ -21,12 +21,14 @@ add_library(contour_tablet_logic STATIC
     src/model_worker.cpp
     src/orbit_view.cpp
     src/pointer_pacer.cpp
+    src/preview_converter.cpp
     src/project_store.cpp
     src/script.cpp
     src/script_runner.cpp
     src/session.cpp
     src/sqlite_db.cpp
     src/touch_input.cpp
+    src/worker_priority.cpp
 )
 target_include_directories(contour_tablet_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # The core only for Status/Result and the atomic file writer, capture/ for the camera;

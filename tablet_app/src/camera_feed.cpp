@@ -1,7 +1,5 @@
 #include "camera_feed.hpp"
 
-#include "contour/capture/frame_conversion.hpp"
-
 #include <stb_image_write.h>
 
 namespace contour::tablet {
@@ -24,7 +22,7 @@ constexpr size_t kQueuedFrames = 3;
 
 }  // namespace
 
-Result<CameraFeed> CameraFeed::open(const std::string& spec)
+Result<CameraFeed> CameraFeed::open(const std::string& spec, std::function<void()> on_frame)
 {
     CT_ASSIGN_OR_RETURN(std::unique_ptr<capture::FrameSource> source, capture::make_frame_source(spec));
     CT_RETURN_IF_ERROR(source->open());
@@ -40,6 +38,7 @@ Result<CameraFeed> CameraFeed::open(const std::string& spec)
     CT_RETURN_IF_ERROR(source->configure(wanted).status());
     CT_RETURN_IF_ERROR(source->start());
     CameraFeed feed(source->name(), std::make_unique<capture::FrameQueue>(kQueuedFrames));
+    feed.converter_ = std::make_unique<PreviewConverter>(*feed.queue_, std::move(on_frame));
     feed.thread_ = std::make_unique<capture::CaptureThread>(std::move(source), *feed.queue_);
     return feed;
 }
@@ -52,56 +51,34 @@ Status CameraFeed::ended()
 
 Result<bool> CameraFeed::poll(std::chrono::milliseconds timeout)
 {
-    std::optional<capture::Frame> newest = queue_->pop(timeout);
+    std::optional<ConvertedFrame> newest = converter_->take_preview(timeout);
+    CT_RETURN_IF_ERROR(converter_->take_preview_error());
     if (!newest) {
-        if (!thread_->running()) return ended();
+        if (converter_->ended()) return ended();
         return false;
     }
-    // Older frames are stale by now: show only the newest.
-    while (std::optional<capture::Frame> next = queue_->pop(std::chrono::milliseconds(0))) newest = std::move(next);
-    CT_RETURN_IF_ERROR(show(*newest));
+    show(std::move(*newest));
     return true;
 }
 
 Status CameraFeed::take_still(std::chrono::milliseconds timeout)
 {
+    converter_->discard_still();  // one asked for earlier and given up on is not this one
     thread_->request_still();
-    const auto deadline = std::chrono::steady_clock::now() + timeout;
-    for (;;) {
-        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
-        if (left.count() <= 0) break;
-        std::optional<capture::Frame> frame = queue_->pop(left);
-        if (!frame) {
-            if (!thread_->running()) return ended();
-            continue;
-        }
-        if (frame->role == capture::StreamRole::still) return show(*frame);
+    if (std::optional<Result<ConvertedFrame>> still = converter_->take_still(timeout)) {
+        CT_RETURN_IF_ERROR(still->status());
+        show(std::move(**still));
+        return Status::success();
     }
+    if (converter_->ended()) return ended();
     CT_RETURN_IF_ERROR(thread_->take_still_error());
     return Status::error(Errc::device, name_ + ": no still within " + std::to_string(timeout.count()) + " ms");
 }
 
-Status CameraFeed::show(const capture::Frame& frame)
+void CameraFeed::show(ConvertedFrame frame)
 {
-    CT_ASSIGN_OR_RETURN(const Image bgr, capture::frame_to_bgr(frame));
-    width_ = bgr.width();
-    height_ = bgr.height();
-    const size_t pixels = static_cast<size_t>(width_) * static_cast<size_t>(height_);
-    rgb_.resize(3 * pixels);
-    rgba_.resize(4 * pixels);
-    for (int32_t y = 0; y < height_; ++y) {
-        const uint8_t* row = bgr.data() + y * bgr.stride();
-        for (int32_t x = 0; x < width_; ++x) {
-            const size_t i = static_cast<size_t>(y) * static_cast<size_t>(width_) + static_cast<size_t>(x);
-            const uint8_t* p = row + 3 * x;
-            rgb_[3 * i] = rgba_[4 * i] = p[2];
-            rgb_[3 * i + 1] = rgba_[4 * i + 1] = p[1];
-            rgb_[3 * i + 2] = rgba_[4 * i + 2] = p[0];
-            rgba_[4 * i + 3] = 255;
-        }
-    }
+    shown_ = std::move(frame);
     ++sequence_;
-    return Status::success();
 }
 
 Result<std::vector<uint8_t>> CameraFeed::latest_png() const
@@ -112,7 +89,7 @@ Result<std::vector<uint8_t>> CameraFeed::latest_png() const
         auto* out = static_cast<std::vector<uint8_t>*>(context);
         out->insert(out->end(), static_cast<const uint8_t*>(data), static_cast<const uint8_t*>(data) + size);
     };
-    if (stbi_write_png_to_func(sink, &png, width_, height_, 3, rgb_.data(), width_ * 3) == 0)
+    if (stbi_write_png_to_func(sink, &png, shown_.width, shown_.height, 3, shown_.rgb.data(), shown_.width * 3) == 0)
         return Status::error(Errc::internal, "encoding the snapped frame as PNG");
     return png;
 }

@@ -60,15 +60,18 @@ void FrameTimes::end_frame()
     cpu_ms_.push_back(thread_cpu_ms() - start_cpu_ms_);
 }
 
-void FrameTimes::set_update(Clock::time_point start, Clock::time_point end)
+void FrameTimes::set_update(Clock::time_point start, Clock::time_point end, int threads, int nice)
 {
     update_seconds_ = std::chrono::duration<double>(end - start).count();
+    update_threads_ = threads;
+    worker_nice_ = nice;
 }
 
 std::string FrameTimes::json() const
 {
-    char head[96];
-    std::snprintf(head, sizeof head, "{\"frames\": %zu, \"update_seconds\": %.3f, ", frame_ms_.size(), update_seconds_);
+    char head[160];
+    std::snprintf(head, sizeof head, "{\"frames\": %zu, \"update_seconds\": %.3f, \"update_threads\": %d, \"worker_nice\": %d, ",
+                  frame_ms_.size(), update_seconds_, update_threads_, worker_nice_);
     return std::string(head) + "\"frame_ms\": " + summary(frame_ms_) + ", \"ui_cpu_ms\": " + summary(cpu_ms_) +
            ", \"interval_ms\": " + summary(interval_ms_) + "}\n";
 }

@@ -18,11 +18,11 @@ public:
     // Around drawing and swapping one frame, on the UI thread.
     void begin_frame();
     void end_frame();
-    // The update ran from `start` to `end` (the worker's wall time).
-    void set_update(Clock::time_point start, Clock::time_point end);
+    // The update ran from `start` to `end` (the worker's wall time) on `threads` threads at nice `nice`.
+    void set_update(Clock::time_point start, Clock::time_point end, int threads, int nice);
 
     size_t frames() const { return frame_ms_.size(); }
-    // {"frames", "update_seconds", and "frame_ms", "ui_cpu_ms", "interval_ms" as {median, p95, max, each: [...]}}
+    // {"frames", "update_seconds", "update_threads", "worker_nice", and "frame_ms", "ui_cpu_ms", "interval_ms" as {median, p95, max, each: [...]}}
     std::string json() const;
     Status write(const std::string& path) const;
 
@@ -33,6 +33,8 @@ private:
     Clock::time_point start_{};
     double start_cpu_ms_ = 0;
     double update_seconds_ = 0;
+    int update_threads_ = 0;
+    int worker_nice_ = 0;
 };
 
 }  // namespace contour::tablet

@@ -1,5 +1,6 @@
 // contour_tablet: the field-tablet app.
 //   contour_tablet --project P.db [--camera DIR] [--size WxH] [--scale S]
+//                  [--update-threads N] [--update-nice N]
 //                  [--script FILE --screenshot-dir DIR]
 // With --script the app runs the commands of FILE (tablet_app/src/script.cpp)
 // in its window, writes a PNG of each "screenshot", and exits 0, or 1 with
@@ -32,14 +33,24 @@ struct Options {
     std::string project, camera, script, screenshot_dir;
     int width = 1280, height = 800;
     float scale = 0;
+    UpdateSettings update;
 };
 
 int usage()
 {
     std::fputs("usage: contour_tablet --project P.db [--camera DIR] [--size WxH] [--scale S]\n"
-               "                      [--script FILE --screenshot-dir DIR]\n",
+               "                      [--update-threads N] [--update-nice N]\n"
+               "                      [--script FILE --screenshot-dir DIR]\n"
+               "  --update-threads N  threads of a model update (default: every hardware thread)\n"
+               "  --update-nice N     the update runs N nice levels below the UI, 0..19 (default 10)\n",
                stderr);
     return 2;
+}
+
+bool parse_int(const std::string& text, int low, int high, int& value)
+{
+    const auto r = std::from_chars(text.data(), text.data() + text.size(), value);
+    return r.ec == std::errc() && r.ptr == text.data() + text.size() && value >= low && value <= high;
 }
 
 bool parse_size(const std::string& text, int& width, int& height)
@@ -62,8 +73,10 @@ public:
         SDL_GetWindowSize(window_, &w, &h);
         for (SDL_Event event; SDL_PollEvent(&event);) {
             if (event.type == SDL_QUIT) return false;
+            frames_since_event_ = 0;
             if (!touch_.handle(event, w, h)) ImGui_ImplSDL2_ProcessEvent(&event);
         }
+        ++frames_since_event_;
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplSDL2_NewFrame();
         touch_.apply_to_imgui();
@@ -83,6 +96,23 @@ public:
     }
 
     void frame() override { run_frame(); }
+
+    // Interactive mode between frames: at the display's rate while something moves,
+    // else asleep until an event (a tap, a camera frame) or what is due: an idle
+    // tablet draws nothing, and during an update the worker gets the cores back.
+    void wait_if_idle()
+    {
+        // ImGui settles hover and active states over a few frames after an event.
+        constexpr int kSettleFrames = 4;
+        if (frames_since_event_ < kSettleFrames || !touch_.idle()) return;
+        Session& session = ui_.session;
+        if (session.worker().state() == ModelWorker::State::running || !session.georef_draft_saved())
+            SDL_WaitEventTimeout(nullptr, 100);  // the progress bar moves; the typed form's save falls due
+        else if (ImGui::GetIO().WantTextInput)
+            SDL_WaitEventTimeout(nullptr, 250);  // the text cursor blinks
+        else
+            SDL_WaitEvent(nullptr);
+    }
 
     contour::Status screenshot(const std::string& screen) override
     {
@@ -107,6 +137,7 @@ private:
     SDL_Window* window_;
     Ui& ui_;
     TouchInput touch_;
+    int frames_since_event_ = 0;
     int screenshots_ = 0;
     contour::Status screenshot_status_;
 };
@@ -122,10 +153,7 @@ int run(const Options& options)
             SDL_ShowSimpleMessageBox(SDL_MESSAGEBOX_ERROR, "Cannot open the project", message.c_str(), nullptr);
         return 1;
     }
-    if (!options.camera.empty()) {
-        const contour::Status status = (*session)->set_camera(options.camera);
-        if (!status.ok()) (*session)->message = status.to_string();
-    }
+    (*session)->worker().set_settings(options.update);
 
     // Touch: no synthesised mouse events (TouchInput handles fingers), no auto-capture.
     SDL_SetHint(SDL_HINT_TOUCH_MOUSE_EVENTS, "0");
@@ -148,6 +176,18 @@ int run(const Options& options)
         return 1;
     }
     SDL_GL_MakeCurrent(window, context);
+    // A converted camera frame wakes the event loop (SDL_PushEvent may be called from any thread).
+    const Uint32 frame_ready = SDL_RegisterEvents(1);
+    if (frame_ready != static_cast<Uint32>(-1))
+        (*session)->set_frame_listener([frame_ready] {
+            SDL_Event event{};
+            event.type = frame_ready;
+            SDL_PushEvent(&event);
+        });
+    if (!options.camera.empty()) {
+        const contour::Status status = (*session)->set_camera(options.camera);
+        if (!status.ok()) (*session)->message = status.to_string();
+    }
     SDL_GL_SetSwapInterval(options.script.empty() ? 1 : 0);
 
     IMGUI_CHECKVERSION();
@@ -183,11 +223,11 @@ int run(const Options& options)
                 }
             }
         } else {
-            while (app.run_frame()) {
-            }
+            while (app.run_frame()) app.wait_if_idle();
         }
         (*session)->worker().cancel();
         (*session)->worker().wait();
+        (*session)->close_camera();  // its converter thread wakes SDL's loop: it goes before SDL does
         // The last keystrokes of the Georeference form, before the window goes.
         if (const contour::Status saved = (*session)->save_georef_draft(); !saved.ok()) {
             std::fprintf(stderr, "contour_tablet: %s\n", saved.to_string().c_str());
@@ -222,6 +262,10 @@ int main(int argc, char** argv)
         else if (arg == "--screenshot-dir") options.screenshot_dir = value;
         else if (arg == "--size") {
             if (!parse_size(value, options.width, options.height)) return usage();
+        } else if (arg == "--update-threads") {
+            if (!parse_int(value, 1, 256, options.update.threads)) return usage();
+        } else if (arg == "--update-nice") {
+            if (!parse_int(value, 0, 19, options.update.nice)) return usage();
         } else if (arg == "--scale") {
             const auto r = std::from_chars(value.data(), value.data() + value.size(), options.scale);
             if (r.ec != std::errc() || !(options.scale >= 0.5f && options.scale <= 4.0f)) return usage();

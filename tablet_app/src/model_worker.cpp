@@ -1,6 +1,12 @@
 #include "model_worker.hpp"
 
+#include "worker_priority.hpp"
+
+#include <algorithm>
+#include <thread>
+
 namespace contour::tablet {
+
 
 ModelWorker::~ModelWorker()
 {
@@ -69,7 +75,13 @@ void ModelWorker::run(ModelInput input)
         error_ = what + ": " + ct_last_error();
         state_ = ct_last_error_code() == CT_ECANCELLED ? State::cancelled : State::failed;
     };
+    // Below the UI before anything heavy; the core's threads start from this one and inherit it.
+    if (settings_.nice != 0) lower_this_thread_priority(settings_.nice);
+    nice_used_ = this_thread_nice();
     ct_model_options options = CT_MODEL_OPTIONS_INIT;
+    options.threads = settings_.threads;
+    threads_used_ = options.threads > 0 ? options.threads
+                                        : static_cast<int32_t>(std::max(1u, std::thread::hardware_concurrency()));
     ct_model* raw = nullptr;
     if (ct_model_create(&options, &raw) != CT_OK) return fail("creating the model");
     ModelHandle model(raw);

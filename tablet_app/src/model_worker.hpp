@@ -38,6 +38,14 @@ struct ModelDeleter {
 };
 using ModelHandle = std::unique_ptr<ct_model, ModelDeleter>;
 
+// How an update shares the machine with the UI. Every hardware thread by default: leaving
+// one core to the UI on a 2-core machine made the update twice as long and the frames no
+// faster (docs/TABLET_APP.md); the lower priority is what keeps the UI's core free.
+struct UpdateSettings {
+    int32_t threads = 0;  // ct_model_options.threads; 0: every hardware thread
+    int nice = 10;        // added to the worker's nice value (and its threads'); 0: the UI's priority
+};
+
 class ModelWorker {
 public:
     enum class State { idle, running, succeeded, failed, cancelled };
@@ -46,6 +54,13 @@ public:
     ModelWorker(const ModelWorker&) = delete;
     ModelWorker& operator=(const ModelWorker&) = delete;
     ~ModelWorker();  // cancels and joins
+
+    // Applies to the next start().
+    void set_settings(const UpdateSettings& settings) { settings_ = settings; }
+    const UpdateSettings& settings() const { return settings_; }
+    // The last update's thread count (hardware threads for 0) and the nice value it ran at (once it has started).
+    int32_t threads_used() const { return threads_used_.load(); }
+    int nice_used() const { return nice_used_.load(); }
 
     // false if an update is already running.
     bool start(ModelInput input);
@@ -72,6 +87,9 @@ private:
     std::atomic<double> fraction_{0.0};
     std::atomic<bool> cancel_requested_{false};
     std::atomic<bool> cancel_at_first_{false};
+    std::atomic<int32_t> threads_used_{0};
+    std::atomic<int> nice_used_{0};
+    UpdateSettings settings_;  // read by run() on the worker; only changed while no update runs
     mutable std::mutex mutex_;  // guards stage_, error_, result_
     std::string stage_;
     std::string error_;

@@ -18,25 +18,29 @@ Status need_numbers(const ScriptCommand& command, size_t count)
     return Status::success();
 }
 
-// The display's refresh: the interactive app swaps with vsync, so a waiting
-// script draws no faster and leaves the cores to the worker as the app would.
+// A timed update draws at the display's refresh, as the app does while a finger
+// moves the view the whole time (the worst case for the update); the others as the
+// untouched app does, which redraws only for the progress bar (main.cpp, wait_if_idle).
 constexpr std::chrono::microseconds kFrameBudget{16667};
+constexpr std::chrono::microseconds kProgressBudget{100000};
 
 // Waits for the worker, drawing frames so the progress shows (timed into
-// `times` when given); then adopts the result.
+// `times` when given, at the display's rate); then adopts the result.
 Status finish_update(Session& session, ScriptHooks& hooks, FrameTimes* times = nullptr)
 {
     using Clock = FrameTimes::Clock;
     const Clock::time_point started = Clock::now();
+    const auto budget = times != nullptr ? kFrameBudget : kProgressBudget;
     Clock::time_point next = started;
     while (session.worker().state() == ModelWorker::State::running) {
         if (times != nullptr) times->begin_frame();
         hooks.frame();
         if (times != nullptr) times->end_frame();
-        next = std::max(next + kFrameBudget, Clock::now());
+        next = std::max(next + budget, Clock::now());
         std::this_thread::sleep_until(next);
     }
-    if (times != nullptr) times->set_update(started, Clock::now());
+    if (times != nullptr)
+        times->set_update(started, Clock::now(), session.worker().threads_used(), session.worker().nice_used());
     const Status status = session.poll_update();
     hooks.frame();
     return status;

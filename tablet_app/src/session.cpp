@@ -103,7 +103,7 @@ Status Session::set_screen(const std::string& name)
 Status Session::set_camera(const std::string& spec)
 {
     camera_.reset();  // one camera at a time: the old one is closed before the new one opens
-    CT_ASSIGN_OR_RETURN(CameraFeed feed, CameraFeed::open(spec));
+    CT_ASSIGN_OR_RETURN(CameraFeed feed, CameraFeed::open(spec, frame_listener_));
     camera_.emplace(std::move(feed));
     return Status::success();
 }

@@ -13,6 +13,7 @@
 #include <array>
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -60,7 +61,11 @@ public:
     // Capture
     // "/dev/videoN", "libcamera:ID" or "sim:DIR".
     Status set_camera(const std::string& spec);
+    // Called on the camera's converter thread whenever a preview frame is ready (the
+    // window wakes its event loop with it); applies to cameras set afterwards.
+    void set_frame_listener(std::function<void()> listener) { frame_listener_ = std::move(listener); }
     CameraFeed* camera() { return camera_ ? &*camera_ : nullptr; }
+    void close_camera() { camera_.reset(); }
     // Saves the frame on the preview as a new sketch; wait_for_next: a still taken after the call.
     Status snap(bool wait_for_next);
     Status select_sketch(int64_t sketch_id);
@@ -127,6 +132,7 @@ private:
 
     ProjectStore store_;
     std::string screen_ = "Capture";
+    std::function<void()> frame_listener_;
     std::optional<CameraFeed> camera_;
     int64_t sketch_id_ = 0;
     Photo photo_;

@@ -27,6 +27,8 @@ public:
     void apply_to_imgui();
     Gesture take_gesture();
     bool two_fingers() const { return fingers_.size() >= 2; }
+    // No pointer change is waiting for a frame.
+    bool idle() const { return pacer_.idle(); }
 
 private:
     struct Point {

@@ -11,6 +11,7 @@ contour_add_gtest(tablet_app_tests PREFIX tablet_app.
     scripted_app_test.cpp
     session_script_test.cpp
     store_crash_test.cpp
+    worker_priority_test.cpp
   LIBS contour_tablet_logic)
 # The scripted-mode tests run the app itself.
 add_dependencies(tablet_app_tests contour_tablet)

@@ -10,6 +10,7 @@
 #include <stb_image.h>
 #include <stb_image_write.h>
 
+#include <atomic>
 #include <chrono>
 #include <filesystem>
 #include <thread>
@@ -53,7 +54,7 @@ TEST(CameraFeedTest, TheCaptureThreadKeepsTheCameraRunningAndTheUiShowsTheNewest
     const uint8_t red = feed->rgba()[0];
     EXPECT_TRUE(red == 200 || red == 30) << int{red};
     EXPECT_EQ(feed->rgba()[3], 255);
-    // Nobody polls: the thread goes on taking frames and the queue drops the oldest previews.
+    // Nobody polls: the threads go on taking and converting frames, and drop the previews nobody took.
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
     while (feed->dropped_previews() == 0 && std::chrono::steady_clock::now() < deadline)
         std::this_thread::sleep_for(std::chrono::milliseconds(50));
@@ -62,6 +63,29 @@ TEST(CameraFeedTest, TheCaptureThreadKeepsTheCameraRunningAndTheUiShowsTheNewest
     const uint64_t before = feed->sequence();
     ASSERT_TRUE(feed->poll(std::chrono::milliseconds(0)).ok());
     EXPECT_EQ(feed->sequence(), before + 1);
+}
+
+TEST(CameraFeedTest, FramesAreConvertedOffTheUiThreadWhichIsWokenForEach)
+{
+    std::atomic<int> ready{0};
+    std::atomic<bool> on_ui_thread{false};
+    const std::thread::id ui = std::this_thread::get_id();
+    auto feed = CameraFeed::open("sim:" + two_photos("camera_feed_converted").string(), [&] {
+        on_ui_thread = on_ui_thread || std::this_thread::get_id() == ui;
+        ++ready;
+    });
+    ASSERT_TRUE(feed.ok()) << feed.status().to_string();
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+    while (ready < 2 && std::chrono::steady_clock::now() < deadline)
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    ASSERT_GE(ready.load(), 2);
+    EXPECT_FALSE(on_ui_thread.load());
+    // The frame is ready as RGBA before the UI asks: a poll that does not wait shows it.
+    auto shown = feed->poll(std::chrono::milliseconds(0));
+    ASSERT_TRUE(shown.ok()) << shown.status().to_string();
+    EXPECT_TRUE(*shown);
+    ASSERT_EQ(feed->rgba().size(), 64u * 48u * 4u);
+    EXPECT_EQ(feed->rgba()[3], 255);
 }
 
 TEST(CameraFeedTest, AStillIsTakenAndSnappedAsTheCamerasPixels)

@@ -73,6 +73,16 @@ TEST(FrameTimes, EachFrameIsRecordedAndThePercentilesAreMeasuredValues)
     }
 }
 
+TEST(FrameTimes, TheRecordSaysHowLongTheUpdateRanAndHowItWasScheduled)
+{
+    FrameTimes times;
+    const FrameTimes::Clock::time_point start{};
+    times.set_update(start, start + std::chrono::milliseconds(1500), 3, 7);
+    const std::string json = times.json();
+    EXPECT_NE(json.find("\"update_seconds\": 1.500, \"update_threads\": 3, \"worker_nice\": 7,"), std::string::npos)
+        << json;
+}
+
 TEST(FrameTimes, NoFramesIsAnEmptyRecordNotAFailure)
 {
     const std::string json = FrameTimes().json();

@@ -4,11 +4,13 @@
 #include "contour/atomic_file.hpp"
 #include "demo_sketches.hpp"
 #include "script_runner.hpp"
+#include "worker_priority.hpp"
 
 #include "../core/test_support.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -68,6 +70,13 @@ TEST(SessionScript, TheDemoSessionBuildsAModelAndReopensWhereItWas)
     int drawn = 0;
     ASSERT_EQ(std::sscanf(frames->c_str(), "{\"frames\": %d,", &drawn), 1) << *frames;
     EXPECT_GT(drawn, 1) << *frames;
+    // By default the update uses every hardware thread, 10 nice levels below the UI.
+    int threads = 0, nice = 0;
+    const size_t at = frames->find("\"update_threads\"");
+    ASSERT_NE(at, std::string::npos) << *frames;
+    ASSERT_EQ(std::sscanf(frames->c_str() + at, "\"update_threads\": %d, \"worker_nice\": %d", &threads, &nice), 2);
+    EXPECT_EQ(threads, static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+    EXPECT_EQ(nice, std::min(19, this_thread_nice() + 10));
 
     auto store = ProjectStore::open(project);
     ASSERT_TRUE(store.ok());
