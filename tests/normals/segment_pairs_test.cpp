@@ -75,16 +75,23 @@ void expect_superset_once(const std::vector<WorkingPolyline>& lines, double tole
     EXPECT_LE(candidates.size(), 4 * truth.size() + 16 * lines.size());
 }
 
-TEST(SegmentPairs, FindEveryClosePairOfNoisyCrossingSections)
+// Short sections are paired by one pass over each, long ones by walking
+// their box trees: both must find every close pair.
+class SegmentPairsOfSections : public ::testing::TestWithParam<int> {};
+
+TEST_P(SegmentPairsOfSections, FindEveryClosePairOfNoisyCrossingSections)
 {
+    const int vertices = GetParam();
     std::mt19937 rng(7);
     std::vector<WorkingPolyline> lines;
-    for (int k = 0; k < 4; ++k) lines.push_back(section(Vec3::UnitX(), -6.0 + 4.0 * k, 10.0, 60, 0.03, rng));
-    for (int k = 0; k < 4; ++k) lines.push_back(section(Vec3::UnitZ(), -6.0 + 4.0 * k, 10.0, 60, 0.03, rng));
-    lines.push_back(section(Vec3(1, 0, 1), 1.0, 10.0, 60, 0.03, rng));  // an inclined raise
+    for (int k = 0; k < 4; ++k) lines.push_back(section(Vec3::UnitX(), -6.0 + 4.0 * k, 10.0, vertices, 0.03, rng));
+    for (int k = 0; k < 4; ++k) lines.push_back(section(Vec3::UnitZ(), -6.0 + 4.0 * k, 10.0, vertices, 0.03, rng));
+    lines.push_back(section(Vec3(1, 0, 1), 1.0, 10.0, vertices, 0.03, rng));  // an inclined raise
     expect_superset_once(lines, 0.2);
     expect_superset_once(lines, 1.5);  // a tolerance of several segment lengths
 }
+
+INSTANTIATE_TEST_SUITE_P(ShortAndLong, SegmentPairsOfSections, ::testing::Values(60, 400));
 
 TEST(SegmentPairs, AWrongPlaneNormalOrANonPlanarLineOnlyCostsPruning)
 {

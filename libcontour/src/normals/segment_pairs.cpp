@@ -12,6 +12,12 @@ namespace {
 // Segments per leaf: a leaf pair then costs at most 16 box tests, about what
 // one more tree level would.
 constexpr int32_t kLeafSegments = 4;
+// Up to this many points in a pair of polylines, one pass over each beats
+// building and walking their trees (instruction counts on crossing sections:
+// ahead at the paper's size, far behind for 2000-point sections)...
+constexpr size_t kScanPoints = 256;
+// ...unless more candidate pairs than this remain to be tested one by one.
+constexpr size_t kScanPairs = 256;
 
 struct TreeNode {
     Eigen::AlignedBox3d box;
@@ -59,36 +65,74 @@ Slab slab_of(const WorkingPolyline& w, double tolerance)
 
 class SegmentForest {
 public:
-    SegmentForest(const std::vector<WorkingPolyline>& lines, double tolerance) : first_(first_segments(lines))
+    SegmentForest(const std::vector<WorkingPolyline>& lines, double tolerance)
+        : lines_(lines), first_(first_segments(lines)), pad_(0.5 * tolerance), roots_(lines.size(), -1)
     {
-        boxes_.reserve(static_cast<size_t>(first_.back()));
-        for (const WorkingPolyline& w : lines)
-            for (int32_t s = 0; s < w.segment_count(); ++s) {
-                Eigen::AlignedBox3d box(w.segment_start(s));
-                box.extend(w.segment_end(s));
-                box.min().array() -= 0.5 * tolerance;
-                box.max().array() += 0.5 * tolerance;
-                boxes_.push_back(box);
-            }
-        nodes_.reserve(2 * boxes_.size() / kLeafSegments + 2 * lines.size());
-        roots_.reserve(lines.size());
+        polyline_boxes_.resize(lines.size());
         slabs_.reserve(lines.size());
         for (size_t l = 0; l < lines.size(); ++l) {
-            roots_.push_back(build(first_[l], first_[l + 1]));
+            Eigen::AlignedBox3d& box = polyline_boxes_[l];
+            for (const Vec3& p : lines[l].points) box.extend(p);
+            box.min().array() -= pad_;
+            box.max().array() += pad_;
             slabs_.push_back(slab_of(lines[l], tolerance));
         }
     }
 
-    size_t polyline_count() const { return roots_.size(); }
-    const Eigen::AlignedBox3d& box_of_polyline(size_t l) const { return nodes_[static_cast<size_t>(roots_[l])].box; }
+    const Eigen::AlignedBox3d& box_of_polyline(size_t l) const { return polyline_boxes_[l]; }
 
     // Appends the candidate pairs between polylines a < b.
     void pair_up(size_t a, size_t b, std::vector<std::pair<int32_t, int32_t>>& out)
     {
+        if (lines_[a].points.size() + lines_[b].points.size() <= kScanPoints && scan(a, b, out)) return;
+        walk(a, b, out);
+    }
+
+private:
+    // Short polylines: the segments of each within the other's slab, by one
+    // pass over each (a section crosses another's plane in a few places),
+    // then those few against each other. Gives up (false, nothing added)
+    // when the slabs keep too many, as coplanar or curved lines make them.
+    bool scan(size_t a, size_t b, std::vector<std::pair<int32_t, int32_t>>& out)
+    {
+        near_slab(b, a, near_a_);
+        near_slab(a, b, near_b_);
+        if (near_a_.size() * near_b_.size() > kScanPairs) return false;
+        boxes_b_.clear();
+        for (int32_t j : near_b_) boxes_b_.push_back(segment_box(b, j));
+        for (int32_t i : near_a_) {
+            const Eigen::AlignedBox3d bi = segment_box(a, i);
+            for (size_t k = 0; k < near_b_.size(); ++k)
+                if (bi.intersects(boxes_b_[k])) out.emplace_back(i, near_b_[k]);
+        }
+        return true;
+    }
+
+    // The segments of polyline `line` (global numbers) that come within the
+    // slab of polyline `other`.
+    void near_slab(size_t other, size_t line, std::vector<int32_t>& near) const
+    {
+        const Slab& slab = slabs_[other];
+        const WorkingPolyline& w = lines_[line];
+        near.clear();
+        double previous = slab.normal.dot(w.points.front()) - slab.offset;
+        const auto n = static_cast<int32_t>(w.points.size());
+        for (int32_t s = 0; s < w.segment_count(); ++s) {
+            const double next = slab.normal.dot(w.points[static_cast<size_t>(s + 1 < n ? s + 1 : 0)]) - slab.offset;
+            if (std::min(previous, next) <= slab.half_width && std::max(previous, next) >= -slab.half_width)
+                near.push_back(first_[line] + s);
+            previous = next;
+        }
+    }
+
+    // Long polylines, or many segments in each other's slab: the two box
+    // trees walked together.
+    void walk(size_t a, size_t b, std::vector<std::pair<int32_t, int32_t>>& out)
+    {
         const Slab& slab_a = slabs_[a];
         const Slab& slab_b = slabs_[b];
         stack_.clear();
-        stack_.emplace_back(roots_[a], roots_[b]);
+        stack_.emplace_back(root(a), root(b));
         while (!stack_.empty()) {
             const auto [na, nb] = stack_.back();
             stack_.pop_back();
@@ -116,7 +160,28 @@ public:
         }
     }
 
-private:
+    // The box of a segment (global number) of polyline l, grown by half the tolerance.
+    Eigen::AlignedBox3d segment_box(size_t l, int32_t global) const
+    {
+        const WorkingPolyline& w = lines_[l];
+        const int32_t s = global - first_[l];
+        Eigen::AlignedBox3d box(w.segment_start(s));
+        box.extend(w.segment_end(s));
+        box.min().array() -= pad_;
+        box.max().array() += pad_;
+        return box;
+    }
+
+    // The box tree of a polyline, built when a walk first needs it.
+    int32_t root(size_t l)
+    {
+        if (roots_[l] >= 0) return roots_[l];
+        if (boxes_.empty()) boxes_.resize(static_cast<size_t>(first_.back()));
+        for (int32_t i = first_[l]; i < first_[l + 1]; ++i) boxes_[static_cast<size_t>(i)] = segment_box(l, i);
+        roots_[l] = build(first_[l], first_[l + 1]);
+        return roots_[l];
+    }
+
     // Halves the range: consecutive segments of a polyline stay together, so
     // the boxes are tight without any sorting. Returns the node's index.
     int32_t build(int32_t begin, int32_t end)
@@ -138,12 +203,17 @@ private:
         return index;
     }
 
+    const std::vector<WorkingPolyline>& lines_;
     std::vector<int32_t> first_;
-    std::vector<Eigen::AlignedBox3d> boxes_;  // per segment, grown by half the tolerance
-    std::vector<TreeNode> nodes_;
-    std::vector<int32_t> roots_;
+    double pad_;
+    std::vector<Eigen::AlignedBox3d> boxes_;  // per segment, of the polylines with a tree
+    std::vector<Eigen::AlignedBox3d> boxes_b_;
+    std::vector<Eigen::AlignedBox3d> polyline_boxes_;
     std::vector<Slab> slabs_;
+    std::vector<int32_t> roots_;  // -1 until built
+    std::vector<TreeNode> nodes_;
     std::vector<std::pair<int32_t, int32_t>> stack_;
+    std::vector<int32_t> near_a_, near_b_;
 };
 
 }  // namespace

@@ -9,7 +9,9 @@
 // subtrees is dropped when their boxes are apart or when either misses the
 // other's slab. Crossing sections then cost a few tree levels per crossing,
 // not a pass over their segments; a polyline far from planar simply has a
-// thick slab, and the walk is a plain box-tree overlap test.
+// thick slab, and the walk is a plain box-tree overlap test. Pairs of short
+// polylines (a mine's arcs, the paper's sections) skip the trees: one pass
+// over each finds its few segments in the other's slab.
 #pragma once
 
 #include "network.hpp"
