@@ -9,9 +9,9 @@
 namespace contour::normals {
 namespace {
 
-// Segments per leaf: a leaf pair then costs at most 16 box tests, about what
-// one more tree level would.
-constexpr int32_t kLeafSegments = 4;
+// Segments per leaf: fewer levels to build and walk against a few more
+// segment tests at the leaves (8 measured best of 4, 8 and 16 on 100 000 nodes).
+constexpr int32_t kLeafSegments = 8;
 // Up to this many points in a pair of polylines, one pass over each beats
 // building and walking their trees (instruction counts on crossing sections:
 // ahead at the paper's size, far behind for 2000-point sections)...
@@ -81,23 +81,27 @@ public:
 
     const Eigen::AlignedBox3d& box_of_polyline(size_t l) const { return polyline_boxes_[l]; }
 
-    // Appends the candidate pairs between polylines a < b.
+    // Appends the candidate pairs between polylines a < b: the segments of
+    // each in the other's slab (a section crosses another's plane in a few
+    // places), those few tested against each other. When the slabs keep too
+    // many, as coplanar or curved lines make them, the two trees are walked
+    // together instead.
     void pair_up(size_t a, size_t b, std::vector<std::pair<int32_t, int32_t>>& out)
     {
-        if (lines_[a].points.size() + lines_[b].points.size() <= kScanPoints && scan(a, b, out)) return;
-        walk(a, b, out);
+        if (lines_[a].points.size() + lines_[b].points.size() <= kScanPoints) {
+            near_slab(b, a, near_a_);
+            near_slab(a, b, near_b_);
+        } else {
+            near_slab_in_tree(b, a, near_a_);
+            near_slab_in_tree(a, b, near_b_);
+        }
+        if (near_a_.size() * near_b_.size() <= kScanPairs) pair_near(a, b, out);
+        else walk(a, b, out);
     }
 
 private:
-    // Short polylines: the segments of each within the other's slab, by one
-    // pass over each (a section crosses another's plane in a few places),
-    // then those few against each other. Gives up (false, nothing added)
-    // when the slabs keep too many, as coplanar or curved lines make them.
-    bool scan(size_t a, size_t b, std::vector<std::pair<int32_t, int32_t>>& out)
+    void pair_near(size_t a, size_t b, std::vector<std::pair<int32_t, int32_t>>& out)
     {
-        near_slab(b, a, near_a_);
-        near_slab(a, b, near_b_);
-        if (near_a_.size() * near_b_.size() > kScanPairs) return false;
         boxes_b_.clear();
         for (int32_t j : near_b_) boxes_b_.push_back(segment_box(b, j));
         for (int32_t i : near_a_) {
@@ -105,7 +109,6 @@ private:
             for (size_t k = 0; k < near_b_.size(); ++k)
                 if (bi.intersects(boxes_b_[k])) out.emplace_back(i, near_b_[k]);
         }
-        return true;
     }
 
     // The segments of polyline `line` (global numbers) that come within the
@@ -125,8 +128,33 @@ private:
         }
     }
 
-    // Long polylines, or many segments in each other's slab: the two box
-    // trees walked together.
+    // The same for a long polyline, from its tree: only the parts of it in
+    // the other's box and slab are visited.
+    void near_slab_in_tree(size_t other, size_t line, std::vector<int32_t>& near)
+    {
+        const Slab& slab = slabs_[other];
+        const Eigen::AlignedBox3d& box = polyline_boxes_[other];
+        near.clear();
+        single_.clear();
+        single_.push_back(root(line));
+        while (!single_.empty()) {
+            const int32_t index = single_.back();
+            single_.pop_back();
+            const TreeNode& node = nodes_[static_cast<size_t>(index)];
+            if (!node.box.intersects(box) || !meets(node.box, slab)) continue;
+            if (node.right >= 0) {
+                single_.push_back(node.right);
+                single_.push_back(index + 1);
+                continue;
+            }
+            for (int32_t i = node.begin; i < node.end; ++i) {
+                const Eigen::AlignedBox3d bi = segment_box(line, i);
+                if (bi.intersects(box) && meets(bi, slab)) near.push_back(i);
+            }
+        }
+    }
+
+    // Many segments in each other's slab: the two box trees walked together.
     void walk(size_t a, size_t b, std::vector<std::pair<int32_t, int32_t>>& out)
     {
         const Slab& slab_a = slabs_[a];
@@ -143,10 +171,10 @@ private:
             const bool y_leaf = y.right < 0;
             if (x_leaf && y_leaf) {
                 for (int32_t i = x.begin; i < x.end; ++i) {
-                    const Eigen::AlignedBox3d& bi = boxes_[static_cast<size_t>(i)];
+                    const Eigen::AlignedBox3d bi = segment_box(a, i);
                     if (!meets(bi, slab_b)) continue;
                     for (int32_t j = y.begin; j < y.end; ++j) {
-                        const Eigen::AlignedBox3d& bj = boxes_[static_cast<size_t>(j)];
+                        const Eigen::AlignedBox3d bj = segment_box(b, j);
                         if (bi.intersects(bj) && meets(bj, slab_a)) out.emplace_back(i, j);
                     }
                 }
@@ -175,16 +203,14 @@ private:
     // The box tree of a polyline, built when a walk first needs it.
     int32_t root(size_t l)
     {
-        if (roots_[l] >= 0) return roots_[l];
-        if (boxes_.empty()) boxes_.resize(static_cast<size_t>(first_.back()));
-        for (int32_t i = first_[l]; i < first_[l + 1]; ++i) boxes_[static_cast<size_t>(i)] = segment_box(l, i);
-        roots_[l] = build(first_[l], first_[l + 1]);
+        if (roots_[l] < 0) roots_[l] = build(lines_[l], first_[l], first_[l], first_[l + 1]);
         return roots_[l];
     }
 
     // Halves the range: consecutive segments of a polyline stay together, so
-    // the boxes are tight without any sorting. Returns the node's index.
-    int32_t build(int32_t begin, int32_t end)
+    // the boxes are tight without any sorting. A leaf's box is that of its
+    // segments' end points, grown by half the tolerance. Returns the node's index.
+    int32_t build(const WorkingPolyline& w, int32_t first, int32_t begin, int32_t end)
     {
         const auto index = static_cast<int32_t>(nodes_.size());
         nodes_.emplace_back();
@@ -192,11 +218,14 @@ private:
         node.begin = begin;
         node.end = end;
         if (end - begin <= kLeafSegments) {
-            for (int32_t i = begin; i < end; ++i) node.box.extend(boxes_[static_cast<size_t>(i)]);
+            node.box.extend(w.segment_start(begin - first));
+            for (int32_t i = begin; i < end; ++i) node.box.extend(w.segment_end(i - first));
+            node.box.min().array() -= pad_;
+            node.box.max().array() += pad_;
         } else {
             const int32_t middle = begin + (end - begin) / 2;
-            build(begin, middle);  // at index + 1
-            node.right = build(middle, end);
+            build(w, first, begin, middle);  // at index + 1
+            node.right = build(w, first, middle, end);
             node.box = nodes_[static_cast<size_t>(index) + 1].box.merged(nodes_[static_cast<size_t>(node.right)].box);
         }
         nodes_[static_cast<size_t>(index)] = node;
@@ -206,13 +235,13 @@ private:
     const std::vector<WorkingPolyline>& lines_;
     std::vector<int32_t> first_;
     double pad_;
-    std::vector<Eigen::AlignedBox3d> boxes_;  // per segment, of the polylines with a tree
     std::vector<Eigen::AlignedBox3d> boxes_b_;
     std::vector<Eigen::AlignedBox3d> polyline_boxes_;
     std::vector<Slab> slabs_;
     std::vector<int32_t> roots_;  // -1 until built
     std::vector<TreeNode> nodes_;
     std::vector<std::pair<int32_t, int32_t>> stack_;
+    std::vector<int32_t> single_;
     std::vector<int32_t> near_a_, near_b_;
 };
 
