@@ -112,6 +112,19 @@ bool same_frame(const contour::ModelFrame& a, const contour::ModelFrame& b)
            a.merge_radius == b.merge_radius && a.coarsest_cell == b.coarsest_cell;
 }
 
+// The normals' default tolerances (0.5 % and 5 % of the data's diagonal) from the rounded
+// diagonal, as the model's frame: a section that stretches the box a little then leaves the
+// normals of polylines far from it as they were, and their constraints need no new solve.
+contour::NormalOptions stable_normal_options(const ct_model& m)
+{
+    contour::NormalOptions options = m.options.normals;
+    const double diagonal = contour::stable_diagonal(contour::polyline_diagonal(m.polylines));
+    if (!(diagonal > 0.0)) return options;  // the estimator reports the degenerate data
+    if (options.crossing_tolerance == 0.0) options.crossing_tolerance = 0.005 * diagonal;
+    if (options.max_segment_length == 0.0) options.max_segment_length = 0.05 * diagonal;
+    return options;
+}
+
 // In place while the data gives the kept field's frame (only the changed constraints are solved
 // again), else afresh in the new frame: either way what a new model of this data would solve.
 Status solve_field(ct_model& m, const std::vector<contour::OrientedPolyline>& oriented,
@@ -145,7 +158,7 @@ contour::Result<contour::ModelPipelineResult> update_model(ct_model& m, const St
     auto start = std::chrono::steady_clock::now();
     if (!go_on("normals", 0.0)) return cancelled("normals");
     CT_ASSIGN_OR_RETURN(contour::NormalEstimator estimator,
-                        contour::NormalEstimator::create(m.polylines, m.options.normals));
+                        contour::NormalEstimator::create(m.polylines, stable_normal_options(m)));
     for (const contour::SegmentPin& pin : m.pins) CT_RETURN_IF_ERROR(estimator.pin(pin));
     out.normals = estimator.result();
     out.seconds.normals = seconds_since(start);

@@ -105,8 +105,11 @@ TEST_P(RbfUpdates, ReplacingThePolylinesEqualsARebuild)
     auto model = RbfModel::build(all.first(sections.size() - 1), options_for(GetParam()));
     ASSERT_TRUE(model.ok()) << model.status().to_string();
     // At once: one polyline gone, one new, one with new normals (a re-estimation after an edit).
+    // The one gone is a cross-cut near the middle: the dense solver refits when an extreme point
+    // it projects the polynomial on goes.
+    ASSERT_NEAR(sections[7].line.points.front().x(), kMineBody.centre.x() + 7.5, 1e-6);
     std::vector<OrientedPolyline> next(sections.begin(), sections.end());
-    next.erase(next.begin() + 2);
+    next.erase(next.begin() + 7);
     for (Vec3& n : next[5].normals) n = (n + Vec3(0.2, 0, 0.1)).normalized();
     ASSERT_TRUE(model->replace_polylines(next).ok());
     const UpdateStats& update = model->stats().last_update;
@@ -128,6 +131,29 @@ TEST_P(RbfUpdates, ReplacingThePolylinesEqualsARebuild)
     EXPECT_EQ(model->replace_polylines(twice).code(), Errc::invalid_argument);
     EXPECT_EQ(model->value(kMineBody.centre), probe);
     EXPECT_EQ(model->polylines().size(), next.size());
+}
+
+TEST_P(RbfUpdates, NormalsRoundedDifferentlyNeedNoNewSolve)
+{
+    const auto sections = testing::mine_sections(kMineBody, 12, 15, 160);
+    auto model = RbfModel::build(sections, options_for(GetParam()));
+    ASSERT_TRUE(model.ok()) << model.status().to_string();
+    const auto tilted = [&](double by) {
+        std::vector<OrientedPolyline> next = sections;
+        for (OrientedPolyline& p : next)
+            for (Vec3& n : p.normals) n = (n + Vec3(by, 0, 0)).normalized();
+        return next;
+    };
+    // A re-estimate that moves the off-surface constraints by picometres: every cell stays.
+    ASSERT_TRUE(model->replace_polylines(tilted(1e-11)).ok());
+    const UpdateStats& update = model->stats().last_update;
+    EXPECT_EQ(update.constraints_removed, 0u);
+    EXPECT_EQ(update.cells_solved, 0u);
+    EXPECT_LT(relative_difference(*model, rebuild(*model, GetParam())), 1e-6);
+    // ...while a millionth is a change.
+    ASSERT_TRUE(model->replace_polylines(tilted(1e-6)).ok());
+    EXPECT_GT(model->stats().last_update.constraints_removed, 0u);
+    EXPECT_LT(relative_difference(*model, rebuild(*model, GetParam())), 1e-6);
 }
 
 TEST_P(RbfUpdates, ACancelledUpdateLeavesTheModelUnchanged)

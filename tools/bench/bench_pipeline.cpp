@@ -4,9 +4,11 @@
 //   - ten times more data: the vein's drift windows (ribs, backs, faces), as the demo maps it,
 //     target <= 5 s;
 //   - an update after one more section against a full rebuild, target <= 20 % of the rebuild
-//     (of the RBF model: the pipeline itself has no update path, see BM_model_add_section).
+//     (of the RBF model: the pipeline itself has no update path, see BM_model_add_section;
+//     BM_model_update_new_normals is what the C ABI's ct_model_update solves).
 // Peak memory: the pipeline's resident high-water mark, and its growth over what the process
 // already held before the case (getrusage), so the cases run largest first.
+#include "contour/normals/network_bounds.hpp"
 #include "contour/pipeline/model_pipeline.hpp"
 #include "contour/synth/bodies.hpp"
 #include "contour/synth/drift_windows.hpp"
@@ -202,6 +204,109 @@ void BM_model_rebuild(benchmark::State& state)
     state.SetLabel("(context)");
 }
 BENCHMARK(BM_model_rebuild)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// What ct_model_update does after that cross-cut: every normal estimated again (the section's
+// crossings turn the levels' normals near it, so their off-surface constraints move too), then
+// the kept model updated by the difference of its constraints, in the rounded frame the C ABI
+// uses (ConstraintOptions::stable_frame). New polylines go last, as the C ABI adds them.
+struct RenormalledCase {
+    std::vector<contour::OrientedPolyline> before;
+    std::vector<contour::OrientedPolyline> after;
+};
+
+// The normals' tolerances from the rounded diagonal, as ct_model_update resolves them.
+contour::NormalOptions stable_normal_options(const std::vector<Polyline3>& lines)
+{
+    contour::NormalOptions options;
+    const double diagonal = contour::stable_diagonal(contour::polyline_diagonal(lines));
+    options.crossing_tolerance = 0.005 * diagonal;
+    options.max_segment_length = 0.05 * diagonal;
+    return options;
+}
+
+const RenormalledCase& renormalled_case()
+{
+    static const RenormalledCase c = [] {
+        RenormalledCase r;
+        std::vector<Polyline3> lines = paper_size_sections();
+        if (lines.empty()) return r;
+        const size_t added = lines.size() - (lines.size() - 1) / 3;
+        const Polyline3 section = lines[added];
+        lines.erase(lines.begin() + static_cast<std::ptrdiff_t>(added));
+        auto before = contour::estimate_normals(lines, {}, stable_normal_options(lines));
+        lines.push_back(section);
+        auto after = contour::estimate_normals(lines, {}, stable_normal_options(lines));
+        if (!before.ok() || !after.ok()) return r;
+        r.after = contour::oriented_polylines(lines, *after);
+        lines.pop_back();
+        r.before = contour::oriented_polylines(lines, *before);
+        return r;
+    }();
+    return c;
+}
+
+contour::ModelOptions stable_frame_options()
+{
+    contour::ModelOptions options;
+    options.constraints.stable_frame = true;
+    return options;
+}
+
+void BM_model_update_new_normals(benchmark::State& state)
+{
+    const RenormalledCase& c = renormalled_case();
+    if (c.after.empty()) {
+        state.SkipWithError("could not build the input");
+        return;
+    }
+    std::optional<contour::RbfModel> model;
+    for (auto _ : state) {
+        state.PauseTiming();
+        auto built = contour::RbfModel::build(c.before, stable_frame_options());
+        if (!built.ok()) {
+            state.SkipWithError(built.status().message().c_str());
+            return;
+        }
+        model.emplace(std::move(built).value());
+        state.ResumeTiming();
+        const contour::Status status = model->replace_polylines(c.after);
+        if (!status.ok()) {
+            state.SkipWithError(status.message().c_str());
+            return;
+        }
+    }
+    const contour::UpdateStats& u = model->stats().last_update;
+    state.counters["constraints"] = static_cast<double>(model->stats().constraints);
+    state.counters["added"] = static_cast<double>(u.constraints_added);
+    state.counters["removed"] = static_cast<double>(u.constraints_removed);
+    state.counters["cells"] = static_cast<double>(model->stats().cells);
+    state.counters["cells_solved"] = static_cast<double>(u.cells_solved);
+    state.counters["cells_bordered"] = static_cast<double>(u.cells_bordered);
+    state.counters["incremental"] = u.incremental ? 1 : 0;
+    state.SetLabel("<= 20 % of BM_model_rebuild_new_normals");
+}
+BENCHMARK(BM_model_update_new_normals)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_model_rebuild_new_normals(benchmark::State& state)
+{
+    const RenormalledCase& c = renormalled_case();
+    if (c.after.empty()) {
+        state.SkipWithError("could not build the input");
+        return;
+    }
+    size_t constraints = 0;
+    for (auto _ : state) {
+        auto built = contour::RbfModel::build(c.after, stable_frame_options());
+        if (!built.ok()) {
+            state.SkipWithError(built.status().message().c_str());
+            return;
+        }
+        constraints = built->stats().constraints;
+    }
+    state.counters["constraints"] = static_cast<double>(constraints);
+    state.SetLabel("(context)");
+}
+BENCHMARK(BM_model_rebuild_new_normals)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

@@ -131,6 +131,11 @@ Status validate_oriented_polylines(std::span<const OrientedPolyline> polylines)
     return Status::success();
 }
 
+double stable_diagonal(double diagonal)
+{
+    return std::exp2(std::round(4 * std::log2(diagonal)) / 4);
+}
+
 Result<ModelFrame> make_model_frame(std::span<const OrientedPolyline> polylines, const ConstraintOptions& options)
 {
     auto positive = [](double v) { return std::isfinite(v) && v > 0; };
@@ -163,7 +168,7 @@ Result<ModelFrame> make_model_frame(std::span<const OrientedPolyline> polylines,
     if (options.stable_frame) {
         // Spacing and eps stay within 9 % of the tuned fractions of the true diagonal; the origin
         // lies within a quarter of the rounded diagonal of the box's centre on each axis.
-        diagonal = std::exp2(std::round(4 * std::log2(diagonal)) / 4);
+        diagonal = stable_diagonal(diagonal);
         const double step = diagonal / 2;
         const Vec3 centre = reference + box.center();
         frame.origin = (centre / step).array().round().matrix() * step;

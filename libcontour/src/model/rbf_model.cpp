@@ -20,7 +20,7 @@ struct RbfModel::State {
     ModelFrame frame;
     std::vector<OrientedPolyline> polylines;
     ConstraintSet constraints;
-    std::vector<uint64_t> ids;  // per constraint; equal ids mean identical constraints across updates
+    std::vector<uint64_t> ids;  // per constraint; equal ids mean the same constraint across updates
     uint64_t next_id = 1;
     Eigen::AlignedBox3d local_bounds, world_bounds;
     std::optional<DenseRbf> dense;
@@ -63,14 +63,31 @@ RbfSolver choose_solver(const SolveOptions& options, size_t constraints)
                                                                                      : RbfSolver::partition_of_unity;
 }
 
-bool same_constraint(const Constraint& a, const Constraint& b)
+// Constraints this close count as the same. Re-estimated normals come back rounded differently
+// where nothing changed (another origin, another order of sums); keeping the solved constraint
+// then moves the field by about this much, far below the 1e-6 an update must match a rebuild to.
+struct MatchTolerance {
+    double position = 0;  // local units
+    double value = 0;     // metres
+};
+
+MatchTolerance match_tolerance(const ModelFrame& frame)
 {
-    return a.key == b.key && a.value == b.value && a.position == b.position;
+    constexpr double kRelative = 1e-12;  // of the model's size (its coarsest cell)
+    return {kRelative * frame.coarsest_cell * frame.scale, kRelative * frame.coarsest_cell};
 }
 
-// Ids for the new constraints: an unchanged constraint keeps its id, anything else gets a fresh one.
-std::vector<uint64_t> assign_ids(const std::vector<Constraint>& next, const std::vector<Constraint>& previous,
-                                 const std::vector<uint64_t>& previous_ids, uint64_t& next_id)
+bool same_constraint(const Constraint& a, const Constraint& b, const MatchTolerance& tolerance)
+{
+    return a.key == b.key && std::abs(a.value - b.value) <= tolerance.value &&
+           (a.position - b.position).cwiseAbs().maxCoeff() <= tolerance.position;
+}
+
+// Ids for the new constraints: an unchanged constraint keeps its id, and its solved position and
+// value replace the new ones (so that rounding never accumulates); anything else gets a fresh id.
+std::vector<uint64_t> assign_ids(std::vector<Constraint>& next, const std::vector<Constraint>& previous,
+                                 const std::vector<uint64_t>& previous_ids, const MatchTolerance& tolerance,
+                                 uint64_t& next_id)
 {
     std::vector<size_t> by_key(previous.size());
     for (size_t i = 0; i < by_key.size(); ++i) by_key[i] = i;
@@ -81,7 +98,8 @@ std::vector<uint64_t> assign_ids(const std::vector<Constraint>& next, const std:
     for (size_t i = 0; i < next.size(); ++i) {
         const auto it = std::lower_bound(by_key.begin(), by_key.end(), next[i].key,
                                          [&](size_t p, const ConstraintKey& key) { return previous[p].key < key; });
-        const bool kept = it != by_key.end() && same_constraint(previous[*it], next[i]);
+        const bool kept = it != by_key.end() && same_constraint(previous[*it], next[i], tolerance);
+        if (kept) next[i] = previous[*it];
         ids[i] = kept ? previous_ids[*it] : next_id++;
     }
     return ids;
@@ -113,10 +131,12 @@ Status RbfModel::solve(std::vector<OrientedPolyline> polylines, bool incremental
 {
     State& state = *state_;
     CT_ASSIGN_OR_RETURN(ConstraintSet set, make_constraints(polylines, state.frame));
-    const std::vector<Constraint>& constraints = set.constraints;
     uint64_t next_id = state.next_id;
-    std::vector<uint64_t> ids = incremental ? assign_ids(constraints, state.constraints.constraints, state.ids, next_id)
-                                            : assign_ids(constraints, {}, {}, next_id);
+    const MatchTolerance tolerance = match_tolerance(state.frame);
+    std::vector<uint64_t> ids =
+        incremental ? assign_ids(set.constraints, state.constraints.constraints, state.ids, tolerance, next_id)
+                    : assign_ids(set.constraints, {}, {}, tolerance, next_id);
+    const std::vector<Constraint>& constraints = set.constraints;
     const Eigen::AlignedBox3d local_bounds = padded_box(constraints, state.options.bounds_padding);
     const SolveOptions& solve = state.options.solve;
     const RbfSolver solver = choose_solver(solve, constraints.size());

@@ -97,6 +97,11 @@ Status validate_oriented_polylines(std::span<const OrientedPolyline> polylines);
 // there), distances resolved from the options.
 Result<ModelFrame> make_model_frame(std::span<const OrientedPolyline> polylines, const ConstraintOptions& options);
 
+// A data diagonal rounded to the nearest quarter octave (within 9 %): what stable_frame applies the
+// fractions to, and what other data-relative distances of a model that is kept and updated (the
+// normals' tolerances) should scale with, so that data added within the body leaves them be.
+double stable_diagonal(double diagonal);
+
 // Deterministic in the order of `polylines`: appending polylines never changes the samples of earlier
 // ones (only, possibly, their eps where a new surface comes near), which is what model updates rely on.
 Result<ConstraintSet> make_constraints(std::span<const OrientedPolyline> polylines, const ModelFrame& frame);
