@@ -17,14 +17,16 @@ constexpr int32_t kLeafSize = 16;
 // saves on the handful of balls a small network asks for.
 constexpr size_t kPolylineOrderLimit = 4096;
 
-// Spreads the low 10 bits of v to every third bit, for a Morton code.
-uint64_t spread_bits(uint64_t v)
+// Spreads the low 8 bits of v to every third bit, for a Morton code. Eight
+// bits an axis make 24-bit codes, sorted in two passes; below that cell size
+// (1/256 of the data's extent) points stay in polyline order, where runs of
+// consecutive vertices are tight anyway.
+uint32_t spread_bits(uint32_t v)
 {
-    v &= 0x3FF;
-    v = (v | (v << 16)) & 0x030000FF;
-    v = (v | (v << 8)) & 0x0300F00F;
-    v = (v | (v << 4)) & 0x030C30C3;
-    v = (v | (v << 2)) & 0x09249249;
+    v &= 0xFF;
+    v = (v | (v << 8)) & 0x0000F00F;
+    v = (v | (v << 4)) & 0x000C30C3;
+    v = (v | (v << 2)) & 0x00249249;
     return v;
 }
 
@@ -46,16 +48,16 @@ BallSums::BallSums(const std::vector<WorkingPolyline>& polylines)
     if (points_.size() > kPolylineOrderLimit) {
         // Points in Morton order (a radix sort, linear), so that splitting a
         // range splits space as a median split would, without a selection per node.
-        const Vec3 scale = Vec3::Constant(1023.0).cwiseQuotient(all.diagonal().cwiseMax(1e-300));
+        const Vec3 scale = Vec3::Constant(255.0).cwiseQuotient(all.diagonal().cwiseMax(1e-300));
         std::vector<std::pair<uint64_t, int32_t>> order(points_.size());
         for (size_t i = 0; i < points_.size(); ++i) {
             const Vec3 q = (points_[i] - all.min()).cwiseProduct(scale);
-            const uint64_t code = spread_bits(static_cast<uint64_t>(q.x())) |
-                                  (spread_bits(static_cast<uint64_t>(q.y())) << 1) |
-                                  (spread_bits(static_cast<uint64_t>(q.z())) << 2);
+            const uint64_t code = spread_bits(static_cast<uint32_t>(static_cast<int32_t>(q.x()))) |
+                                  (spread_bits(static_cast<uint32_t>(static_cast<int32_t>(q.y()))) << 1) |
+                                  (spread_bits(static_cast<uint32_t>(static_cast<int32_t>(q.z()))) << 2);
             order[i] = {code, static_cast<int32_t>(i)};
         }
-        radix_sort_by_key(order, uint64_t{1} << 30);
+        radix_sort_by_key(order, uint64_t{1} << 24);
         std::vector<Vec3> sorted(points_.size());
         codes.resize(points_.size());
         for (size_t i = 0; i < order.size(); ++i) {
