@@ -48,6 +48,7 @@ contour_enable_warnings(contour_tablet_demo)
 add_executable(contour_tablet
     src/gl_texture.cpp
     src/main.cpp
+    src/mesh_renderer.cpp
     src/screens_capture.cpp
     src/screens_common.cpp
     src/screens_georef.cpp

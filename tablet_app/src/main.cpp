@@ -73,12 +73,14 @@ public:
         SDL_GetWindowSize(window_, &w, &h);
         for (SDL_Event event; SDL_PollEvent(&event);) {
             if (event.type == SDL_QUIT) return false;
-            frames_since_event_ = 0;
+            // A camera frame needs one frame drawn, not the settling that input needs.
+            if (event.type != frame_ready_event) frames_since_event_ = 0;
             if (!touch_.handle(event, w, h)) ImGui_ImplSDL2_ProcessEvent(&event);
         }
         ++frames_since_event_;
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplSDL2_NewFrame();
+        ui_.mesh.begin_frame();
         touch_.apply_to_imgui();
         ui_.gesture = touch_.take_gesture();
         ImGui::NewFrame();
@@ -88,7 +90,7 @@ public:
         SDL_GL_GetDrawableSize(window_, &fw, &fh);
         glViewport(0, 0, fw, fh);
         glClearColor(0, 0, 0, 1);
-        glClear(GL_COLOR_BUFFER_BIT);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
         if (!screenshot_path.empty()) screenshot_status_ = write_screenshot(screenshot_path, fw, fh);
         SDL_GL_SwapWindow(window_);
@@ -132,6 +134,7 @@ public:
     }
 
     std::string screenshot_dir;
+    Uint32 frame_ready_event = 0;  // the SDL event type of a converted camera frame
 
 private:
     SDL_Window* window_;
@@ -166,6 +169,7 @@ int run(const Options& options)
     SDL_GL_SetAttribute(SDL_GL_CONTEXT_MAJOR_VERSION, 3);
     SDL_GL_SetAttribute(SDL_GL_CONTEXT_MINOR_VERSION, 3);
     SDL_GL_SetAttribute(SDL_GL_DOUBLEBUFFER, 1);
+    SDL_GL_SetAttribute(SDL_GL_DEPTH_SIZE, 24);  // the mesh (mesh_renderer.cpp)
     SDL_Window* window = SDL_CreateWindow("contour tablet", SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED, options.width,
                                           options.height, SDL_WINDOW_OPENGL | SDL_WINDOW_ALLOW_HIGHDPI);
     SDL_GLContext context = window != nullptr ? SDL_GL_CreateContext(window) : nullptr;
@@ -178,7 +182,7 @@ int run(const Options& options)
     SDL_GL_MakeCurrent(window, context);
     // A converted camera frame wakes the event loop (SDL_PushEvent may be called from any thread).
     const Uint32 frame_ready = SDL_RegisterEvents(1);
-    if (frame_ready != static_cast<Uint32>(-1))
+    if (frame_ready != static_cast<Uint32>(-1))  // else the preview moves on the next touch only
         (*session)->set_frame_listener([frame_ready] {
             SDL_Event event{};
             event.type = frame_ready;
@@ -200,9 +204,11 @@ int run(const Options& options)
     int exit_code = 0;
     {
         TextureCache textures;
-        Ui ui(**session, textures);
+        MeshRenderer mesh;
+        Ui ui(**session, textures, mesh);
         App app(window, ui);
         app.screenshot_dir = options.screenshot_dir;
+        app.frame_ready_event = frame_ready;
         if (!options.script.empty()) {
             ui.poll_in_draw = false;
             auto text = contour::read_file(options.script);

@@ -2,6 +2,8 @@
 // orthographic. Points are relative to the scene's origin (doubles until here).
 #pragma once
 
+#include <array>
+
 namespace contour::tablet {
 
 struct ScreenPoint {
@@ -15,10 +17,12 @@ struct OrbitView {
     double pan_x = 0, pan_y = 0;  // screen pixels
 
     // Onto a viewport at (left, top) of the given size, showing a sphere of `radius` whole at zoom 1.
+    // The rotation of project(): rows giving right, up and depth of a point (the GPU's mesh uses it too).
+    std::array<double, 9> rows() const;
+    // Pixels per scene unit in a viewport of that size.
+    double pixels_per_unit(float width, float height, double radius) const;
     ScreenPoint project(double x, double y, double z, float left, float top, float width, float height,
                         double radius) const;
-    // The view direction's depth axis, for shading: the component of a normal towards the viewer.
-    double towards_viewer(double nx, double ny, double nz) const;
 
     void orbit(double dx_pixels, double dy_pixels);  // a one-finger drag
     void pinch(double factor);                       // zoom by factor, kept in 0.1..50

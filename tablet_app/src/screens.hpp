@@ -3,6 +3,7 @@
 #pragma once
 
 #include "gl_texture.hpp"
+#include "mesh_renderer.hpp"
 #include "orbit_view.hpp"
 #include "session.hpp"
 #include "touch_input.hpp"
@@ -16,9 +17,10 @@
 namespace contour::tablet {
 
 struct Ui {
-    Ui(Session& s, TextureCache& t) : session(s), textures(t) {}
+    Ui(Session& s, TextureCache& t, MeshRenderer& m) : session(s), textures(t), mesh(m) {}
     Session& session;
     TextureCache& textures;
+    MeshRenderer& mesh;
     OrbitView view;
     Gesture gesture;        // this frame's two-finger pinch and pan
     bool poll_in_draw = true;  // the scripted mode polls the worker itself

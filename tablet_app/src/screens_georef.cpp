@@ -23,6 +23,9 @@ const ct_georef_residual* residual_of(const Session& session, size_t i)
 // Below half a millimetre every point fits as typed: nothing to single out.
 constexpr double kWorthCheckingMetres = 0.0005;
 
+// Three coordinate fields, each wide enough for a northing to the millimetre (7 digits, 3 decimals).
+constexpr float kCoordinatesWidthDp = 390;
+
 // The control point with the largest in-plane residual, or -1.
 int32_t worst_point(const Session& session)
 {
@@ -76,13 +79,17 @@ void draw_georeference(Ui& ui)
             // Labels point inwards, so those of pegs near the photo's right edge stay in view.
             const float width = ImGui::CalcTextSize(label).x;
             const bool right_half = p.x > frame.to_screen(session.photo().width / 2.0, 0).x;
-            draw->AddText(ImVec2(right_half ? p.x - dp(18) - width : p.x + dp(18), p.y - dp(26)),
+            const float gap = dp(static_cast<int32_t>(i) == worst ? 36 : 18);  // clear of the marker (and the worst one's ring)
+            draw->AddText(ImVec2(right_half ? p.x - gap - width : p.x + gap, p.y - dp(26)),
                           static_cast<int32_t>(i) == worst ? kWorstPointColour : IM_COL32_WHITE, label);
         }
     }
     ImGui::EndChild();
     ImGui::SameLine();
-    ImGui::BeginChild("georef_form", ImVec2(0, 0), true);
+    // The form scrolls; Apply and what it reports stay below it, always in reach.
+    const float footer = dp(kTouchTargetDp) + 3 * ImGui::GetTextLineHeightWithSpacing() + 4 * ImGui::GetStyle().ItemSpacing.y;
+    ImGui::BeginChild("georef_panel", ImVec2(0, 0), true);
+    ImGui::BeginChild("georef_form", ImVec2(0, -footer));
     ImGui::PushItemWidth(dp(260));
     auto stations = session.store().stations();
     std::string current = "(none)";
@@ -100,6 +107,7 @@ void draw_georeference(Ui& ui)
     }
     if (ImGui::CollapsingHeader("New station")) {
         ImGui::InputText("Name", ui.station_name, sizeof ui.station_name);
+        ImGui::SetNextItemWidth(dp(kCoordinatesWidthDp));
         ImGui::InputScalarN("E N RL", ImGuiDataType_Double, ui.station_xyz, 3, nullptr, nullptr, "%.3f");
         if (touch_button("Save station", -1) && ui.station_name[0] != '\0')
             report(ui, session.save_station({0, ui.station_name, ui.station_xyz[0], ui.station_xyz[1], ui.station_xyz[2]}));
@@ -121,7 +129,7 @@ void draw_georeference(Ui& ui)
     ImGui::PopItemWidth();
     ImGui::Separator();
     ImGui::Text("Control points (%zu): E N RL, residual", points.size());
-    ImGui::PushItemWidth(dp(360));
+    ImGui::PushItemWidth(dp(kCoordinatesWidthDp));
     for (size_t i = 0; i < points.size(); ++i) {
         ImGui::PushID(static_cast<int>(i));
         double xyz[3] = {points[i].easting, points[i].northing, points[i].rl};
@@ -150,6 +158,8 @@ void draw_georeference(Ui& ui)
         edited = true;
     }
     if (edited) session.georef_edited(std::chrono::steady_clock::now());
+    ImGui::EndChild();
+    ImGui::Separator();
     if (touch_button("Apply and save", -1)) report(ui, session.apply_georef());
     // Only what the store holds is called saved.
     if (session.georef_draft_saved())

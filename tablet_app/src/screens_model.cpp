@@ -21,40 +21,6 @@ ScreenPoint project(const Ui& ui, const Viewport& v, const double* p)
     return ui.view.project(p[0], p[1], p[2], v.left, v.top, v.width, v.height, ui.session.scene().radius);
 }
 
-void draw_mesh(const Ui& ui, const Viewport& v, ImDrawList* draw)
-{
-    const Scene& scene = ui.session.scene();
-    const size_t count = scene.triangles.size() / 3;
-    struct Face {
-        float depth;
-        ImVec2 a, b, c;
-        ImU32 colour;
-    };
-    std::vector<Face> faces;
-    faces.reserve(count);
-    for (size_t t = 0; t < count; ++t) {
-        const double* p[3];
-        for (size_t k = 0; k < 3; ++k) p[k] = &scene.vertices[3 * scene.triangles[3 * t + k]];
-        double e1[3], e2[3];
-        for (int k = 0; k < 3; ++k) {
-            e1[k] = p[1][k] - p[0][k];
-            e2[k] = p[2][k] - p[0][k];
-        }
-        double n[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
-        const double length = std::hypot(n[0], n[1], n[2]);
-        if (!(length > 0)) continue;
-        const double facing = ui.view.towards_viewer(n[0] / length, n[1] / length, n[2] / length);
-        // Two-sided light, so an open or inside-out surface still reads.
-        const double light = 0.25 + 0.75 * std::fabs(facing);
-        const ScreenPoint a = project(ui, v, p[0]), b = project(ui, v, p[1]), c = project(ui, v, p[2]);
-        faces.push_back({(a.depth + b.depth + c.depth) / 3, {a.x, a.y}, {b.x, b.y}, {c.x, c.y},
-                         IM_COL32(static_cast<int>(230 * light), static_cast<int>(120 * light), static_cast<int>(40 * light), 255)});
-    }
-    // Painter's order: farthest first.
-    std::sort(faces.begin(), faces.end(), [](const Face& x, const Face& y) { return x.depth > y.depth; });
-    for (const Face& f : faces) draw->AddTriangleFilled(f.a, f.b, f.c, f.colour);
-}
-
 // The model polyline segment nearest a screen point, within a touch target.
 std::pair<int64_t, int32_t> pick_segment(const Ui& ui, const Viewport& v, ImVec2 tap)
 {
@@ -80,10 +46,10 @@ void progress_bar(Ui& ui)
     if (worker.state() == ModelWorker::State::running) {
         char label[64];
         std::snprintf(label, sizeof label, "%s %.0f%%", worker.stage().c_str(), 100 * worker.fraction());
-        ImGui::ProgressBar(static_cast<float>(worker.fraction()), ImVec2(dp(300), dp(kTouchTargetDp)), label);
-        ImGui::SameLine();
-        if (touch_button("Cancel", dp(160))) worker.cancel();
-    } else if (touch_button("Update model", dp(300))) {
+        // Each on its own row: side by side they would not fit the tool panel.
+        ImGui::ProgressBar(static_cast<float>(worker.fraction()), ImVec2(-1, dp(kTouchTargetDp)), label);
+        if (touch_button("Cancel the update", -1)) worker.cancel();
+    } else if (touch_button("Update model", -1)) {
         report(ui, ui.session.start_update());
     }
 }
@@ -106,7 +72,10 @@ void draw_scene(Ui& ui, ImVec2 size, bool mesh, bool normals)
     draw->PushClipRect(top_left, ImVec2(top_left.x + size.x, top_left.y + size.y), true);
     draw->AddRectFilled(top_left, ImVec2(top_left.x + size.x, top_left.y + size.y), IM_COL32(12, 12, 24, 255));
     const Scene& scene = ui.session.scene();
-    if (mesh) draw_mesh(ui, v, draw);
+    if (mesh) {
+        ui.mesh.draw(draw, scene, ui.view, {v.left, v.top, v.width, v.height});
+        if (!ui.mesh.error().empty()) ui.session.message = ui.mesh.error();
+    }
     const double tick = 0.06 * scene.radius;
     for (const SceneLine& line : scene.lines) {
         std::vector<ImVec2> points;
@@ -128,7 +97,7 @@ void draw_scene(Ui& ui, ImVec2 size, bool mesh, bool normals)
             const ScreenPoint s = project(ui, v, p);
             // Doubtful nodes (a poor plane fit) in red: where a pin helps.
             draw->AddCircleFilled({s.x, s.y}, dp(node.reliability < 0.5 ? 10 : 6),
-                                  node.reliability < 0.5 ? kDoubtfulColour : IM_COL32(120, 255, 120, 255));
+                                  node.reliability < 0.5 ? kDoubtfulColour : kNodeColour);
         }
         for (const ct_pin_suggestion& suggestion : scene.suggestions)
             for (const SceneLine& line : scene.lines) {
@@ -176,6 +145,7 @@ void draw_normals(Ui& ui)
     ImGui::BeginChild("normal_tools", ImVec2(0, 0), true);
     progress_bar(ui);
     ImGui::Text("%zu nodes, %zu suggested pins", session.scene().nodes.size(), session.scene().suggestions.size());
+    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(kNodeColour), "blue: node, planes agree");
     ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(kDoubtfulColour), "red: doubtful node");
     ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(kSuggestedColour), "magenta: suggested pin");
     ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(kPinnedColour), "green: pinned segment");
@@ -202,18 +172,29 @@ void draw_model(Ui& ui)
     ImGui::SameLine();
     ImGui::BeginChild("model_tools", ImVec2(0, 0), true);
     progress_bar(ui);
-    ImGui::Text("%zu triangles", session.scene().triangles.size() / 3);
+    if (session.scene().version > 0)
+        ImGui::Text("Version %lld: %zu triangles", static_cast<long long>(session.scene().version),
+                    session.scene().triangles.size() / 3);
     if (touch_button("Reset view", -1)) ui.view = OrbitView{};
     ImGui::Separator();
-    ImGui::TextUnformatted("Model history");
+    ImGui::TextUnformatted("History: tap a version to go back");
+    ImGui::BeginChild("history");
     auto versions = session.store().model_versions();
     if (versions.ok())
         for (auto it = versions->rbegin(); it != versions->rend(); ++it) {
+            // "v3  12-13 10:21  94k tri": month, day and minute fit the panel; the shown one is lit.
             char label[96];
-            std::snprintf(label, sizeof label, "v%lld  %.19s%s", static_cast<long long>(it->id), it->created_at.c_str(),
-                          it->id == session.scene().version ? "  (shown)" : "");
+            const std::string& at = it->created_at;
+            std::snprintf(label, sizeof label, "v%lld  %.5s %.5s  %lldk tri", static_cast<long long>(it->id),
+                          at.size() > 5 ? at.c_str() + 5 : "",
+                          at.size() > 11 ? at.c_str() + 11 : "", static_cast<long long>((it->triangles + 500) / 1000));
+            const bool shown = it->id == session.scene().version;
+            if (shown) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::ColorConvertU32ToFloat4(kAccentColour));
+            if (shown) ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0, 0, 0, 1));
             if (touch_button(label, -1)) report(ui, session.restore_version(it->id));
+            if (shown) ImGui::PopStyleColor(2);
         }
+    ImGui::EndChild();
     ImGui::EndChild();
 }
 

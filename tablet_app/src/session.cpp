@@ -510,6 +510,7 @@ Status Session::load_mesh(const std::string& path, int64_t version)
     for (size_t i = 0; i < xyz.size(); ++i) xyz[i] -= scene_.origin[i % 3];
     scene_.vertices = std::move(xyz);
     scene_.version = version;
+    ++scene_.mesh_generation;
     return Status::success();
 }
 

@@ -46,6 +46,7 @@ struct Scene {
     std::vector<ct_node> nodes;
     std::vector<ct_pin_suggestion> suggestions;
     int64_t version = 0;  // the model version shown, 0 for none
+    uint64_t mesh_generation = 0;  // changes whenever vertices or triangles do, for the GPU's copy
     double radius = 1.0;  // of the bounding sphere, for the view
 };
 

@@ -15,6 +15,7 @@ inline constexpr ImU32 kAccentColour = IM_COL32(255, 140, 0, 255);    // the cur
 inline constexpr ImU32 kDoubtfulColour = IM_COL32(255, 40, 40, 255);  // doubtful nodes, warnings
 inline constexpr ImU32 kSuggestedColour = IM_COL32(255, 0, 255, 255); // suggested pins: magenta
 inline constexpr ImU32 kPinnedColour = IM_COL32(0, 255, 90, 255);     // pins: green
+inline constexpr ImU32 kNodeColour = IM_COL32(90, 160, 255, 255);     // nodes whose planes agree: blue
 inline constexpr ImU32 kWorstPointColour = IM_COL32(255, 0, 255, 255); // the worst-fitting control point: magenta
 
 // Density of the window's display / 160, or `override_scale` when > 0.

@@ -2,6 +2,7 @@
 // two tablet sizes; each screen's screenshot is checked for what that screen
 // must show, and the database for what the session saved.
 #include "demo_sketches.hpp"
+#include "worker_priority.hpp"
 
 #include "../core/test_support.hpp"
 
@@ -96,9 +97,13 @@ TEST_P(ScriptedApp, EveryScreenIsDrawnAndTheSessionIsSaved)
     const std::string command = "ASAN_OPTIONS='" + asan_options + "' LIBGL_ALWAYS_SOFTWARE=1 xvfb-run -a -s '-screen 0 " +
                                 tag + "x24' " +
                                 std::string(CONTOUR_TABLET_APP) + " --project " + (dir / "P.db").string() +
+                                " --update-nice 0 --update-threads 2" +
                                 " --script " + (dir / "session.script").string() + " --screenshot-dir " +
                                 shots.string() + " --size " + tag + " --scale " + std::to_string(size.scale) + " 2> " +
                                 (dir / "stderr.txt").string();
+    // The update at the UI's priority: with Mesa's software rendering the UI is the GPU too, and a
+    // niced update would wait for every frame drawn meanwhile (docs/TABLET_APP.md); the default
+    // priority is checked in SessionScript.*.
     const int status = std::system(command.c_str());
     std::ifstream err(dir / "stderr.txt");
     ASSERT_EQ(status, 0) << std::string(std::istreambuf_iterator<char>(err), {});
@@ -150,11 +155,18 @@ TEST_P(ScriptedApp, EveryScreenIsDrawnAndTheSessionIsSaved)
     // Georeference: four red control-point markers, and the worst-fitting one ringed in magenta.
     EXPECT_GT(content("04_Georeference.png", [](const uint8_t* p) { return near(p, 255, 40, 40, 30); }), 200u);
     EXPECT_GT(content("04_Georeference.png", [](const uint8_t* p) { return near(p, 255, 0, 255, 30); }), 300u);
+    // The 3D view of Model and Normals: left of the 340 dp tool panel, whose legend and lit
+    // model version would match the colours looked for.
+    const int view_right = size.width - static_cast<int>(350 * size.scale);
+    const auto in_view = [&](const char* name, const std::function<bool(const uint8_t*)>& match) {
+        return count(load(shots / name), 0, top, view_right, bottom, match);
+    };
     // Model: a shaded orange body fills a good part of the view.
-    EXPECT_GT(content("05_Model.png", [](const uint8_t* p) { return p[0] > 60 && p[0] > p[1] + 30 && p[1] > p[2] + 20; }),
+    EXPECT_GT(in_view("05_Model.png", [](const uint8_t* p) { return p[0] > 60 && p[0] > p[1] + 30 && p[1] > p[2] + 20; }),
               area / 20);
-    // Normals: the intersection nodes in green, normal ticks in white.
-    EXPECT_GT(content("06_Normals.png", [](const uint8_t* p) { return near(p, 120, 255, 120, 30); }), 100u);
+    // Normals: the intersection nodes in blue, the pinned segment in green.
+    EXPECT_GT(in_view("06_Normals.png", [](const uint8_t* p) { return near(p, 90, 160, 255, 30); }), 100u);
+    EXPECT_GT(in_view("06_Normals.png", [](const uint8_t* p) { return near(p, 0, 255, 90, 30); }), 30u);
     EXPECT_GT(content("07_Export.png", [](const uint8_t* p) { return p[0] > 60 && p[0] > p[1] + 30 && p[1] > p[2] + 20; }),
               area / 40);
 
@@ -172,6 +184,13 @@ TEST_P(ScriptedApp, EveryScreenIsDrawnAndTheSessionIsSaved)
     int drawn = 0;
     ASSERT_EQ(std::sscanf(json.c_str(), "{\"frames\": %d,", &drawn), 1) << json;
     EXPECT_GT(drawn, 1) << json;
+    // As --update-threads and --update-nice said.
+    int threads = 0, nice = 0;
+    const size_t at = json.find("\"update_threads\"");
+    ASSERT_NE(at, std::string::npos) << json;
+    ASSERT_EQ(std::sscanf(json.c_str() + at, "\"update_threads\": %d, \"worker_nice\": %d", &threads, &nice), 2) << json;
+    EXPECT_EQ(threads, 2);
+    EXPECT_EQ(nice, contour::tablet::this_thread_nice());
 }
 
 INSTANTIATE_TEST_SUITE_P(TabletSizes, ScriptedApp, ::testing::Values(Size{1280, 800, 1.0}, Size{1920, 1200, 1.5}),
