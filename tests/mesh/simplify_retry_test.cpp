@@ -30,12 +30,13 @@ Mesh sphere_mesh()
 }
 
 // meshoptimizer, then `spoil` applied to the indices of the runs it names (1-based); every
-// target error asked for is kept.
+// target error asked for, and the error each run reports, is kept.
 struct SpoiledSimplifier {
-    enum class Spoil { open_the_mesh, keep_negative_x_only, aim_far_too_coarse };
+    enum class Spoil { open_the_mesh, keep_negative_x_only, aim_far_too_coarse, add_a_fin };
     Spoil spoil;
     std::vector<int> spoiled_runs;  // empty: every run
     std::vector<float> target_errors;
+    std::vector<float> result_errors;
 
     detail::IndexSimplifier simplifier()
     {
@@ -47,13 +48,22 @@ struct SpoiledSimplifier {
             const bool spoiled =
                 spoiled_runs.empty() || std::find(spoiled_runs.begin(), spoiled_runs.end(), run) != spoiled_runs.end();
             const detail::IndexSimplifier real = detail::meshoptimizer_simplifier();
-            if (spoiled && spoil == Spoil::aim_far_too_coarse)
-                return real(destination, indices, index_count, positions, vertex_count, target_index_count,
-                            100 * target_error, options, result_error);
-            size_t count = real(destination, indices, index_count, positions, vertex_count, target_index_count,
-                                target_error, options, result_error);
-            if (!spoiled) return count;
+            const float aim = spoiled && spoil == Spoil::aim_far_too_coarse ? 100 * target_error : target_error;
+            size_t count = real(destination, indices, index_count, positions, vertex_count, target_index_count, aim,
+                                options, result_error);
+            result_errors.push_back(*result_error);
+            if (!spoiled || spoil == Spoil::aim_far_too_coarse) return count;
             if (spoil == Spoil::open_the_mesh) return count - 3;  // one triangle less: a hole
+            if (spoil == Spoil::add_a_fin) {
+                // What meshoptimizer 0.18 leaves on some runs: on the edge of the first triangle,
+                // a fin out to a vertex no other triangle of the run uses, once each way round.
+                const std::vector<unsigned int> kept_run(destination, destination + count);
+                unsigned int free_vertex = 0;
+                while (std::find(kept_run.begin(), kept_run.end(), free_vertex) != kept_run.end()) ++free_vertex;
+                const unsigned int a = destination[0], b = destination[1];
+                for (unsigned int v : {a, b, free_vertex, b, a, free_vertex}) destination[count++] = v;
+                return count;
+            }
             // Keep the triangles on the negative-x side of the centroid: one of two components.
             size_t kept = 0;
             for (size_t n = 0; n < count; n += 3) {
@@ -71,15 +81,16 @@ TEST(SimplifyRuns, ARunThatOpensTheMeshIsRedoneTighter)
     const Mesh full = sphere_mesh();
     SimplifyOptions options;
     options.max_error = 0.2;
-    SpoiledSimplifier spoiled{SpoiledSimplifier::Spoil::open_the_mesh, {1}, {}};
+    SpoiledSimplifier spoiled{SpoiledSimplifier::Spoil::open_the_mesh, {1}, {}, {}};
     SimplifyStats stats;
     const Result<Mesh> simple = detail::simplify_mesh_with(full, options, &stats, spoiled.simplifier());
     ASSERT_TRUE(simple.ok()) << simple.status().to_string();
     // Run 1 was refused; later runs are meshoptimizer's own, and checked as well.
     EXPECT_GE(stats.attempts, 2);
     ASSERT_GE(spoiled.target_errors.size(), 2u);
-    // A broken topology halves the error aimed at (or what the run achieved, if less).
-    EXPECT_LE(spoiled.target_errors[1], 0.5f * spoiled.target_errors[0]);
+    // A broken topology aims 10 % below the error aimed at (or what the run achieved, if less):
+    // it is broken at a spot, and a slightly tighter run collapses differently there.
+    EXPECT_FLOAT_EQ(spoiled.target_errors[1], 0.9f * std::min(spoiled.target_errors[0], spoiled.result_errors[0]));
     EXPECT_TRUE(stats.topology_kept);
     EXPECT_TRUE(is_outward(*simple));
     EXPECT_EQ(*euler_characteristic(*simple), 2);
@@ -99,7 +110,7 @@ TEST(SimplifyRuns, ARunThatDropsAComponentIsRedone)
     ASSERT_EQ(*euler_characteristic(full), 4);
     SimplifyOptions options;
     options.target_triangles = full.triangles.size() / 4;
-    SpoiledSimplifier spoiled{SpoiledSimplifier::Spoil::keep_negative_x_only, {1}, {}};
+    SpoiledSimplifier spoiled{SpoiledSimplifier::Spoil::keep_negative_x_only, {1}, {}, {}};
     SimplifyStats stats;
     const Result<Mesh> simple = detail::simplify_mesh_with(full, options, &stats, spoiled.simplifier());
     ASSERT_TRUE(simple.ok()) << simple.status().to_string();
@@ -109,7 +120,7 @@ TEST(SimplifyRuns, ARunThatDropsAComponentIsRedone)
     EXPECT_TRUE(report->outward());
     EXPECT_EQ(report->components, 2);
     EXPECT_EQ(report->euler_characteristic, 4);
-    // Redone with the error of the refused run halved, so short of the budget but simpler.
+    // Redone 10 % tighter than the refused run, so short of the budget but simpler.
     EXPECT_LT(simple->triangles.size(), full.triangles.size());
 }
 
@@ -118,12 +129,16 @@ TEST(SimplifyRuns, ARunBeyondTheErrorIsRedoneTighter)
     const Mesh full = sphere_mesh();
     SimplifyOptions options;
     options.max_error = 0.1;
-    SpoiledSimplifier spoiled{SpoiledSimplifier::Spoil::aim_far_too_coarse, {1}, {}};
+    SpoiledSimplifier spoiled{SpoiledSimplifier::Spoil::aim_far_too_coarse, {1}, {}, {}};
     SimplifyStats stats;
     const Result<Mesh> simple = detail::simplify_mesh_with(full, options, &stats, spoiled.simplifier());
     ASSERT_TRUE(simple.ok()) << simple.status().to_string();
     EXPECT_GE(stats.attempts, 2);
-    EXPECT_LT(spoiled.target_errors[1], spoiled.target_errors[0]);
+    // Lower by the overshoot: at least 10 % and at most half below what run 1 aimed at or
+    // achieved, whichever is less.
+    const float reached = std::min(spoiled.target_errors[0], spoiled.result_errors[0]);
+    EXPECT_LE(spoiled.target_errors[1], 0.9f * reached);
+    EXPECT_GE(spoiled.target_errors[1], 0.5f * reached);
     EXPECT_LE(stats.measured_error, options.max_error);
     // Measured here independently, with samples every 0.5 m on the simplified triangles.
     const Result<SurfaceDistance> d = hausdorff_distance(full, *simple, DistanceOptions{2, 0.5});
@@ -133,12 +148,39 @@ TEST(SimplifyRuns, ARunBeyondTheErrorIsRedoneTighter)
     EXPECT_LT(simple->triangles.size(), full.triangles.size());
 }
 
+// The refused runs of the pipeline's meshes were of this shape (docs/MODEL.md, remeshing):
+// meshoptimizer's run plus a fin. Without the fin it is the run meshoptimizer returns alone,
+// closed and within the error, so it is taken at once, not redone tighter.
+TEST(SimplifyRuns, ARunWithAFinIsTakenWithoutTheFin)
+{
+    const Mesh full = sphere_mesh();
+    SimplifyOptions options;
+    options.max_error = 0.3;
+    SimplifyStats plain_stats;
+    const Result<Mesh> plain = simplify_mesh(full, options, &plain_stats);
+    ASSERT_TRUE(plain.ok()) << plain.status().to_string();
+    ASSERT_EQ(plain_stats.attempts, 1);
+    EXPECT_EQ(plain_stats.fins_removed, 0u);
+
+    SpoiledSimplifier spoiled{SpoiledSimplifier::Spoil::add_a_fin, {1}, {}, {}};
+    SimplifyStats stats;
+    const Result<Mesh> simple = detail::simplify_mesh_with(full, options, &stats, spoiled.simplifier());
+    ASSERT_TRUE(simple.ok()) << simple.status().to_string();
+    EXPECT_EQ(stats.attempts, 1);
+    EXPECT_EQ(stats.fins_removed, 1u);
+    EXPECT_TRUE(stats.topology_kept);
+    EXPECT_EQ(simple->vertices, plain->vertices);
+    EXPECT_EQ(simple->triangles, plain->triangles);
+    EXPECT_TRUE(is_outward(*simple));
+    EXPECT_EQ(*euler_characteristic(*simple), 2);
+}
+
 TEST(SimplifyRuns, WhenNoRunKeepsTheMeshClosedTheInputComesBack)
 {
     const Mesh full = sphere_mesh();
     SimplifyOptions options;
     options.target_triangles = full.triangles.size() / 2;
-    SpoiledSimplifier spoiled{SpoiledSimplifier::Spoil::open_the_mesh, {}, {}};
+    SpoiledSimplifier spoiled{SpoiledSimplifier::Spoil::open_the_mesh, {}, {}, {}};
     SimplifyStats stats;
     const Result<Mesh> simple = detail::simplify_mesh_with(full, options, &stats, spoiled.simplifier());
     ASSERT_TRUE(simple.ok()) << simple.status().to_string();

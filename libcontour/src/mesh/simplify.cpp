@@ -1,5 +1,6 @@
 #include "contour/mesh/simplify.hpp"
 
+#include "back_to_back_triangles.hpp"
 #include "simplify_runs.hpp"
 
 #include "contour/polyline.hpp"
@@ -22,8 +23,18 @@
 namespace contour {
 namespace {
 
-// Runs before giving up and returning the input; each halves the error aimed at.
+// Runs before giving up and returning the input.
 constexpr int max_attempts = 8;
+
+// How much lower the next run aims after a refused one. A run that strays beyond max_error
+// (found: the first distance measured beyond it) aims lower by its overshoot; one that breaks
+// the topology breaks it at a spot or two, and a slightly tighter run collapses differently
+// there. At least 10 % lower, so that the runs always move, and at most half.
+float next_error_factor(bool topology_kept, double max_error, double found)
+{
+    if (!topology_kept || !(found > 0)) return 0.9f;
+    return static_cast<float>(std::clamp(0.95 * max_error / found, 0.5, 0.9));
+}
 
 // Keeps the vertices the simplified index buffer uses, in order of first use. meshopt_simplify
 // never moves a vertex, so the doubles are the original ones.
@@ -58,9 +69,9 @@ Result<double> measured_distance(const Mesh& original, const Mesh& simplified, d
     const double stop = limit > 0 ? limit : std::numeric_limits<double>::infinity();
     std::array<Result<double>, 2> directions{0.0, 0.0};
     detail::run_parallel_jobs(2, threads, [&](size_t direction) {
-        directions[direction] = direction == 0
-                                    ? max_surface_distance(original, simplified, DistanceOptions{2, 0}, stop)
-                                    : max_surface_distance(simplified, original, DistanceOptions{2, original_edge}, stop);
+        directions[direction] =
+            direction == 0 ? max_surface_distance(original, simplified, DistanceOptions{2, 0}, stop)
+                           : max_surface_distance(simplified, original, DistanceOptions{2, original_edge}, stop);
         return true;
     });
     CT_ASSIGN_OR_RETURN(const double forward, std::move(directions[0]));
@@ -136,12 +147,17 @@ Result<Mesh> simplify_mesh_with(const Mesh& mesh, const SimplifyOptions& options
     // Every run is checked, not only trusted: meshoptimizer's collapses differ between platforms
     // (its float arithmetic is compiled with fused multiply-add on arm64); what is returned must not.
     std::vector<unsigned int> simplified(indices.size());
+    std::vector<unsigned int> run;
     for (int attempt = 1; attempt <= max_attempts; ++attempt) {
         local.attempts = attempt;
         float achieved = 0;
         const size_t count = simplifier(simplified.data(), indices.data(), indices.size(), positions.data(),
                                         mesh.vertices.size(), target_indices, relative_error, flags, &achieved);
-        Mesh out = compact(mesh, std::vector<unsigned int>(simplified.begin(), simplified.begin() + static_cast<std::ptrdiff_t>(count)));
+        run.assign(simplified.begin(), simplified.begin() + static_cast<std::ptrdiff_t>(count));
+        // Only on a closed input, where a back-to-back pair cannot belong to the surface (an open
+        // one may be a two-sided sheet on purpose).
+        local.fins_removed = closed_manifold ? detail::remove_back_to_back_triangles(run) : 0;
+        Mesh out = compact(mesh, run);
         local.estimated_error = static_cast<double>(achieved) * scale;
 
         bool acceptable = true;
@@ -151,18 +167,20 @@ Result<Mesh> simplify_mesh_with(const Mesh& mesh, const SimplifyOptions& options
                 after.watertight() && after.manifold() && after.euler_characteristic == before.euler_characteristic;
             local.topology_kept = acceptable;
         }
+        local.measured_error = 0;
         if (acceptable) {
-            CT_ASSIGN_OR_RETURN(local.measured_error, measured_distance(mesh, out, edge, options.max_error, options.threads));
+            CT_ASSIGN_OR_RETURN(local.measured_error,
+                                measured_distance(mesh, out, edge, options.max_error, options.threads));
             acceptable = options.max_error == 0 || local.measured_error <= options.max_error;
         }
         if (acceptable) return finish(std::move(out));
-        // A run that strayed too far usually strays by a little: aim a bit lower. One that broke
-        // the topology: halve.
-        relative_error = std::min(relative_error, achieved) * (local.topology_kept ? 0.7f : 0.5f);
+        relative_error = std::min(relative_error, achieved) *
+                         next_error_factor(local.topology_kept, options.max_error, local.measured_error);
     }
     // Nothing acceptable: the input itself is within any error of itself.
     local.estimated_error = 0;
     local.measured_error = 0;
+    local.fins_removed = 0;
     local.topology_kept = true;
     return finish(mesh);
 }

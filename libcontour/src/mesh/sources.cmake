@@ -1,5 +1,6 @@
 # Sources of the mesh module (paths relative to libcontour/).
 target_sources(contour_core PRIVATE
+    src/mesh/back_to_back_triangles.cpp
     src/mesh/cube_polygonizer.cpp
     src/mesh/dxf.cpp
     src/mesh/full_grid_sampler.cpp

@@ -27,14 +27,17 @@ struct SimplifyStats {
     double estimated_error = 0;  // meshoptimizer's own estimate, metres
     double measured_error = 0;   // Hausdorff between input and output, metres
     int attempts = 0;            // meshopt_simplify runs (a run that strays too far is redone tighter)
+    size_t fins_removed = 0;     // back-to-back triangle pairs dropped from the returned run
     // A watertight manifold input gave a watertight manifold output of the same Euler characteristic.
     bool topology_kept = true;
 };
 
 // The result keeps the input's origin and has no unused vertices; normals are recomputed when
-// the input had them. If a run breaks watertightness or manifoldness of a closed input, changes
-// its Euler characteristic (a handle or a component lost), or strays beyond max_error, it is
-// redone with a tighter error; if no run satisfies all, the input is returned unchanged
+// the input had them. On a closed input, a run's fins (two triangles on the same three vertices,
+// wound opposite ways: they cancel) are dropped first. If a run then breaks watertightness or
+// manifoldness of a closed input, changes its Euler characteristic (a handle or a component
+// lost), or strays beyond max_error, it is redone with a tighter error (lower by the overshoot,
+// by 10 % after a broken topology); if no run satisfies all, the input is returned unchanged
 // (attempts tells). So a closed input never comes back broken, on any platform: meshoptimizer's
 // runs differ between them, the checks do not. Errors: invalid_argument.
 Result<Mesh> simplify_mesh(const Mesh& mesh, const SimplifyOptions& options, SimplifyStats* stats = nullptr);
