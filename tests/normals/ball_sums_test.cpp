@@ -9,8 +9,9 @@ namespace contour::normals {
 namespace {
 
 // Points along random curves (the tree must be exact where curves cross a
-// ball's surface) plus a clump of duplicates, as digitised data has. 400 a
-// curve are more than BallSums scans; 100 a curve are few enough to scan.
+// ball's surface) plus a clump of duplicates, as digitised data has. Twelve
+// curves of 400 points take the tree over runs in Morton order, of 100 the
+// tree in polyline order.
 std::vector<WorkingPolyline> random_curves(uint32_t seed, const Vec3& offset, int per_curve = 400)
 {
     std::mt19937 random(seed);

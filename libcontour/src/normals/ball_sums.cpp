@@ -11,16 +11,14 @@ namespace {
 // A box counts as wholly inside only with this much to spare, so that
 // rounding can never admit a point that the exact per-point test refuses.
 constexpr double kInsideMargin = 1.0 - 1e-12;
-constexpr int32_t kLeafSize = 16;
-// Up to this many points the tree keeps them in polyline order: runs of
-// consecutive vertices have tight boxes, and sorting would cost more than it
-// saves on the handful of balls a small network asks for.
-constexpr size_t kPolylineOrderLimit = 4096;
+constexpr int32_t kRunLength = 16;
+// Up to this many runs the tree keeps them in polyline order: sorting would
+// cost more than it saves on the handful of balls a small network asks for.
+constexpr size_t kPolylineOrderLimit = 256;
 
-// Spreads the low 8 bits of v to every third bit, for a Morton code. Eight
-// bits an axis make 24-bit codes, sorted in two passes; below that cell size
-// (1/256 of the data's extent) points stay in polyline order, where runs of
-// consecutive vertices are tight anyway.
+// Spreads the low 8 bits of v to every third bit, for a Morton code: 24-bit
+// codes, sorted in two passes; runs in one cell (1/256 of the data's extent)
+// keep polyline order.
 uint32_t spread_bits(uint32_t v)
 {
     v &= 0xFF;
@@ -39,50 +37,60 @@ double farthest_squared(const Eigen::AlignedBox3d& box, const Vec3& p)
 
 BallSums::BallSums(const std::vector<WorkingPolyline>& polylines)
 {
-    for (const WorkingPolyline& w : polylines) points_.insert(points_.end(), w.points.begin(), w.points.end());
-    if (points_.empty()) return;
+    size_t count = 0;
+    for (const WorkingPolyline& w : polylines) count += w.points.size();
+    if (count == 0) return;
+    points_.reserve(count);
+    for (const WorkingPolyline& w : polylines) {
+        const auto first = static_cast<int32_t>(points_.size());
+        points_.insert(points_.end(), w.points.begin(), w.points.end());
+        const auto end = static_cast<int32_t>(points_.size());
+        for (int32_t begin = first; begin < end; begin += kRunLength) runs_.push_back({begin, std::min(end, begin + kRunLength)});
+    }
     Eigen::AlignedBox3d all;
     for (const Vec3& q : points_) all.extend(q);
     origin_ = all.center();
     std::vector<uint64_t> codes;
-    if (points_.size() > kPolylineOrderLimit) {
-        // Points in Morton order (a radix sort, linear), so that splitting a
-        // range splits space as a median split would, without a selection per node.
+    if (runs_.size() > kPolylineOrderLimit) {
+        // Runs in Morton order of their centres (a radix sort, linear), so that
+        // splitting a range splits space as a median split would.
         const Vec3 scale = Vec3::Constant(255.0).cwiseQuotient(all.diagonal().cwiseMax(1e-300));
-        std::vector<std::pair<uint64_t, int32_t>> order(points_.size());
-        for (size_t i = 0; i < points_.size(); ++i) {
-            const Vec3 q = (points_[i] - all.min()).cwiseProduct(scale);
+        std::vector<std::pair<uint64_t, int32_t>> order(runs_.size());
+        for (size_t r = 0; r < runs_.size(); ++r) {
+            const Vec3 middle = points_[static_cast<size_t>(runs_[r].begin + runs_[r].end) / 2];
+            const Vec3 q = (middle - all.min()).cwiseProduct(scale);
             const uint64_t code = spread_bits(static_cast<uint32_t>(static_cast<int32_t>(q.x()))) |
                                   (spread_bits(static_cast<uint32_t>(static_cast<int32_t>(q.y()))) << 1) |
                                   (spread_bits(static_cast<uint32_t>(static_cast<int32_t>(q.z()))) << 2);
-            order[i] = {code, static_cast<int32_t>(i)};
+            order[r] = {code, static_cast<int32_t>(r)};
         }
         radix_sort_by_key(order, uint64_t{1} << 24);
-        std::vector<Vec3> sorted(points_.size());
-        codes.resize(points_.size());
-        for (size_t i = 0; i < order.size(); ++i) {
-            sorted[i] = points_[static_cast<size_t>(order[i].second)];
-            codes[i] = order[i].first;
+        std::vector<Run> sorted(runs_.size());
+        codes.resize(runs_.size());
+        for (size_t r = 0; r < order.size(); ++r) {
+            sorted[r] = runs_[static_cast<size_t>(order[r].second)];
+            codes[r] = order[r].first;
         }
-        points_ = std::move(sorted);
+        runs_ = std::move(sorted);
     }
-    nodes_.reserve(2 * points_.size() / kLeafSize + 2);
-    build(codes, 0, static_cast<int32_t>(points_.size()));
+    nodes_.reserve(2 * runs_.size());
+    build(codes, 0, static_cast<int32_t>(runs_.size()));
 }
 
-// Splits a Morton-ordered range where its highest differing code bit turns
-// on: the halves are the two octree cells it spans, with tight, disjoint
-// boxes. Equal codes, and points in polyline order (no codes), are halved. Children are built first, so a node's
-// exact box and sum are merged from theirs; only leaves read points.
+// Splits a Morton-ordered range of runs where its highest differing code bit
+// turns on: the halves are the two octree cells it spans. Equal codes, and
+// runs in polyline order (no codes), are halved. Children are built first,
+// so a node's box and sum are merged from theirs; only leaves read points.
 int32_t BallSums::build(const std::vector<uint64_t>& codes, int32_t begin, int32_t end)
 {
     const auto index = static_cast<int32_t>(nodes_.size());
     nodes_.emplace_back();
     Node node;
-    node.begin = begin;
-    node.end = end;
-    if (end - begin <= kLeafSize) {
-        for (int32_t i = begin; i < end; ++i) {
+    if (end - begin == 1) {
+        const Run& run = runs_[static_cast<size_t>(begin)];
+        node.run = begin;
+        node.count = run.end - run.begin;
+        for (int32_t i = run.begin; i < run.end; ++i) {
             node.box.extend(points_[static_cast<size_t>(i)]);
             node.sum += points_[static_cast<size_t>(i)] - origin_;
         }
@@ -96,12 +104,13 @@ int32_t BallSums::build(const std::vector<uint64_t>& codes, int32_t begin, int32
                                                                [&](uint64_t c) { return (c & bit) == 0; }) -
                                           codes.begin());
         }
-        node.left = build(codes, begin, middle);
+        build(codes, begin, middle);  // at index + 1
         node.right = build(codes, middle, end);
-        const Node& l = nodes_[static_cast<size_t>(node.left)];
+        const Node& l = nodes_[static_cast<size_t>(index) + 1];
         const Node& r = nodes_[static_cast<size_t>(node.right)];
         node.box = l.box.merged(r.box);
         node.sum = l.sum + r.sum;
+        node.count = l.count + r.count;
     }
     nodes_[static_cast<size_t>(index)] = node;
     return index;
@@ -113,17 +122,19 @@ BallSum BallSums::within(const Vec3& centre, double radius) const
     if (!(radius >= 0.0)) return out;
     const double r2 = radius * radius;
     if (nodes_.empty()) return out;  // no points
-    int32_t stack[128];
+    int32_t stack[128];  // the tree is at most 24 octree levels plus halvings of equal codes deep
     int top = 0;
     stack[top++] = 0;
     while (top > 0) {
-        const Node& n = nodes_[static_cast<size_t>(stack[--top])];
+        const int32_t index = stack[--top];
+        const Node& n = nodes_[static_cast<size_t>(index)];
         if (n.box.squaredExteriorDistance(centre) > r2) continue;
         if (farthest_squared(n.box, centre) <= r2 * kInsideMargin) {
             out.sum += n.sum;
-            out.count += n.end - n.begin;
-        } else if (n.left < 0) {
-            for (int32_t i = n.begin; i < n.end; ++i) {
+            out.count += n.count;
+        } else if (n.run >= 0) {
+            const Run& run = runs_[static_cast<size_t>(n.run)];
+            for (int32_t i = run.begin; i < run.end; ++i) {
                 const Vec3& q = points_[static_cast<size_t>(i)];
                 if ((q - centre).squaredNorm() <= r2) {
                     out.sum += q - origin_;
@@ -131,8 +142,8 @@ BallSum BallSums::within(const Vec3& centre, double radius) const
                 }
             }
         } else {
-            stack[top++] = n.left;
             stack[top++] = n.right;
+            stack[top++] = index + 1;
         }
     }
     out.sum += static_cast<double>(out.count) * origin_;

@@ -1,10 +1,12 @@
 // Sum and count of the network's working points inside a ball, exactly as a
 // scan of every point would find them. The local-centre rule of the global
 // sign asks this once per weakly linked cluster; a scan per cluster made the
-// estimator quadratic on large networks. A bounding-box tree over the points
-// (in polyline order, or Morton order for many), whose nodes carry the sums of
-// their points, answers in time that grows with the number of places where the
-// polylines cross the ball's surface, not with the data.
+// estimator quadratic on large networks. Runs of 16 consecutive vertices of
+// a polyline have tight boxes without any sorting; a bounding-box tree over
+// the runs (in polyline order, or in Morton order of their centres for many),
+// whose nodes carry the sums of their points, answers in time that grows with
+// the number of places where the polylines cross the ball's surface, not
+// with the data. Sorting runs rather than points keeps the build cheap.
 #pragma once
 
 #include "network.hpp"
@@ -33,16 +35,21 @@ public:
     BallSum within(const Vec3& centre, double radius) const;
 
 private:
+    struct Run {
+        int32_t begin = 0, end = 0;  // point numbers, of one polyline
+    };
     struct Node {
         Eigen::AlignedBox3d box;
         Vec3 sum = Vec3::Zero();  // relative to origin_, to keep the sums small
-        int32_t begin = 0, end = 0;
-        int32_t left = -1, right = -1;
+        int64_t count = 0;
+        int32_t run = -1;         // a leaf: its run; else the left child is the next node
+        int32_t right = -1;
     };
     int32_t build(const std::vector<uint64_t>& codes, int32_t begin, int32_t end);
 
     Vec3 origin_ = Vec3::Zero();
-    std::vector<Vec3> points_;
+    std::vector<Vec3> points_;  // polyline after polyline
+    std::vector<Run> runs_;     // in tree order
     std::vector<Node> nodes_;
 };
 
