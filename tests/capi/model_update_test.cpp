@@ -158,6 +158,36 @@ TEST(ModelUpdate, AddingACrossCutUpdatesInPlaceAndEqualsANewModel)
     expect_same_model(model.get(), fresh.get(), in_order);
 }
 
+TEST(ModelUpdate, ASectionThatStretchesTheBoxLeavesFarNormalsAndCellsBe)
+{
+    const auto lines = lens_sections({-30.0, -10.0, 10.0, 30.0});
+    ModelPtr model = model_of(lines);
+    ASSERT_EQ(ct_model_update(model.get(), nullptr, nullptr), CT_OK) << ct_last_error();
+    const std::vector<double> far_before = normals_of(model.get(), lines[0].id);  // the cross-cut at -30 m
+
+    // A cross-cut through the middle drawn 3 % too high and deep: the box grows by 0.7 m.
+    Polyline3 stretched = kLens.section(0, 0.0, 48, 100);
+    std::vector<double> xyz;
+    for (Vec3& p : stretched.points) {
+        p.z() = kLens.centre.z() + 1.03 * (p.z() - kLens.centre.z());
+        xyz.insert(xyz.end(), {p.x(), p.y(), p.z()});
+    }
+    ASSERT_EQ(ct_model_add_polyline(model.get(), stretched.id, xyz.data(), stretched.points.size(), 0, 1), CT_OK);
+    ASSERT_EQ(ct_model_update(model.get(), nullptr, nullptr), CT_OK) << ct_last_error();
+    const ct_model_stats updated = stats_of(model.get());
+    EXPECT_EQ(updated.update_incremental, 1);
+    EXPECT_GT(updated.cells_reused, updated.cells / 4);
+    const std::vector<double> far_after = normals_of(model.get(), lines[0].id);
+    ASSERT_EQ(far_after.size(), far_before.size());
+    for (size_t i = 0; i < far_after.size(); ++i) EXPECT_NEAR(far_after[i], far_before[i], 1e-12) << i;
+
+    std::vector<Polyline3> in_order = lines;
+    in_order.push_back(stretched);
+    ModelPtr fresh = model_of(in_order);
+    ASSERT_EQ(ct_model_update(fresh.get(), nullptr, nullptr), CT_OK) << ct_last_error();
+    expect_same_model(model.get(), fresh.get(), in_order);
+}
+
 TEST(ModelUpdate, APinReestimatesNormalsAndUpdatesInPlace)
 {
     const auto lines = lens_sections({-30.0, -10.0, 10.0, 30.0});
