@@ -25,7 +25,7 @@ while [[ $# -gt 0 ]]; do
     --size) size=$2; shift 2 ;;
     --scale) scale=$2; shift 2 ;;
     --) shift; break ;;
-    -h | --help) sed -n '2,13p' "$0"; exit 0 ;;
+    -h | --help) sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "tablet_frame_times.sh: unknown option $1" >&2; exit 2 ;;
     esac
 done
@@ -74,7 +74,7 @@ def pct(values, p):  # nearest rank, as the app's own summary
         return float("nan")
     return values[min(len(values), max(1, math.ceil(p / 100 * len(values)))) - 1]
 
-print(f"contour_tablet frame times during a model update: commit {commit}, {size} at scale {scale}, "
+print(f"contour_tablet frame times during a model update: HEAD {commit}, {size} at scale {scale}, "
       f"{cores} cores, load average {load} (1, 5, 15 min) at the end")
 runs_json = {}
 for screen in ("model", "capture"):

@@ -19,6 +19,7 @@
 #include <backends/imgui_impl_sdl.h>
 #include <imgui.h>
 
+#include <atomic>
 #include <charconv>
 #include <cstdio>
 #include <cstring>
@@ -181,9 +182,11 @@ int run(const Options& options)
     }
     SDL_GL_MakeCurrent(window, context);
     // A converted camera frame wakes the event loop (SDL_PushEvent may be called from any thread).
+    std::atomic<bool> preview_shown{false};  // the camera is closed (close_camera) before this goes
     const Uint32 frame_ready = SDL_RegisterEvents(1);
     if (frame_ready != static_cast<Uint32>(-1))  // else the preview moves on the next touch only
-        (*session)->set_frame_listener([frame_ready] {
+        (*session)->set_frame_listener([frame_ready, &preview_shown] {
+            if (!preview_shown) return;  // the camera's frames change nothing on the other screens
             SDL_Event event{};
             event.type = frame_ready;
             SDL_PushEvent(&event);
@@ -229,7 +232,10 @@ int run(const Options& options)
                 }
             }
         } else {
-            while (app.run_frame()) app.wait_if_idle();
+            while (app.run_frame()) {
+                preview_shown = (*session)->screen() == "Capture";
+                app.wait_if_idle();
+            }
         }
         (*session)->worker().cancel();
         (*session)->worker().wait();

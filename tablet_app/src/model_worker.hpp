@@ -39,8 +39,8 @@ struct ModelDeleter {
 using ModelHandle = std::unique_ptr<ct_model, ModelDeleter>;
 
 // How an update shares the machine with the UI. Every hardware thread by default: leaving
-// one core to the UI on a 2-core machine made the update twice as long and the frames no
-// faster (docs/TABLET_APP.md); the lower priority is what keeps the UI's core free.
+// one core to the UI on a 2-core machine made the update up to twice as long and the frames
+// no faster (docs/TABLET_APP.md); the lower priority is what keeps the UI's core free.
 struct UpdateSettings {
     int32_t threads = 0;  // ct_model_options.threads; 0: every hardware thread
     int nice = 10;        // added to the worker's nice value (and its threads'); 0: the UI's priority
