@@ -52,16 +52,21 @@ void draw_crop(Ui& ui)
 {
     Session& session = ui.session;
     ImGui::TextUnformatted("Drag the four corners onto the drawing's corners.");
+    // Half a handle of room around the photo, so that a handle at its edge covers neither the text nor the button.
+    const float handle = dp(kTouchTargetDp) / 2;
+    ImGui::Dummy(ImVec2(0, handle));
     const ImVec2 avail = ImGui::GetContentRegionAvail();
-    const PhotoFrame frame = draw_photo(ui, ImVec2(avail.x, avail.y - dp(70)), 0.8f, "crop_photo");
+    const PhotoFrame frame = draw_photo(ui, ImVec2(avail.x, avail.y - dp(70) - handle), 0.8f, "crop_photo");
     if (!frame.valid) return;
+    const bool photo_activated = ImGui::IsItemActivated(), photo_active = ImGui::IsItemActive(),
+               photo_deactivated = ImGui::IsItemDeactivated();
+    ImGui::Dummy(ImVec2(0, handle - ImGui::GetStyle().ItemSpacing.y));
     // While a corner moves only the draft changes; the store gets it when the finger lifts.
     std::array<double, 8>& corners = ui.crop_draft;
     if (ui.dragged_corner < 0) corners = session.corners();
     ImDrawList* draw = ImGui::GetWindowDrawList();
-    const float handle = dp(kTouchTargetDp) / 2;
     const ImGuiIO& io = ImGui::GetIO();
-    if (ImGui::IsItemActivated()) {
+    if (photo_activated) {
         // The nearest handle within a touch target's reach is grabbed.
         float best = handle * 1.5f;
         ui.dragged_corner = -1;
@@ -74,13 +79,13 @@ void draw_crop(Ui& ui)
             }
         }
     }
-    if (ImGui::IsItemActive() && ui.dragged_corner >= 0) {
+    if (photo_active && ui.dragged_corner >= 0) {
         const ImVec2 p = frame.to_photo(io.MousePos);
         const Photo& photo = session.photo();
         corners[2 * static_cast<size_t>(ui.dragged_corner)] = std::clamp(static_cast<double>(p.x), 0.0, photo.width - 1.0);
         corners[2 * static_cast<size_t>(ui.dragged_corner) + 1] = std::clamp(static_cast<double>(p.y), 0.0, photo.height - 1.0);
     }
-    if (ImGui::IsItemDeactivated() && ui.dragged_corner >= 0) {
+    if (photo_deactivated && ui.dragged_corner >= 0) {
         report(ui, session.set_corners(corners));
         ui.dragged_corner = -1;
     }
