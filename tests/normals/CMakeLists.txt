@@ -8,6 +8,7 @@ contour_add_gtest(normals_tests PREFIX normals.
     network_test.cpp
     segment_distance_test.cpp
     segment_pairs_test.cpp
+    spatial_grid_test.cpp
     shared_data_test.cpp
     synthetic_bodies_test.cpp
   LIBS contour_core contour_test_support contour_synth)

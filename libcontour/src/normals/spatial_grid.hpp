@@ -63,50 +63,56 @@ inline void radix_sort_by_key(std::vector<std::pair<uint64_t, int32_t>>& entries
     }
 }
 
-// Points in cells twice the query radius: a ball of that radius meets at
-// most two cells an axis, so nearest_within looks at eight, not 27. Cells live
-// in one open-addressing table, their points in chains through one array, so
-// a network's thousands of seeds cost no allocation each.
+// Points filed in every cell that their radius-ball meets, so that a query
+// reads the one cell holding it: network construction asks far more often
+// (once a crossing) than it files (once a node). Cells are four radii wide,
+// so a point is filed in about three of them. Cells live in one
+// open-addressing table, their entries in chains through one array, so a
+// network's thousands of seeds cost no allocation each.
 class PointGrid {
 public:
-    PointGrid(double radius, size_t expected) : inverse_cell_(1.0 / (2.0 * radius))
+    PointGrid(double radius, size_t expected) : radius_(radius), inverse_cell_(1.0 / (4.0 * radius))
     {
         size_t capacity = 16;
-        while (capacity < 2 * expected) capacity *= 2;
+        while (capacity < 4 * expected) capacity *= 2;
         keys_.assign(capacity, 0);
         heads_.assign(capacity, -1);
-        next_.reserve(expected);
+        entries_.reserve(4 * expected);
     }
 
-    // Indices must be inserted as 0, 1, 2, ...
     void insert(const Vec3& p, int32_t index)
     {
-        if (2 * (used_ + 1) > keys_.size()) grow();
-        const size_t slot = slot_of(key(cell_of(p, Vec3::Zero(), inverse_cell_)));
-        if (heads_[slot] < 0) ++used_;
-        next_.resize(static_cast<size_t>(index) + 1, -1);
-        next_[static_cast<size_t>(index)] = heads_[slot];
-        heads_[slot] = index;
-    }
-
-    // The lowest-index point within radius of p (radius at most the one the grid was made for), or -1.
-    int32_t nearest_within(const Vec3& p, double radius, const std::vector<Vec3>& points) const
-    {
-        const CellCoord lo = cell_of(p - Vec3::Constant(radius), Vec3::Zero(), inverse_cell_);
-        const CellCoord hi = cell_of(p + Vec3::Constant(radius), Vec3::Zero(), inverse_cell_);
-        int32_t best = -1;
-        double best_distance = radius;
+        // A hair beyond the radius, so that rounding cannot leave out a cell
+        // that a point within the radius falls in.
+        const Vec3 reach = Vec3::Constant(radius_ * (1.0 + 1e-9));
+        const CellCoord lo = cell_of(p - reach, Vec3::Zero(), inverse_cell_);
+        const CellCoord hi = cell_of(p + reach, Vec3::Zero(), inverse_cell_);
         for (int32_t x = lo.x; x <= hi.x; ++x)
             for (int32_t y = lo.y; y <= hi.y; ++y)
                 for (int32_t z = lo.z; z <= hi.z; ++z) {
-                    for (int32_t i = heads_[slot_of(key({x, y, z}))]; i >= 0; i = next_[static_cast<size_t>(i)]) {
-                        const double d = (points[static_cast<size_t>(i)] - p).norm();
-                        if (d < best_distance || (d == best_distance && best >= 0 && i < best)) {
-                            best_distance = d;
-                            best = i;
-                        }
-                    }
+                    if (2 * (used_ + 1) > keys_.size()) grow();
+                    const size_t slot = slot_of(key({x, y, z}));
+                    if (heads_[slot] < 0) ++used_;
+                    entries_.push_back({index, heads_[slot]});
+                    heads_[slot] = static_cast<int32_t>(entries_.size()) - 1;
                 }
+    }
+
+    // The nearest point within radius of p (radius at most the one the grid
+    // was made for), the lowest index among equally near ones, or -1.
+    int32_t nearest_within(const Vec3& p, double radius, const std::vector<Vec3>& points) const
+    {
+        int32_t best = -1;
+        double best_distance = radius;
+        for (int32_t e = heads_[slot_of(key(cell_of(p, Vec3::Zero(), inverse_cell_)))]; e >= 0;
+             e = entries_[static_cast<size_t>(e)].next) {
+            const int32_t i = entries_[static_cast<size_t>(e)].point;
+            const double d = (points[static_cast<size_t>(i)] - p).norm();
+            if (d < best_distance || (d == best_distance && best >= 0 && i < best)) {
+                best_distance = d;
+                best = i;
+            }
+        }
         return best;
     }
 
@@ -144,10 +150,15 @@ private:
         }
     }
 
+    struct Entry {
+        int32_t point;
+        int32_t next;  // the next older entry of the cell, -1 at the end
+    };
+    double radius_;
     double inverse_cell_;
     std::vector<uint64_t> keys_;
-    std::vector<int32_t> heads_;  // per slot: the newest point of its cell, -1 for an empty slot
-    std::vector<int32_t> next_;   // per point: the next older point of its cell, -1 at the end
+    std::vector<int32_t> heads_;  // per slot: the newest entry of its cell, -1 for an empty slot
+    std::vector<Entry> entries_;
     size_t used_ = 0;
 };
 
