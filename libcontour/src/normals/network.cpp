@@ -125,15 +125,19 @@ std::vector<Crossing> find_crossings(const std::vector<WorkingPolyline>& lines, 
 {
     const std::vector<int32_t> first = first_segments(lines);
     const auto count = static_cast<uint64_t>(first.back());
-    auto ref_of = [&](int32_t global) {
-        const auto l = static_cast<int32_t>(std::upper_bound(first.begin(), first.end(), global) - first.begin()) - 1;
-        return SegmentRef{l, global - first[static_cast<size_t>(l)]};
+    // Candidates come polyline pair by polyline pair: the last polyline found usually holds the next.
+    auto ref_of = [&](int32_t global, int32_t& last) {
+        if (global < first[static_cast<size_t>(last)] || global >= first[static_cast<size_t>(last) + 1])
+            last = static_cast<int32_t>(std::upper_bound(first.begin(), first.end(), global) - first.begin()) - 1;
+        return SegmentRef{last, global - first[static_cast<size_t>(last)]};
     };
+    int32_t last_a = 0;
+    int32_t last_b = 0;
     std::vector<Crossing> crossings;
     std::vector<std::pair<uint64_t, int32_t>> order;  // (i * count + j, crossing)
     for (const auto& [i, j] : candidate_segment_pairs(lines, tolerance)) {
-        const SegmentRef a = ref_of(i);
-        const SegmentRef b = ref_of(j);
+        const SegmentRef a = ref_of(i, last_a);
+        const SegmentRef b = ref_of(j, last_b);
         const WorkingPolyline& la = lines[static_cast<size_t>(a.polyline)];
         const WorkingPolyline& lb = lines[static_cast<size_t>(b.polyline)];
         const SegmentClosest c = closest_points(la.segment_start(a.segment), la.segment_end(a.segment),
