@@ -172,8 +172,9 @@ std::vector<double> cumulative_lengths(const WorkingPolyline& w)
     return at;
 }
 
-// Greedy leader clustering: a crossing joins the first node whose seed lies
-// within the tolerance, so clusters cannot chain along near-tangent lines.
+// Greedy leader clustering: a crossing joins the nearest node seed within the
+// tolerance (the first on ties) or seeds a node, so clusters cannot chain
+// along near-tangent lines.
 std::vector<int32_t> cluster_crossings(const std::vector<Crossing>& crossings, double tolerance,
                                        std::vector<Vec3>& seeds)
 {
