@@ -81,7 +81,8 @@ typedef struct ct_model_options {
     uint32_t struct_size;
     int32_t normal_method;          /* CT_NORMALS_* */
     int32_t surface;                /* CT_SURFACE_* */
-    double crossing_tolerance;      /* metres; 0: 0.5 % of the data's diagonal */
+    double crossing_tolerance;      /* metres; 0: 0.5 % of the data's diagonal rounded to a quarter
+                                       octave (so that a model updates in place, see ct_model_update) */
     double cell_size;               /* marching-cubes cell, metres; 0: cell_fraction of the diagonal */
     double cell_fraction;           /* default 1/150 */
     double simplify_error_fraction; /* remeshing error as a fraction of the cell; 0: no simplification */
