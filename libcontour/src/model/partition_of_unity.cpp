@@ -258,11 +258,12 @@ Result<PartitionOfUnity> PartitionOfUnity::fit(std::span<const Vec3> points, std
         if (!solved) {
             // Nearest first, anchors among the nearer half: the members a later update displaces are
             // the farthest (a nearer section takes their place), so deleting them from the end of the
-            // factor costs little, and never touches an anchor.
+            // factor costs little, and never touches an anchor. Anchors on the surface (value 0:
+            // off-surface values are +-eps, never 0), which re-estimated normals do not move.
             const std::vector<uint32_t> by_distance = nearest_first(points, cell);
             std::vector<Vec3> local_points;
             std::vector<double> local_values;
-            std::vector<uint8_t> nearer_half(by_distance.size(), 0);
+            std::vector<uint8_t> near_on_surface(by_distance.size(), 0);
             std::vector<uint64_t> order;
             local_points.reserve(by_distance.size());
             local_values.reserve(by_distance.size());
@@ -272,9 +273,9 @@ Result<PartitionOfUnity> PartitionOfUnity::fit(std::span<const Vec3> points, std
                 local_points.push_back(to_cell(m));
                 local_values.push_back(values[m]);
                 order.push_back(ids[m]);
-                nearer_half[i] = 2 * i < by_distance.size();
+                near_on_surface[i] = 2 * i < by_distance.size() && values[m] == 0;
             }
-            auto fitted = DenseRbf::fit(local_points, local_values, nearer_half, dense);
+            auto fitted = DenseRbf::fit(local_points, local_values, near_on_surface, dense);
             if (!fitted.ok()) {
                 // The other jobs go on, so that the failure reported (the first in leaf order) does
                 // not depend on the order in which the threads took them.
