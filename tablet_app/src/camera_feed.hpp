@@ -38,6 +38,8 @@ public:
     // shows it; Errc::device when none arrived within `timeout`.
     Status take_still(std::chrono::milliseconds timeout);
     bool has_frame() const { return shown_.width > 0; }
+    // False while the preview is off screen: previews are then dropped unconverted (stills still come).
+    void set_previews_wanted(bool wanted) { converter_->set_previews_wanted(wanted); }
     int width() const { return shown_.width; }
     int height() const { return shown_.height; }
     const std::vector<uint8_t>& rgba() const { return shown_.rgba; }

@@ -19,7 +19,6 @@
 #include <backends/imgui_impl_sdl.h>
 #include <imgui.h>
 
-#include <atomic>
 #include <charconv>
 #include <cstdio>
 #include <cstring>
@@ -82,6 +81,8 @@ public:
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplSDL2_NewFrame();
         ui_.mesh.begin_frame();
+        // Off the Capture screen previews are dropped unconverted, and so wake nobody.
+        if (CameraFeed* camera = ui_.session.camera()) camera->set_previews_wanted(ui_.session.screen() == "Capture");
         touch_.apply_to_imgui();
         ui_.gesture = touch_.take_gesture();
         ImGui::NewFrame();
@@ -182,11 +183,9 @@ int run(const Options& options)
     }
     SDL_GL_MakeCurrent(window, context);
     // A converted camera frame wakes the event loop (SDL_PushEvent may be called from any thread).
-    std::atomic<bool> preview_shown{false};  // the camera is closed (close_camera) before this goes
     const Uint32 frame_ready = SDL_RegisterEvents(1);
     if (frame_ready != static_cast<Uint32>(-1))  // else the preview moves on the next touch only
-        (*session)->set_frame_listener([frame_ready, &preview_shown] {
-            if (!preview_shown) return;  // the camera's frames change nothing on the other screens
+        (*session)->set_frame_listener([frame_ready] {
             SDL_Event event{};
             event.type = frame_ready;
             SDL_PushEvent(&event);
@@ -232,10 +231,7 @@ int run(const Options& options)
                 }
             }
         } else {
-            while (app.run_frame()) {
-                preview_shown = (*session)->screen() == "Capture";
-                app.wait_if_idle();
-            }
+            while (app.run_frame()) app.wait_if_idle();
         }
         (*session)->worker().cancel();
         (*session)->worker().wait();

@@ -56,8 +56,8 @@ void PreviewConverter::run()
             changed_.notify_all();
             return;
         }
-        // A preview with a newer one queued behind it is stale: skip its conversion.
-        if (frame->role != capture::StreamRole::still && queue_.size() > 0) {
+        // A preview with a newer one queued behind it is stale, and one nobody shows is wasted: skip its conversion.
+        if (frame->role != capture::StreamRole::still && (queue_.size() > 0 || !previews_wanted_)) {
             std::lock_guard lock(mutex_);
             ++superseded_;
             continue;

@@ -8,6 +8,7 @@
 #include "contour/capture/frame_queue.hpp"
 #include "contour/status.hpp"
 
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
@@ -44,8 +45,11 @@ public:
     Status take_preview_error();
     // The queue was closed and everything in it converted (the camera ended).
     bool ended() const;
-    // Previews converted but replaced by a newer one before anybody took them.
+    // Previews converted but replaced by a newer one before anybody took them, or skipped unconverted.
     uint64_t superseded() const;
+    // While no preview shows (another screen), previews are dropped unconverted: a JPEG decode per
+    // frame would take a core from the model update for nothing. Stills are always converted.
+    void set_previews_wanted(bool wanted) { previews_wanted_ = wanted; }
 
 private:
     void run();
@@ -59,6 +63,7 @@ private:
     Status preview_error_;
     bool ended_ = false;
     uint64_t superseded_ = 0;
+    std::atomic<bool> previews_wanted_{true};
     std::thread thread_;  // last: starts once the members it uses exist
 };
 

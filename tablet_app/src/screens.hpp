@@ -27,7 +27,7 @@ struct Ui {
     // Screen-local state that is not worth saving.
     int dragged_corner = -1;
     std::array<double, 8> crop_draft{};
-    std::string line_action = "delete";
+    std::string line_action;  // none until the geologist picks one: a stray tap deletes nothing
     std::optional<ImVec2> join_first;
     bool adding_points = false;
     char station_name[64] = "";

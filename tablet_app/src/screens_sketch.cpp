@@ -15,7 +15,9 @@ void draw_vectorize(Ui& ui)
     if (frame.valid) {
         if (ImGui::IsItemClicked()) {
             const ImVec2 p = frame.to_photo(ImGui::GetIO().MousePos);
-            if (ui.line_action != "join") {
+            if (ui.line_action.empty()) {
+                session.message = "pick what a tap does first (Delete, Mark contact, ...)";
+            } else if (ui.line_action != "join") {
                 report(ui, session.tap_line(p.x, p.y, ui.line_action));
             } else if (!ui.join_first) {
                 ui.join_first = p;
@@ -36,6 +38,11 @@ void draw_vectorize(Ui& ui)
                 draw->AddText(ImVec2(points[0].x + dp(6), points[0].y), colour, label.c_str());
             }
         }
+        // The first line of a join, until the second is tapped.
+        if (ui.join_first) {
+            const ImVec2 p = frame.to_screen(ui.join_first->x, ui.join_first->y);
+            draw->AddCircle(p, dp(kTouchTargetDp) / 2, kAccentColour, 0, dp(4));
+        }
     }
     ImGui::EndChild();
     ImGui::SameLine();
@@ -43,18 +50,20 @@ void draw_vectorize(Ui& ui)
     if (touch_button("Vectorize", -1)) report(ui, session.vectorize());
     ImGui::Text("%zu lines", session.lines().size());
     ImGui::Separator();
-    ImGui::TextUnformatted("Tap a line to:");
+    ImGui::TextUnformatted(ui.line_action.empty() ? "Pick a tool, tap a line:" : "Tap a line to:");
     static const char* const actions[][2] = {{"delete", "Delete"},         {"contact", "Mark contact"},
                                              {"drift_outline", "Mark drift outline"},
                                              {"split", "Split here"},      {"join", "Join two lines"}};
     for (const auto& action : actions) {
         const bool current = ui.line_action == action[0];
         if (current) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::ColorConvertU32ToFloat4(kAccentColour));
+        if (current) ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0, 0, 0, 1));  // as the lit tab: black on amber
         if (touch_button(action[1], -1)) {
-            ui.line_action = action[0];
+            // Tapping the lit tool again puts it down.
+            ui.line_action = current ? "" : action[0];
             ui.join_first.reset();
         }
-        if (current) ImGui::PopStyleColor();
+        if (current) ImGui::PopStyleColor(2);
     }
     ImGui::Separator();
     ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(kContactColour), "contact");

@@ -88,6 +88,23 @@ TEST(CameraFeedTest, FramesAreConvertedOffTheUiThreadWhichIsWokenForEach)
     EXPECT_EQ(feed->rgba()[3], 255);
 }
 
+TEST(CameraFeedTest, PreviewsNobodyShowsAreDroppedUnconvertedButAStillComes)
+{
+    std::atomic<int> ready{0};
+    auto feed = CameraFeed::open("sim:" + two_photos("camera_feed_unwanted").string(), [&] { ++ready; });
+    ASSERT_TRUE(feed.ok()) << feed.status().to_string();
+    feed->set_previews_wanted(false);
+    const uint64_t dropped = feed->dropped_previews();
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+    while (feed->dropped_previews() < dropped + 3 && std::chrono::steady_clock::now() < deadline)
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    EXPECT_GE(feed->dropped_previews(), dropped + 3);
+    // At most the one frame converted before the flag was down.
+    EXPECT_LE(ready.load(), 1);
+    ASSERT_TRUE(feed->take_still(std::chrono::milliseconds(3000)).ok());
+    EXPECT_TRUE(feed->has_frame());
+}
+
 TEST(CameraFeedTest, AStillIsTakenAndSnappedAsTheCamerasPixels)
 {
     auto feed = CameraFeed::open("sim:" + two_photos("camera_feed_still").string());

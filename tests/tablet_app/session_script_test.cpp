@@ -53,6 +53,9 @@ TEST(SessionScript, TheDemoSessionBuildsAModelAndReopensWhereItWas)
     {
         auto session = Session::open(project);
         ASSERT_TRUE(session.ok()) << session.status().to_string();
+        // At the test's own priority: a niced update waits behind every test that ctest runs beside it
+        // (and this session's own camera threads), which made this test minutes long under the sanitizers.
+        (*session)->worker().set_settings({2, 0});
         for (const ScriptCommand& command : *commands) {
             const contour::Status status = run_script_command(**session, command, hooks);
             ASSERT_TRUE(status.ok()) << status.to_string();
@@ -70,13 +73,13 @@ TEST(SessionScript, TheDemoSessionBuildsAModelAndReopensWhereItWas)
     int drawn = 0;
     ASSERT_EQ(std::sscanf(frames->c_str(), "{\"frames\": %d,", &drawn), 1) << *frames;
     EXPECT_GT(drawn, 1) << *frames;
-    // By default the update uses every hardware thread, 10 nice levels below the UI.
+    // As the worker's settings said (set below; the defaults are checked in WorkerPriority.*).
     int threads = 0, nice = 0;
     const size_t at = frames->find("\"update_threads\"");
     ASSERT_NE(at, std::string::npos) << *frames;
     ASSERT_EQ(std::sscanf(frames->c_str() + at, "\"update_threads\": %d, \"worker_nice\": %d", &threads, &nice), 2);
-    EXPECT_EQ(threads, static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
-    EXPECT_EQ(nice, std::min(19, this_thread_nice() + 10));
+    EXPECT_EQ(threads, 2);
+    EXPECT_EQ(nice, this_thread_nice());
 
     auto store = ProjectStore::open(project);
     ASSERT_TRUE(store.ok());
