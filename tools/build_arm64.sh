@@ -23,10 +23,10 @@ export CCACHE_BASEDIR="$root"
 
 # The tests run under qemu: the core's layers and the C ABI (docs/ARM.md).
 ALL_PREFIXES='core|io|normals|model|mesh|georef|vectorize|synth|pipeline|capi|capture'
-# CI: the numerical heart (normals, model, mesh), the parsers and the ABI, and the programs those
-# tests run (docs/ARM.md: which tests are in and out, and the time of each set).
-CI_PREFIXES='core|io|normals|model|mesh|capi'
-CI_TARGETS='contour_capi capi_smoke core_tests io_tests normals_tests model_tests mesh_tests capi_model_tests'
+# CI: the numerical heart (normals, model, mesh, the georeferencing fits), the parsers and the ABI,
+# and the programs those tests run (docs/ARM.md: which tests are in and out, and the time of each set).
+CI_PREFIXES='core|io|normals|model|mesh|georef|capi'
+CI_TARGETS='contour_capi capi_smoke core_tests io_tests normals_tests model_tests mesh_tests georef_tests capi_model_tests'
 # The model suites that solve whole bodies (and the shared data) take 0.5-3.5 minutes each under
 # qemu: CI leaves them to the full run.
 CI_EXCLUDED='^model\.(RbfModel|RbfUpdates|Solvers/RbfUpdates|Solvers/RbfModelVariants|Files/OrexData)\.'
