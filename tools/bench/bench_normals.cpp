@@ -114,7 +114,7 @@ void BM_normals_scaling(benchmark::State& state)
                                                        benchmark::Counter::kIsIterationInvariantRate |
                                                            benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_normals_scaling)->Arg(5)->Arg(23)->Arg(71)->Arg(224)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_normals_scaling)->Arg(5)->Arg(23)->Arg(71)->Arg(230)->Unit(benchmark::kMillisecond);
 
 // One pin on a ~10 000-node network, alternating between two opposite
 // normals so that every iteration really changes the orientation.
