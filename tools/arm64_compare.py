@@ -147,6 +147,13 @@ def farthest_vertex(from_vertices, to_vertices, to_faces, reach):
     return farthest
 
 
+def all_equal(what, x86_rows, arm_rows):
+    """Prints how many rows differ; true when both have the same rows."""
+    differing = sum(a != b for a, b in zip(x86_rows, arm_rows))
+    print(f"{what}: {len(x86_rows)} rows on x86-64, {len(arm_rows)} on arm64, {differing} differ (all must be equal)")
+    return len(x86_rows) == len(arm_rows) and differing == 0
+
+
 def compare_contour_model(x86_dir, arm_dir):
     ok = True
     x86_counts, x86_cell = read_summary(f"{x86_dir}/summary.txt")
@@ -154,12 +161,7 @@ def compare_contour_model(x86_dir, arm_dir):
     print(f"model: {x86_counts} cell {x86_cell} m on x86-64; {arm_counts} cell {arm_cell} m on arm64")
     ok &= (x86_counts, x86_cell) == (arm_counts, arm_cell)
 
-    x86_normals = read_normals(f"{x86_dir}/normals.csv")
-    arm_normals = read_normals(f"{arm_dir}/normals.csv")
-    differing = sum(a != b for a, b in zip(x86_normals, arm_normals))
-    print(f"normals: {len(x86_normals)} rows on x86-64, {len(arm_normals)} on arm64, {differing} differ"
-          " (all must be equal)")
-    ok &= len(x86_normals) == len(arm_normals) and differing == 0
+    ok &= all_equal("normals", read_normals(f"{x86_dir}/normals.csv"), read_normals(f"{arm_dir}/normals.csv"))
 
     x86_vertices, x86_faces = read_obj(f"{x86_dir}/mesh.obj")
     arm_vertices, arm_faces = read_obj(f"{arm_dir}/mesh.obj")
@@ -201,12 +203,8 @@ def compare_probe(x86_dir, arm_dir):
           " must be equal)")
     ok &= not differing_stats and x86_stats.keys() == arm_stats.keys()
 
-    x86_constraints = read_rows(f"{x86_dir}/constraints.csv")
-    arm_constraints = read_rows(f"{arm_dir}/constraints.csv")
-    differing = sum(a != b for a, b in zip(x86_constraints, arm_constraints))
-    print(f"constraints: {len(x86_constraints) - 1} on x86-64, {len(arm_constraints) - 1} on arm64, {differing} differ"
-          " (all must be equal)")
-    ok &= len(x86_constraints) == len(arm_constraints) and differing == 0
+    # With their header row, which must match too.
+    ok &= all_equal("constraints", read_rows(f"{x86_dir}/constraints.csv"), read_rows(f"{arm_dir}/constraints.csv"))
 
     x86_field = read_rows(f"{x86_dir}/field.csv")[1:]
     arm_field = read_rows(f"{arm_dir}/field.csv")[1:]

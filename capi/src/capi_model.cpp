@@ -112,17 +112,13 @@ bool same_frame(const contour::ModelFrame& a, const contour::ModelFrame& b)
            a.merge_radius == b.merge_radius && a.coarsest_cell == b.coarsest_cell;
 }
 
-// The normals' default tolerances (0.5 % and 5 % of the data's diagonal) from the rounded
-// diagonal, as the model's frame: a section that stretches the box a little then leaves the
-// normals of polylines far from it as they were, and their constraints need no new solve.
+// The normals' default tolerances from the rounded diagonal, as the model's frame: a section that
+// stretches the box a little then leaves the normals of polylines far from it as they were, and
+// their constraints need no new solve.
 contour::NormalOptions stable_normal_options(const ct_model& m)
 {
-    contour::NormalOptions options = m.options.normals;
-    const double diagonal = contour::stable_diagonal(contour::polyline_diagonal(m.polylines));
-    if (!(diagonal > 0.0)) return options;  // the estimator reports the degenerate data
-    if (options.crossing_tolerance == 0.0) options.crossing_tolerance = 0.005 * diagonal;
-    if (options.max_segment_length == 0.0) options.max_segment_length = 0.05 * diagonal;
-    return options;
+    return contour::with_default_scales(m.options.normals,
+                                        contour::stable_diagonal(contour::polyline_diagonal(m.polylines)));
 }
 
 // In place while the data gives the kept field's frame (only the changed constraints are solved

@@ -120,6 +120,57 @@ BENCHMARK(BM_pipeline_ten_times)->Unit(benchmark::kMillisecond)->UseRealTime();
 void BM_pipeline_paper_size(benchmark::State& state) { run_pipeline(state, paper_size_sections(), "<= 0.5 s"); }
 BENCHMARK(BM_pipeline_paper_size)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// A model of `polylines` built from scratch, each iteration.
+void time_rebuild(benchmark::State& state, const std::vector<contour::OrientedPolyline>& polylines,
+                  const contour::ModelOptions& options)
+{
+    if (polylines.empty()) {
+        state.SkipWithError("could not build the input");
+        return;
+    }
+    size_t constraints = 0;
+    for (auto _ : state) {
+        auto built = contour::RbfModel::build(polylines, options);
+        if (!built.ok()) {
+            state.SkipWithError(built.status().message().c_str());
+            return;
+        }
+        constraints = built->stats().constraints;
+    }
+    state.counters["constraints"] = static_cast<double>(constraints);
+    state.SetLabel("(context)");
+}
+
+// A model of `before` built untimed, then `update` (the timed part) applied to it, each
+// iteration. Returns the last model, or nothing after an error (the benchmark is skipped).
+template <class Update>
+std::optional<contour::RbfModel> time_update(benchmark::State& state,
+                                             const std::vector<contour::OrientedPolyline>& before,
+                                             const contour::ModelOptions& options, Update&& update)
+{
+    if (before.empty()) {
+        state.SkipWithError("could not build the input");
+        return std::nullopt;
+    }
+    std::optional<contour::RbfModel> model;
+    for (auto _ : state) {
+        state.PauseTiming();
+        auto built = contour::RbfModel::build(before, options);
+        if (!built.ok()) {
+            state.SkipWithError(built.status().message().c_str());
+            return std::nullopt;
+        }
+        model.emplace(std::move(built).value());
+        state.ResumeTiming();
+        const contour::Status status = update(*model);
+        if (!status.ok()) {
+            state.SkipWithError(status.message().c_str());
+            return std::nullopt;
+        }
+    }
+    return model;
+}
+
 // The pipeline has no update path: after a new section it re-estimates the normals (a few ms)
 // and re-meshes in full. What updates in place is the RBF model, so the update is measured
 // there: adding one cross-cut near the middle of the paper-size vein against building the
@@ -152,26 +203,9 @@ const UpdateCase& update_case()
 void BM_model_add_section(benchmark::State& state)
 {
     const UpdateCase& c = update_case();
-    if (c.all.empty()) {
-        state.SkipWithError("could not build the input");
-        return;
-    }
-    std::optional<contour::RbfModel> model;
-    for (auto _ : state) {
-        state.PauseTiming();
-        auto built = contour::RbfModel::build(c.before);
-        if (!built.ok()) {
-            state.SkipWithError(built.status().message().c_str());
-            return;
-        }
-        model.emplace(std::move(built).value());
-        state.ResumeTiming();
-        const contour::Status status = model->add_polylines(c.section);
-        if (!status.ok()) {
-            state.SkipWithError(status.message().c_str());
-            return;
-        }
-    }
+    const std::optional<contour::RbfModel> model =
+        time_update(state, c.before, {}, [&](contour::RbfModel& m) { return m.add_polylines(c.section); });
+    if (!model) return;
     const contour::UpdateStats& u = model->stats().last_update;
     state.counters["constraints"] = static_cast<double>(model->stats().constraints);
     state.counters["added"] = static_cast<double>(u.constraints_added);
@@ -184,25 +218,7 @@ void BM_model_add_section(benchmark::State& state)
 }
 BENCHMARK(BM_model_add_section)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-void BM_model_rebuild(benchmark::State& state)
-{
-    const UpdateCase& c = update_case();
-    if (c.all.empty()) {
-        state.SkipWithError("could not build the input");
-        return;
-    }
-    size_t constraints = 0;
-    for (auto _ : state) {
-        auto built = contour::RbfModel::build(c.all);
-        if (!built.ok()) {
-            state.SkipWithError(built.status().message().c_str());
-            return;
-        }
-        constraints = built->stats().constraints;
-    }
-    state.counters["constraints"] = static_cast<double>(constraints);
-    state.SetLabel("(context)");
-}
+void BM_model_rebuild(benchmark::State& state) { time_rebuild(state, update_case().all, {}); }
 BENCHMARK(BM_model_rebuild)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // What ct_model_update does after that cross-cut: every normal estimated again (the section's
@@ -217,11 +233,7 @@ struct RenormalledCase {
 // The normals' tolerances from the rounded diagonal, as ct_model_update resolves them.
 contour::NormalOptions stable_normal_options(const std::vector<Polyline3>& lines)
 {
-    contour::NormalOptions options;
-    const double diagonal = contour::stable_diagonal(contour::polyline_diagonal(lines));
-    options.crossing_tolerance = 0.005 * diagonal;
-    options.max_segment_length = 0.05 * diagonal;
-    return options;
+    return contour::with_default_scales({}, contour::stable_diagonal(contour::polyline_diagonal(lines)));
 }
 
 const RenormalledCase& renormalled_case()
@@ -255,26 +267,9 @@ contour::ModelOptions stable_frame_options()
 void BM_model_update_new_normals(benchmark::State& state)
 {
     const RenormalledCase& c = renormalled_case();
-    if (c.after.empty()) {
-        state.SkipWithError("could not build the input");
-        return;
-    }
-    std::optional<contour::RbfModel> model;
-    for (auto _ : state) {
-        state.PauseTiming();
-        auto built = contour::RbfModel::build(c.before, stable_frame_options());
-        if (!built.ok()) {
-            state.SkipWithError(built.status().message().c_str());
-            return;
-        }
-        model.emplace(std::move(built).value());
-        state.ResumeTiming();
-        const contour::Status status = model->replace_polylines(c.after);
-        if (!status.ok()) {
-            state.SkipWithError(status.message().c_str());
-            return;
-        }
-    }
+    const std::optional<contour::RbfModel> model = time_update(
+        state, c.before, stable_frame_options(), [&](contour::RbfModel& m) { return m.replace_polylines(c.after); });
+    if (!model) return;
     const contour::UpdateStats& u = model->stats().last_update;
     state.counters["constraints"] = static_cast<double>(model->stats().constraints);
     state.counters["added"] = static_cast<double>(u.constraints_added);
@@ -289,22 +284,7 @@ BENCHMARK(BM_model_update_new_normals)->Unit(benchmark::kMillisecond)->UseRealTi
 
 void BM_model_rebuild_new_normals(benchmark::State& state)
 {
-    const RenormalledCase& c = renormalled_case();
-    if (c.after.empty()) {
-        state.SkipWithError("could not build the input");
-        return;
-    }
-    size_t constraints = 0;
-    for (auto _ : state) {
-        auto built = contour::RbfModel::build(c.after, stable_frame_options());
-        if (!built.ok()) {
-            state.SkipWithError(built.status().message().c_str());
-            return;
-        }
-        constraints = built->stats().constraints;
-    }
-    state.counters["constraints"] = static_cast<double>(constraints);
-    state.SetLabel("(context)");
+    time_rebuild(state, renormalled_case().after, stable_frame_options());
 }
 BENCHMARK(BM_model_rebuild_new_normals)->Unit(benchmark::kMillisecond)->UseRealTime();
 

@@ -352,8 +352,23 @@ void label_components(Network& net)
 }  // namespace contour::normals
 
 namespace contour {
+namespace {
+
+// The defaults of NormalOptions' distances, as parts of the data's diagonal.
+constexpr double kCrossingFraction = 0.005;
+constexpr double kSegmentFraction = 0.05;
+
+}  // namespace
 
 double polyline_diagonal(const std::vector<Polyline3>& polylines) { return normals::data_diagonal(polylines); }
+
+NormalOptions with_default_scales(NormalOptions options, double diagonal)
+{
+    if (!(diagonal > 0.0)) return options;
+    if (options.crossing_tolerance == 0.0) options.crossing_tolerance = kCrossingFraction * diagonal;
+    if (options.max_segment_length == 0.0) options.max_segment_length = kSegmentFraction * diagonal;
+    return options;
+}
 
 }  // namespace contour
 
@@ -394,8 +409,12 @@ Result<Network> build_network(const std::vector<Polyline3>& polylines, const Net
     if (settings.tolerance < 0.0 || !std::isfinite(settings.tolerance) || settings.max_segment_length < 0.0 ||
         !std::isfinite(settings.max_segment_length))
         return Status::error(Errc::invalid_argument, "tolerance and segment length must be finite and not negative");
-    net.tolerance = settings.tolerance > 0.0 ? settings.tolerance : 0.005 * net.diagonal;
-    const double max_length = settings.max_segment_length > 0.0 ? settings.max_segment_length : 0.05 * net.diagonal;
+    NormalOptions scales;
+    scales.crossing_tolerance = settings.tolerance;
+    scales.max_segment_length = settings.max_segment_length;
+    scales = with_default_scales(scales, net.diagonal);
+    net.tolerance = scales.crossing_tolerance;
+    const double max_length = scales.max_segment_length;
     const double duplicate_distance = 1e-9 * net.diagonal;
 
     size_t vertex_count = 0;
