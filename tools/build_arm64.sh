@@ -35,6 +35,11 @@ CI_EXCLUDED='^model\.(RbfModel|RbfUpdates|Solvers/RbfUpdates|Solvers/RbfModelVar
 # build machine's Python; the ABI baseline describes the x86-64 library.
 EXCLUDED='^capi\.(python_binding|example_model_from_sections|abi_matches_baseline)$'
 EXCLUDED+='|^georef\.GeorefCommand\.|^vectorize\.(VectorizeCommand|SketchsimWrite)\.|^capture\.CaptureCommand\.'
+# The full run takes each pipeline suite once, on bent_lens (the smallest body, about 5 min each under qemu):
+# the other bodies run the same code on other shapes (5 to 17 min each) and are checked on x86-64.
+# CONTOUR_ARM64_ALL_BODIES=1 runs them all.
+PIPELINE_OTHER_BODIES='^pipeline\..*/(ellipsoidal_lens|folded_vein|merged_lenses|thin_steep_tabular)( |$)'
+[ "${CONTOUR_ARM64_ALL_BODIES:-0}" = 1 ] && PIPELINE_OTHER_BODIES=''
 
 say() { printf '== arm64: %s (%s s)\n' "$*" "$SECONDS"; }
 fail() { printf 'build_arm64: %s\n' "$*" >&2; exit 1; }
@@ -185,7 +190,7 @@ all)
     make_sysroot
     configure
     build_targets
-    run_tests "$ALL_PREFIXES"
+    run_tests "$ALL_PREFIXES" "$PIPELINE_OTHER_BODIES"
     compare_with_x86
     ;;
 ci)
