@@ -1,13 +1,18 @@
-// Runs ct_model_update off the UI thread. The worker builds its own ct_model
-// from a snapshot of the project (one handle per thread, as the C ABI asks),
-// reports progress through atomics the UI reads every frame, and hands the
-// finished model over once its thread has ended.
+// Runs ct_model_update off the UI thread on one ct_model kept for the
+// project's life: each update brings the model's sketches and pins up to a
+// snapshot of the project (only what changed is replaced), so that the C ABI
+// re-solves only where the constraints changed. Only the worker's thread
+// touches the model while an update runs (one thread at a time, as the C ABI
+// asks); the UI reads it once the thread has ended. Progress goes through
+// atomics the UI reads every frame.
 #pragma once
 
 #include "contour.h"
 
+#include <array>
 #include <atomic>
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -16,10 +21,15 @@
 
 namespace contour::tablet {
 
+// Model polyline ids: sketch_id * kLineIdsPerSketch + line id within the sketch.
+inline constexpr int64_t kLineIdsPerSketch = 10000;
+
 struct SketchInput {
+    int64_t sketch_id = 0;
     std::string description;  // SKETCH.json text (docs/GEOREF.md)
     std::vector<int64_t> line_ids;
     std::vector<std::vector<double>> line_xy;
+    friend bool operator==(const SketchInput&, const SketchInput&) = default;
 };
 
 struct PinInput {
@@ -31,6 +41,14 @@ struct PinInput {
 struct ModelInput {
     std::vector<SketchInput> sketches;
     std::vector<PinInput> pins;
+};
+
+// How the last update solved the implicit function (ct_model_stats).
+struct UpdateStats {
+    bool incremental = false;  // the kept solution was updated in place
+    int32_t cells = 0;         // local systems of the partition of unity (0: one dense system)
+    int32_t cells_solved = 0;  // of those, solved again by this update
+    int32_t constraints_added = 0, constraints_removed = 0;
 };
 
 struct ModelDeleter {
@@ -73,13 +91,21 @@ public:
     std::string stage() const;
     // The failure's message once state() is failed.
     std::string error() const;
-    // The updated model once state() is succeeded (else null); the worker is idle again afterwards.
-    ModelHandle take_result();
+    // Ends a finished update: the worker is idle again. The kept model if the update succeeded, else null.
+    const ct_model* finish();
+    // The kept model while no update runs (null before the first, or after one that could not
+    // bring it up to date); valid until the next start().
+    const ct_model* model() const;
+    // The last successful update's stats.
+    UpdateStats stats() const;
     // Blocks until the running update ends.
     void wait();
 
 private:
     void run(ModelInput input);
+    // Brings the kept model's sketches and pins to `input`; a failure leaves no model (the next start builds anew).
+    bool sync(const ModelInput& input);
+    void fail(const std::string& what);
     static int progress(void* user, const char* stage, double fraction);
 
     std::thread thread_;
@@ -90,10 +116,15 @@ private:
     std::atomic<int32_t> threads_used_{0};
     std::atomic<int> nice_used_{0};
     UpdateSettings settings_;  // read by run() on the worker; only changed while no update runs
-    mutable std::mutex mutex_;  // guards stage_, error_, result_
+    mutable std::mutex mutex_;  // guards stage_, error_, stats_
     std::string stage_;
     std::string error_;
-    ModelHandle result_;
+    UpdateStats stats_;
+    // Touched only by the worker's thread while an update runs, else only by the UI's.
+    ModelHandle model_;
+    int32_t model_threads_ = 0;                         // the ct_model_options.threads it was made with
+    std::map<int64_t, SketchInput> applied_sketches_;   // by sketch id, as last given to the model
+    std::map<std::pair<int64_t, int32_t>, std::array<double, 3>> applied_pins_;  // (polyline, segment)
 };
 
 }  // namespace contour::tablet

@@ -67,6 +67,12 @@ CREATE TABLE georef_drafts(
   face_distance REAL NOT NULL, width REAL NOT NULL, height REAL NOT NULL,
   points BLOB);
 )sql",
+    // 3: how each model version was solved; NULL for the versions saved before.
+    R"sql(
+ALTER TABLE model_versions ADD COLUMN incremental INTEGER;
+ALTER TABLE model_versions ADD COLUMN cells_solved INTEGER;
+ALTER TABLE model_versions ADD COLUMN cells INTEGER;
+)sql",
 };
 static_assert(std::size(kUpgrades) == kProjectSchemaVersion - 1);
 
@@ -100,6 +106,14 @@ Result<LineKind> parse_kind(const std::string& text)
 }  // namespace
 
 const char* line_kind_name(LineKind kind) { return kind == LineKind::contact ? "contact" : "drift_outline"; }
+
+std::string solved_text(bool incremental, int64_t cells_solved, int64_t cells)
+{
+    if (cells < 0) return "";
+    if (cells == 0) return incremental ? "updated in place" : "solved afresh";
+    const std::string of = std::to_string(cells_solved) + " of " + std::to_string(cells) + " cells";
+    return incremental ? "re-solved " + of : "solved afresh: " + of;
+}
 
 Result<ProjectStore> ProjectStore::open(const std::string& db_path)
 {
@@ -488,9 +502,11 @@ Result<int64_t> ProjectStore::add_model_version(const ModelVersion& version)
     SqliteTransaction tx(db_);
     CT_RETURN_IF_ERROR(tx.begin());
     CT_ASSIGN_OR_RETURN(SqliteStatement stmt,
-                        db_.prepare("INSERT INTO model_versions(mesh_path, polylines, triangles, note) VALUES(?, ?, ?, ?)"));
+                        db_.prepare("INSERT INTO model_versions(mesh_path, polylines, triangles, note, incremental, "
+                                    "cells_solved, cells) VALUES(?, ?, ?, ?, ?, ?, ?)"));
     CT_RETURN_IF_ERROR(stmt.bind(1, relative).bind(2, version.polylines).bind(3, version.triangles)
-                           .bind(4, version.note).run());
+                           .bind(4, version.note).bind(5, int64_t{version.incremental ? 1 : 0})
+                           .bind(6, version.cells_solved).bind(7, version.cells).run());
     const int64_t id = db_.last_insert_rowid();
     CT_ASSIGN_OR_RETURN(SqliteStatement current,
                         db_.prepare("INSERT OR REPLACE INTO app_state VALUES('model_version', ?)"));
@@ -502,14 +518,16 @@ Result<int64_t> ProjectStore::add_model_version(const ModelVersion& version)
 Result<std::vector<ModelVersion>> ProjectStore::model_versions()
 {
     CT_ASSIGN_OR_RETURN(SqliteStatement stmt,
-                        db_.prepare("SELECT id, created_at, mesh_path, polylines, triangles, note FROM model_versions "
-                                    "ORDER BY id"));
+                        db_.prepare("SELECT id, created_at, mesh_path, polylines, triangles, note, "
+                                    "coalesce(incremental, 0), coalesce(cells_solved, 0), coalesce(cells, -1) "
+                                    "FROM model_versions ORDER BY id"));
     std::vector<ModelVersion> out;
     for (;;) {
         CT_ASSIGN_OR_RETURN(const bool row, stmt.step());
         if (!row) return out;
         out.push_back({stmt.column_int(0), stmt.column_text(1), absolute(stmt.column_text(2)), stmt.column_int(3),
-                       stmt.column_int(4), stmt.column_text(5)});
+                       stmt.column_int(4), stmt.column_text(5), stmt.column_int(6) != 0, stmt.column_int(7),
+                       stmt.column_int(8)});
     }
 }
 

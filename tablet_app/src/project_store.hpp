@@ -17,8 +17,9 @@ namespace contour::tablet {
 
 // PRAGMA application_id of a project file: "CTAB".
 inline constexpr int64_t kProjectApplicationId = 0x43544142;
-// PRAGMA user_version: the schema this code reads and writes (2 added georef_drafts).
-inline constexpr int64_t kProjectSchemaVersion = 2;
+// PRAGMA user_version: the schema this code reads and writes (2 added georef_drafts,
+// 3 how each model version was solved).
+inline constexpr int64_t kProjectSchemaVersion = 3;
 
 struct Station {
     int64_t id = 0;
@@ -79,7 +80,14 @@ struct ModelVersion {
     std::string mesh_path;   // absolute
     int64_t polylines = 0, triangles = 0;
     std::string note;
+    // How the update solved it (ct_model_stats); cells -1 for a version saved before that was recorded.
+    bool incremental = false;  // the previous solution was updated in place
+    int64_t cells_solved = 0;
+    int64_t cells = -1;        // 0: one dense system
 };
+
+// "re-solved 44 of 135 cells", "solved afresh: 135 cells", ...; empty when not recorded.
+std::string solved_text(bool incremental, int64_t cells_solved, int64_t cells);
 
 class ProjectStore {
 public:

@@ -182,16 +182,20 @@ void draw_model(Ui& ui)
     auto versions = session.store().model_versions();
     if (versions.ok())
         for (auto it = versions->rbegin(); it != versions->rend(); ++it) {
-            // "v3  12-13 10:21  94k tri": month, day and minute fit the panel; the shown one is lit.
-            char label[96];
+            // "v3  12-13 10:21  94k tri" over "re-solved 44 of 135 cells": month, day and minute fit the
+            // panel, and how the update solved it; the shown one is lit.
+            char label[160];
             const std::string& at = it->created_at;
-            std::snprintf(label, sizeof label, "v%lld  %.5s %.5s  %lldk tri", static_cast<long long>(it->id),
-                          at.size() > 5 ? at.c_str() + 5 : "",
-                          at.size() > 11 ? at.c_str() + 11 : "", static_cast<long long>((it->triangles + 500) / 1000));
+            const std::string solved = solved_text(it->incremental, it->cells_solved, it->cells);
+            std::snprintf(label, sizeof label, "v%lld  %.5s %.5s  %lldk tri%s%s###v%lld", static_cast<long long>(it->id),
+                          at.size() > 5 ? at.c_str() + 5 : "", at.size() > 11 ? at.c_str() + 11 : "",
+                          static_cast<long long>((it->triangles + 500) / 1000), solved.empty() ? "" : "\n",
+                          solved.c_str(), static_cast<long long>(it->id));
             const bool shown = it->id == session.scene().version;
             if (shown) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::ColorConvertU32ToFloat4(kAccentColour));
             if (shown) ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0, 0, 0, 1));
-            if (touch_button(label, -1)) report(ui, session.restore_version(it->id));
+            // Two lines of text: taller than the 48 dp minimum.
+            if (ImGui::Button(label, ImVec2(-1, dp(solved.empty() ? kTouchTargetDp : 64)))) report(ui, session.restore_version(it->id));
             if (shown) ImGui::PopStyleColor(2);
         }
     ImGui::EndChild();

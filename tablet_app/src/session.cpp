@@ -396,6 +396,7 @@ Result<ModelInput> Session::model_input()
         CT_ASSIGN_OR_RETURN(const std::optional<GeorefResult> placed, store_.georef_result(sketch.id));
         if (!placed) continue;
         SketchInput one;
+        one.sketch_id = sketch.id;
         CT_ASSIGN_OR_RETURN(one.description, description(sketch.id));
         CT_ASSIGN_OR_RETURN(const std::vector<StoredLine> lines, store_.lines(sketch.id));
         for (const StoredLine& line : lines) {
@@ -426,13 +427,13 @@ Status Session::poll_update()
 {
     switch (worker_.state()) {
     case ModelWorker::State::succeeded:
-        return adopt(worker_.take_result());
+        return adopt(worker_.finish());
     case ModelWorker::State::failed:
     case ModelWorker::State::cancelled: {
         worker_.wait();
         const bool cancelled = worker_.state() == ModelWorker::State::cancelled;
         message = cancelled ? "update cancelled: the previous model stays" : worker_.error();
-        (void)worker_.take_result();
+        (void)worker_.finish();
         // Back to idle so the next poll does not report it again.
         return cancelled ? Status::success() : Status::error(Errc::numerical, message);
     }
@@ -441,49 +442,51 @@ Status Session::poll_update()
     }
 }
 
-Status Session::adopt(ModelHandle model)
+Status Session::adopt(const ct_model* model)
 {
     ct_mesh* raw_mesh = nullptr;
-    if (ct_model_mesh(model.get(), &raw_mesh) != CT_OK) return capi_error("reading the mesh");
+    if (ct_model_mesh(model, &raw_mesh) != CT_OK) return capi_error("reading the mesh");
     MeshHandle mesh(raw_mesh);
     CT_ASSIGN_OR_RETURN(const std::vector<ModelVersion> versions, store_.model_versions());
     const std::string path = store_.files_dir() + "/model_" + std::to_string(versions.size() + 1) + ".ply";
     if (ct_mesh_save(mesh.get(), path.c_str()) != CT_OK) return capi_error("saving " + path);
     size_t vertices = 0, triangles = 0, polylines = 0;
     (void)ct_mesh_counts(mesh.get(), &vertices, &triangles);
-    (void)ct_model_polyline_count(model.get(), &polylines);
+    (void)ct_model_polyline_count(model, &polylines);
+    const UpdateStats stats = worker_.stats();
     CT_ASSIGN_OR_RETURN(const int64_t version,
                         store_.add_model_version({0, "", path, static_cast<int64_t>(polylines),
-                                                  static_cast<int64_t>(triangles), "update"}));
-    model_ = std::move(model);
+                                                  static_cast<int64_t>(triangles), "update", stats.incremental,
+                                                  stats.cells_solved, stats.cells}));
     CT_RETURN_IF_ERROR(load_mesh(path, version));
     // Lines, normals, nodes and suggestions of the update, relative to the mesh's origin.
     scene_.lines.clear();
     for (size_t i = 0; i < polylines; ++i) {
         SceneLine line;
         size_t count = 0;
-        (void)ct_model_polyline(model_.get(), i, &line.polyline_id, nullptr, nullptr, 0, &count);
+        (void)ct_model_polyline(model, i, &line.polyline_id, nullptr, nullptr, 0, &count);
         line.xyz.resize(3 * count);
-        (void)ct_model_polyline(model_.get(), i, &line.polyline_id, nullptr, line.xyz.data(), count, &count);
+        (void)ct_model_polyline(model, i, &line.polyline_id, nullptr, line.xyz.data(), count, &count);
         line.normals.resize(3 * count);
-        if (ct_model_vertex_normals(model_.get(), line.polyline_id, line.normals.data(), count, &count) != CT_OK)
+        if (ct_model_vertex_normals(model, line.polyline_id, line.normals.data(), count, &count) != CT_OK)
             line.normals.clear();
         for (size_t k = 0; k < line.xyz.size(); ++k) line.xyz[k] -= scene_.origin[k % 3];
         scene_.lines.push_back(std::move(line));
     }
     size_t count = 0;
-    (void)ct_model_nodes(model_.get(), nullptr, 0, &count);
+    (void)ct_model_nodes(model, nullptr, 0, &count);
     scene_.nodes.resize(count);
-    (void)ct_model_nodes(model_.get(), scene_.nodes.data(), count, &count);
+    (void)ct_model_nodes(model, scene_.nodes.data(), count, &count);
     for (ct_node& node : scene_.nodes) {
         node.x -= scene_.origin[0];
         node.y -= scene_.origin[1];
         node.z -= scene_.origin[2];
     }
-    (void)ct_model_suggested_pins(model_.get(), nullptr, 0, &count);
+    (void)ct_model_suggested_pins(model, nullptr, 0, &count);
     scene_.suggestions.resize(count);
-    (void)ct_model_suggested_pins(model_.get(), scene_.suggestions.data(), count, &count);
-    message = "model version " + std::to_string(version) + " saved: " + std::to_string(triangles) + " triangles";
+    (void)ct_model_suggested_pins(model, scene_.suggestions.data(), count, &count);
+    message = "model version " + std::to_string(version) + " saved: " + std::to_string(triangles) + " triangles, " +
+              solved_text(stats.incremental, stats.cells_solved, stats.cells);
     return Status::success();
 }
 

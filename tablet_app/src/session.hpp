@@ -21,8 +21,6 @@
 
 namespace contour::tablet {
 
-// Model polyline ids: sketch_id * kLineIdsPerSketch + line id within the sketch.
-inline constexpr int64_t kLineIdsPerSketch = 10000;
 // A Georeference edit is saved once the form has rested this long: one commit per pause, not per key.
 inline constexpr std::chrono::milliseconds kGeorefSaveDelay{400};
 
@@ -109,6 +107,7 @@ public:
     // Model and normals
     Status start_update();
     ModelWorker& worker() { return worker_; }
+    const ModelWorker& worker() const { return worker_; }
     // Called every frame: adopts a finished update (saves its mesh as a new version).
     Status poll_update();
     const Scene& scene() const { return scene_; }
@@ -128,7 +127,7 @@ private:
     // The residuals of the sketch's applied placement.
     Status fit_residuals();
     Result<ModelInput> model_input();
-    Status adopt(ModelHandle model);
+    Status adopt(const ct_model* model);
     Status load_mesh(const std::string& path, int64_t version);
 
     ProjectStore store_;
@@ -146,7 +145,6 @@ private:
     std::optional<GeorefResult> georef_result_;
     std::vector<ct_georef_residual> residuals_;
     ModelWorker worker_;
-    ModelHandle model_;
     Scene scene_;
 };
 

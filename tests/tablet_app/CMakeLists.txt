@@ -7,6 +7,7 @@ contour_add_gtest(tablet_app_tests PREFIX tablet_app.
     camera_feed_test.cpp
     frame_times_test.cpp
     input_and_script_test.cpp
+    kept_model_test.cpp
     project_store_test.cpp
     scripted_app_test.cpp
     session_script_test.cpp

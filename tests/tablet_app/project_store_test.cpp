@@ -256,14 +256,33 @@ TEST(ProjectStore, AVersionOneProjectIsUpgradedInPlace)
         ASSERT_TRUE(store.ok());
         ASSERT_TRUE(store->add_station({0, "S1", 1, 2, 3}).ok());
     }
-    // What a version 1 app wrote: no georef_drafts table.
+    // What a version 1 app wrote: no georef_drafts table, model versions without how they were solved.
     sqlite3* db = nullptr;
     ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
-    ASSERT_EQ(sqlite3_exec(db, "DROP TABLE georef_drafts; PRAGMA user_version=1", nullptr, nullptr, nullptr), SQLITE_OK);
+    ASSERT_EQ(sqlite3_exec(db,
+                           "DROP TABLE georef_drafts; ALTER TABLE model_versions DROP COLUMN incremental; "
+                           "ALTER TABLE model_versions DROP COLUMN cells_solved; "
+                           "ALTER TABLE model_versions DROP COLUMN cells; "
+                           "INSERT INTO model_versions(mesh_path, polylines, triangles, note) "
+                           "VALUES('P.db.files/model_1.ply', 3, 100, 'update'); PRAGMA user_version=1",
+                           nullptr, nullptr, nullptr),
+              SQLITE_OK);
     sqlite3_close(db);
     auto store = ProjectStore::open(path);
     ASSERT_TRUE(store.ok()) << store.status().to_string();
     EXPECT_EQ(store->stations()->size(), 1u);
+    // The old version reads as not recorded; a new one keeps its stats.
+    ASSERT_TRUE(store->add_model_version({0, "", store->files_dir() + "/model_2.ply", 3, 90, "update", true, 4, 20}).ok());
+    auto versions = store->model_versions();
+    ASSERT_TRUE(versions.ok());
+    ASSERT_EQ(versions->size(), 2u);
+    EXPECT_EQ((*versions)[0].cells, -1);
+    EXPECT_EQ(solved_text((*versions)[0].incremental, (*versions)[0].cells_solved, (*versions)[0].cells), "");
+    EXPECT_TRUE((*versions)[1].incremental);
+    EXPECT_EQ((*versions)[1].cells_solved, 4);
+    EXPECT_EQ((*versions)[1].cells, 20);
+    EXPECT_EQ(solved_text(true, 4, 20), "re-solved 4 of 20 cells");
+    EXPECT_EQ(solved_text(false, 20, 20), "solved afresh: 20 of 20 cells");
     auto sketch = store->add_sketch(std::vector<uint8_t>{0}, ".png");
     ASSERT_TRUE(sketch.ok());
     ASSERT_TRUE(store->save_georef_draft(*sketch, GeorefDraft{}).ok());

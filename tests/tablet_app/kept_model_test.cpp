@@ -1,0 +1,122 @@
+// The app keeps one ct_model for the project's life: an update after a new
+// sketch re-solves only part of the implicit function, its result is the one a
+// fresh build gives, and the store records how each version was solved.
+#include "contour/atomic_file.hpp"
+#include "demo_sketches.hpp"
+#include "script_runner.hpp"
+
+#include "../core/test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <vector>
+
+using namespace contour::tablet;
+
+namespace {
+
+class HeadlessHooks : public ScriptHooks {
+public:
+    void frame() override {}
+    contour::Status screenshot(const std::string&) override { return contour::Status::success(); }
+    void orbit(double, double, double) override {}
+};
+
+// The demo session up to its last apply_georef, with an update before the fifth sketch
+// (the right rib) and one after it: the second update is the one a new sketch brings.
+std::string session_with_update_before_last_sketch(const std::string& demo)
+{
+    std::istringstream lines(demo);
+    std::string out, line;
+    int cameras = 0;
+    while (std::getline(lines, line)) {
+        if (line.rfind("screen Model", 0) == 0) break;
+        if (line.rfind("camera ", 0) == 0 && ++cameras == 5) out += "update\n";
+        out += line + "\n";
+    }
+    return out + "update\n";
+}
+
+struct Probe {
+    std::vector<double> xyz;
+    std::vector<double> values;
+};
+
+// The field at the mesh's centre and at six points half its radius out along the axes.
+Probe probe(const Session& session)
+{
+    Probe p;
+    const Scene& scene = session.scene();
+    const double r = 0.5 * scene.radius;
+    const double offsets[7][3] = {{0, 0, 0}, {r, 0, 0}, {-r, 0, 0}, {0, r, 0}, {0, -r, 0}, {0, 0, r}, {0, 0, -r}};
+    for (const auto& o : offsets)
+        for (int k = 0; k < 3; ++k) p.xyz.push_back(scene.origin[static_cast<size_t>(k)] + o[k]);
+    p.values.assign(7, std::nan(""));
+    const ct_model* model = session.worker().model();
+    if (model == nullptr || ct_model_values(model, p.xyz.data(), 7, 0, p.values.data()) != CT_OK) p.values.clear();
+    return p;
+}
+
+}  // namespace
+
+TEST(KeptModel, AnUpdateAfterANewSketchIsIncrementalAndEqualsAFreshBuild)
+{
+    const auto dir = contour::testing::scratch_dir("tablet_kept_model");
+    ASSERT_TRUE(write_demo(dir.string()).ok());
+    auto demo = contour::read_file((dir / "session.script").string());
+    ASSERT_TRUE(demo.ok());
+    auto commands = parse_script(session_with_update_before_last_sketch(*demo), "kept.script");
+    ASSERT_TRUE(commands.ok()) << commands.status().to_string();
+    const std::string project = (dir / "P.db").string();
+    HeadlessHooks hooks;
+    Probe kept;
+    size_t kept_triangles = 0;
+    {
+        auto session = Session::open(project);
+        ASSERT_TRUE(session.ok()) << session.status().to_string();
+        (*session)->worker().set_settings({2, 0});
+        for (const ScriptCommand& command : *commands) {
+            const contour::Status status = run_script_command(**session, command, hooks);
+            ASSERT_TRUE(status.ok()) << status.to_string();
+        }
+        EXPECT_NE((*session)->message.find("re-solved"), std::string::npos) << (*session)->message;
+        kept = probe(**session);
+        kept_triangles = (*session)->scene().triangles.size() / 3;
+    }
+    auto store = ProjectStore::open(project);
+    ASSERT_TRUE(store.ok());
+    auto versions = store->model_versions();
+    ASSERT_TRUE(versions.ok());
+    ASSERT_EQ(versions->size(), 2u);
+    const ModelVersion& first = (*versions)[0];
+    const ModelVersion& second = (*versions)[1];
+    EXPECT_FALSE(first.incremental);
+    EXPECT_EQ(first.polylines, 4);
+    EXPECT_GT(first.cells, 0);
+    EXPECT_EQ(first.cells_solved, first.cells);
+    // The right rib's line re-solved part of the partition, not all of it.
+    EXPECT_TRUE(second.incremental);
+    EXPECT_EQ(second.polylines, 5);
+    EXPECT_GT(second.cells_solved, 0);
+    EXPECT_LT(second.cells_solved, second.cells);
+    EXPECT_EQ(solved_text(second.incremental, second.cells_solved, second.cells),
+              "re-solved " + std::to_string(second.cells_solved) + " of " + std::to_string(second.cells) + " cells");
+
+    // The same project built afresh: a reopened app starts a new model.
+    auto fresh = Session::open(project);
+    ASSERT_TRUE(fresh.ok()) << fresh.status().to_string();
+    (*fresh)->worker().set_settings({2, 0});
+    ASSERT_TRUE(run_script_command(**fresh, ScriptCommand{"update", {}, {}, 1}, hooks).ok()) << (*fresh)->message;
+    EXPECT_FALSE((*fresh)->worker().stats().incremental);
+    EXPECT_EQ((*fresh)->scene().triangles.size() / 3, kept_triangles);
+    // The probes at the kept model's points, read from the fresh one.
+    ASSERT_EQ(kept.values.size(), 7u);
+    std::vector<double> values(7);
+    ASSERT_EQ(ct_model_values((*fresh)->worker().model(), kept.xyz.data(), 7, 0, values.data()), CT_OK);
+    for (size_t i = 0; i < 7; ++i) EXPECT_NEAR(values[i], kept.values[i], 1e-6) << "probe " << i;
+    // The centre is inside the body, the probes are not all on one side.
+    EXPECT_LT(kept.values[0], 0);
+}
