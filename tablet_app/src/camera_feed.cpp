@@ -89,7 +89,14 @@ Result<std::vector<uint8_t>> CameraFeed::latest_png() const
         auto* out = static_cast<std::vector<uint8_t>*>(context);
         out->insert(out->end(), static_cast<const uint8_t*>(data), static_cast<const uint8_t*>(data) + size);
     };
-    if (stbi_write_png_to_func(sink, &png, shown_.width, shown_.height, 3, shown_.rgb.data(), shown_.width * 3) == 0)
+    // RGB, not RGBA: the camera has no alpha. Converted here, once a snap, not for every preview.
+    std::vector<uint8_t> rgb(shown_.rgba.size() / 4 * 3);
+    for (size_t i = 0, j = 0; i < shown_.rgba.size(); i += 4, j += 3) {
+        rgb[j] = shown_.rgba[i];
+        rgb[j + 1] = shown_.rgba[i + 1];
+        rgb[j + 2] = shown_.rgba[i + 2];
+    }
+    if (stbi_write_png_to_func(sink, &png, shown_.width, shown_.height, 3, rgb.data(), shown_.width * 3) == 0)
         return Status::error(Errc::internal, "encoding the snapped frame as PNG");
     return png;
 }

@@ -12,18 +12,15 @@ Result<ConvertedFrame> convert(const capture::Frame& frame)
     ConvertedFrame out;
     out.width = bgr.width();
     out.height = bgr.height();
-    const size_t pixels = static_cast<size_t>(out.width) * static_cast<size_t>(out.height);
-    out.rgb.resize(3 * pixels);
-    out.rgba.resize(4 * pixels);
+    out.rgba.resize(4 * static_cast<size_t>(out.width) * static_cast<size_t>(out.height));
     for (int32_t y = 0; y < out.height; ++y) {
         const uint8_t* row = bgr.data() + y * bgr.stride();
-        for (int32_t x = 0; x < out.width; ++x) {
-            const size_t i = static_cast<size_t>(y) * static_cast<size_t>(out.width) + static_cast<size_t>(x);
-            const uint8_t* p = row + 3 * x;
-            out.rgb[3 * i] = out.rgba[4 * i] = p[2];
-            out.rgb[3 * i + 1] = out.rgba[4 * i + 1] = p[1];
-            out.rgb[3 * i + 2] = out.rgba[4 * i + 2] = p[0];
-            out.rgba[4 * i + 3] = 255;
+        uint8_t* to = out.rgba.data() + 4 * static_cast<size_t>(y) * static_cast<size_t>(out.width);
+        for (int32_t x = 0; x < out.width; ++x, row += 3, to += 4) {
+            to[0] = row[2];
+            to[1] = row[1];
+            to[2] = row[0];
+            to[3] = 255;
         }
     }
     return out;

@@ -1,6 +1,6 @@
 // Converts the camera's frames for the preview off the UI thread: a thread
-// takes each frame from the capture queue, converts it to RGB (for a snapped
-// PNG) and RGBA (for the texture) and keeps only the newest, so the UI thread
+// takes each frame from the capture queue, converts it to RGBA (for the
+// texture; a snapped PNG drops the alpha once) and keeps only the newest, so the UI thread
 // only swaps in a ready frame. For a large MJPEG stream that is a JPEG decode
 // per frame the UI no longer pays for.
 #pragma once
@@ -22,7 +22,7 @@ namespace contour::tablet {
 
 struct ConvertedFrame {
     int width = 0, height = 0;
-    std::vector<uint8_t> rgb, rgba;  // rows top down, no padding
+    std::vector<uint8_t> rgba;  // rows top down, no padding
 };
 
 class PreviewConverter {

@@ -120,6 +120,7 @@ TEST(CameraFeedTest, AStillIsTakenAndSnappedAsTheCamerasPixels)
         int w = 0, h = 0, channels = 0;
         stbi_uc* pixels = stbi_load_from_memory(png->data(), static_cast<int>(png->size()), &w, &h, &channels, 4);
         ASSERT_NE(pixels, nullptr);
+        EXPECT_EQ(channels, 3);  // the camera has no alpha: RGB, made from the shown RGBA at the snap
         EXPECT_EQ(std::vector<uint8_t>(pixels, pixels + w * h * 4), feed->rgba());
         stbi_image_free(pixels);
     }
