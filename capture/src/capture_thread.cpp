@@ -9,12 +9,44 @@ CaptureThread::CaptureThread(std::unique_ptr<FrameSource> source, FrameQueue& qu
 
 CaptureThread::~CaptureThread() { (void)stop(); }
 
-void CaptureThread::request_still() { stills_wanted_.fetch_add(1); }
+void CaptureThread::request_still()
+{
+    {
+        std::lock_guard lock(wake_mutex_);
+        stills_wanted_.fetch_add(1);
+    }
+    wake_.notify_all();
+}
+
+void CaptureThread::set_paused(bool paused)
+{
+    {
+        std::lock_guard lock(wake_mutex_);
+        paused_.store(paused);
+    }
+    wake_.notify_all();
+}
 
 void CaptureThread::run()
 {
     Status ended;
     while (!stop_requested_.load()) {
+        if (paused_.load() && stills_wanted_.load() == 0) {
+            // Nobody looks: the device stops streaming instead of filling buffers for nothing.
+            if (streaming_.load()) {
+                streaming_.store(false);
+                ended = source_->stop();
+                if (!ended.ok()) break;
+            }
+            std::unique_lock lock(wake_mutex_);
+            wake_.wait(lock, [this] { return stop_requested_.load() || !paused_.load() || stills_wanted_.load() > 0; });
+            continue;
+        }
+        if (!streaming_.load()) {
+            ended = source_->start();
+            if (!ended.ok()) break;
+            streaming_.store(true);
+        }
         Result<std::optional<Frame>> frame = source_->next_frame(options_.frame_wait);
         if (!frame.ok()) {
             ended = frame.status();
@@ -32,7 +64,7 @@ void CaptureThread::run()
         }
         queue_.push_preview(std::move(**frame));
     }
-    const Status stopped = source_->stop();
+    const Status stopped = streaming_.exchange(false) ? source_->stop() : Status();
     if (ended.ok()) ended = stopped;
     {
         std::lock_guard lock(status_mutex_);
@@ -45,7 +77,11 @@ void CaptureThread::run()
 
 Status CaptureThread::stop()
 {
-    stop_requested_.store(true);
+    {
+        std::lock_guard lock(wake_mutex_);
+        stop_requested_.store(true);
+    }
+    wake_.notify_all();
     if (thread_.joinable()) thread_.join();
     std::lock_guard lock(status_mutex_);
     return status_;

@@ -1,7 +1,8 @@
 // The Capture screen's camera: any capture/ FrameSource ("/dev/videoN",
 // "libcamera:ID", "sim:DIR"), opened in its best format and largest size and
 // run on capture/'s CaptureThread, which feeds a FrameQueue that a
-// PreviewConverter thread turns into RGBA. The UI thread only takes the newest
+// PreviewConverter thread turns into RGBA; off the Capture screen the capture
+// thread is paused. The UI thread only takes the newest
 // converted frame (never waiting on the device or converting), shows it, and
 // encodes it as PNG when snapped.
 #pragma once
@@ -38,8 +39,15 @@ public:
     // shows it; Errc::device when none arrived within `timeout`.
     Status take_still(std::chrono::milliseconds timeout);
     bool has_frame() const { return shown_.width > 0; }
-    // False while the preview is off screen: previews are then dropped unconverted (stills still come).
-    void set_previews_wanted(bool wanted) { converter_->set_previews_wanted(wanted); }
+    // False while the preview is off screen: the capture thread pauses (the device stops
+    // streaming) and previews still queued are dropped unconverted; a still still comes.
+    void set_previews_wanted(bool wanted)
+    {
+        converter_->set_previews_wanted(wanted);
+        thread_->set_paused(!wanted);
+    }
+    // The device streams: false once a paused capture thread has stopped it.
+    bool streaming() const { return thread_->streaming(); }
     int width() const { return shown_.width; }
     int height() const { return shown_.height; }
     const std::vector<uint8_t>& rgba() const { return shown_.rgba; }

@@ -6,6 +6,7 @@ endif()
 # frames carry simulated sketches from tools/sketchsim.
 contour_add_gtest(capture_tests PREFIX capture.
   SOURCES
+    capture_pause_test.cpp
     fake_v4l2_device.cpp
     frame_conversion_test.cpp
     frame_queue_test.cpp

@@ -1,7 +1,7 @@
 // The Capture screen's camera through capture/'s CaptureThread and FrameQueue,
 // on the simulated source: frames arrive without the UI asking the device, the
-// UI shows only the newest, a still is never dropped, and a snapped PNG holds
-// exactly the camera's pixels.
+// UI shows only the newest, a still is never dropped (also while the camera
+// is paused off the Capture screen), and a snapped PNG holds exactly the camera's pixels.
 #include "camera_feed.hpp"
 
 #include "../core/test_support.hpp"
@@ -88,21 +88,31 @@ TEST(CameraFeedTest, FramesAreConvertedOffTheUiThreadWhichIsWokenForEach)
     EXPECT_EQ(feed->rgba()[3], 255);
 }
 
-TEST(CameraFeedTest, PreviewsNobodyShowsAreDroppedUnconvertedButAStillComes)
+TEST(CameraFeedTest, OffTheCaptureScreenTheCameraPausesButAStillComes)
 {
     std::atomic<int> ready{0};
     auto feed = CameraFeed::open("sim:" + two_photos("camera_feed_unwanted").string(), [&] { ++ready; });
     ASSERT_TRUE(feed.ok()) << feed.status().to_string();
+    ASSERT_TRUE(*feed->poll(std::chrono::milliseconds(3000)));
     feed->set_previews_wanted(false);
-    const uint64_t dropped = feed->dropped_previews();
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
-    while (feed->dropped_previews() < dropped + 3 && std::chrono::steady_clock::now() < deadline)
-        std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    EXPECT_GE(feed->dropped_previews(), dropped + 3);
-    // At most the one frame converted before the flag was down.
-    EXPECT_LE(ready.load(), 1);
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (feed->streaming() && std::chrono::steady_clock::now() < deadline)
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    ASSERT_FALSE(feed->streaming());
+    // Paused: over three of the camera's frame intervals nothing is converted, nobody is woken.
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    const int woken = ready.load();
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    EXPECT_EQ(ready.load(), woken);
+    // A snap while paused still gets its frame.
     ASSERT_TRUE(feed->take_still(std::chrono::milliseconds(3000)).ok());
     EXPECT_TRUE(feed->has_frame());
+    // Back on the Capture screen the camera streams again.
+    feed->set_previews_wanted(true);
+    auto shown = feed->poll(std::chrono::milliseconds(3000));
+    ASSERT_TRUE(shown.ok()) << shown.status().to_string();
+    EXPECT_TRUE(*shown);
+    EXPECT_TRUE(feed->streaming());
 }
 
 TEST(CameraFeedTest, AStillIsTakenAndSnappedAsTheCamerasPixels)
