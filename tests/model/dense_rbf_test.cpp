@@ -128,6 +128,83 @@ TEST_P(DenseRbfKernels, RemovingEqualsFittingTheRest)
     EXPECT_NEAR(std::log10(rbf->rcond()), std::log10(rest->rcond()), 0.5);
 }
 
+// Every 9th non-anchor point moved by up to `by` (and its value changed a little), as re-estimated
+// normals move off-surface constraints.
+struct Moves {
+    std::vector<size_t> indices;
+    std::vector<Vec3> points;
+    std::vector<double> values;
+};
+Moves moves_of(const DenseRbf& rbf, const std::vector<Vec3>& points, const std::vector<double>& values, double by)
+{
+    Moves moves;
+    const auto shifts = random_points(points.size(), 12);
+    for (size_t i = 2; i < points.size(); i += 9) {
+        if (rbf.is_anchor(i)) continue;
+        moves.indices.push_back(i);
+        moves.points.push_back(points[i] + by * shifts[i]);
+        moves.values.push_back(values[i] * (1 + by));
+    }
+    return moves;
+}
+
+TEST_P(DenseRbfKernels, MovingPointsEqualsFittingTheMovedPoints)
+{
+    const auto points = random_points(300, 9);
+    const auto values = smooth_values(points);
+    auto rbf = DenseRbf::fit(points, values, {}, options_for(GetParam()));
+    ASSERT_TRUE(rbf.ok());
+    const Moves moves = moves_of(*rbf, points, values, 0.02);
+    ASSERT_GT(moves.indices.size(), 20u);
+    DenseRbf::MovedOptions options;
+    options.max_iterations = 100;
+    options.tolerance = 1e-10;
+    auto moved = rbf->solve_moved(moves.indices, moves.points, moves.values, options);
+    ASSERT_TRUE(moved.ok()) << moved.status().to_string();
+    EXPECT_GT(moved->iterations, 0u);
+    EXPECT_LT(moved->iterations, 2 * moves.indices.size());
+
+    std::vector<Vec3> moved_points = points;
+    std::vector<double> moved_values = values;
+    for (size_t q = 0; q < moves.indices.size(); ++q)
+        moved_points[moves.indices[q]] = moves.points[q], moved_values[moves.indices[q]] = moves.values[q];
+    auto refit = DenseRbf::fit(moved_points, moved_values, {}, options_for(GetParam()));
+    ASSERT_TRUE(refit.ok());
+    const auto probes = random_points(200, 10);
+    EXPECT_LT(max_difference(moved->terms, refit->terms(), probes), 1e-8);
+    // The moves matter: the unmoved interpolant is far from both.
+    EXPECT_GT(max_difference(rbf->terms(), refit->terms(), probes), 1e-4);
+    // Interpolates the moved points.
+    for (size_t q = 0; q < moves.indices.size(); ++q)
+        EXPECT_NEAR(evaluate_terms(moved->terms, moves.points[q]), moves.values[q], 1e-8);
+}
+
+TEST(DenseRbf, AMovedSolveThatDoesNotConvergeSaysSo)
+{
+    const auto points = random_points(200, 11);
+    const auto values = smooth_values(points);
+    auto rbf = DenseRbf::fit(points, values, {}, options_for(RbfKernel::cubic));
+    ASSERT_TRUE(rbf.ok());
+    const Moves moves = moves_of(*rbf, points, values, 0.05);
+    DenseRbf::MovedOptions options;
+    options.max_iterations = 1;
+    options.tolerance = 1e-12;
+    EXPECT_EQ(rbf->solve_moved(moves.indices, moves.points, moves.values, options).status().code(), Errc::numerical);
+    // Nothing moved: the factor's own solve, no iteration needed.
+    options.tolerance = 1e-10;
+    auto same = rbf->solve_moved({}, {}, {}, options);
+    ASSERT_TRUE(same.ok()) << same.status().to_string();
+    EXPECT_EQ(same->iterations, 0u);
+    EXPECT_LT(max_difference(same->terms, rbf->terms(), random_points(100, 12)), 1e-10);
+    // An anchor carries the projection: moving it needs a refit.
+    size_t anchor = 0;
+    while (!rbf->is_anchor(anchor)) ++anchor;
+    const std::vector<size_t> at{anchor};
+    const std::vector<Vec3> to{points[anchor] + Vec3(0.01, 0, 0)};
+    const std::vector<double> value{values[anchor]};
+    EXPECT_EQ(rbf->solve_moved(at, to, value, options).status().code(), Errc::unsupported);
+}
+
 std::string kernel_name(const ::testing::TestParamInfo<RbfKernel>& param)
 {
     return param.param == RbfKernel::cubic ? "cubic" : "linear";

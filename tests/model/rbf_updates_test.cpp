@@ -156,6 +156,30 @@ TEST_P(RbfUpdates, NormalsRoundedDifferentlyNeedNoNewSolve)
     EXPECT_LT(relative_difference(*model, rebuild(*model, GetParam())), 1e-6);
 }
 
+TEST(RbfUpdates, TurnedNormalsAreSolvedOnTheKeptFactors)
+{
+    const auto sections = testing::mine_sections(kMineBody, 12, 15, 160);
+    auto model = RbfModel::build(sections, options_for(RbfSolver::partition_of_unity));
+    ASSERT_TRUE(model.ok()) << model.status().to_string();
+    // A re-estimate after a new section turns the normals of its neighbours a little: their
+    // off-surface constraints move, the cells keep their factors and iterate on them.
+    const auto turned = [&](double by) {
+        std::vector<OrientedPolyline> next = sections;
+        for (size_t p = 3; p < 6; ++p)
+            for (Vec3& n : next[p].normals) n = (n + Vec3(by, 0, by)).normalized();
+        return next;
+    };
+    for (double by : {0.02, 0.05}) {
+        // The second turn moves the constraints again from the factor of the first build.
+        ASSERT_TRUE(model->replace_polylines(turned(by)).ok());
+        const UpdateStats& update = model->stats().last_update;
+        EXPECT_GT(update.cells_moved, 0u) << by;
+        EXPECT_LE(update.cells_moved, update.cells_bordered);
+        EXPECT_GE(update.moved_iterations, update.cells_moved);
+        EXPECT_LT(relative_difference(*model, rebuild(*model, RbfSolver::partition_of_unity)), 1e-6) << by;
+    }
+}
+
 TEST_P(RbfUpdates, ACancelledUpdateLeavesTheModelUnchanged)
 {
     const auto sections = testing::mine_sections(kMineBody, 12, 15, 160);

@@ -277,6 +277,8 @@ void BM_model_update_new_normals(benchmark::State& state)
     state.counters["cells"] = static_cast<double>(model->stats().cells);
     state.counters["cells_solved"] = static_cast<double>(u.cells_solved);
     state.counters["cells_bordered"] = static_cast<double>(u.cells_bordered);
+    state.counters["cells_moved"] = static_cast<double>(u.cells_moved);
+    state.counters["moved_iterations"] = static_cast<double>(u.moved_iterations);
     state.counters["incremental"] = u.incremental ? 1 : 0;
     state.SetLabel("<= 20 % of BM_model_rebuild_new_normals");
 }

@@ -52,7 +52,25 @@ public:
     Result<DenseRbf> updated(std::span<const size_t> removed, std::span<const Vec3> points,
                              std::span<const double> values, const Options& options) const;
 
+    // The interpolant of these points with those at `moved` (ascending unique indices, no anchor) at
+    // new positions and values, without a new factor: conjugate gradients on the changed system,
+    // preconditioned by this factor (dense_rbf_moved.cpp). A small move changes few eigenvalues of
+    // B^{-1} B' much, so a few iterations reach what a refit would give; *this is unchanged.
+    struct MovedSolve {
+        RbfTerms terms;
+        size_t iterations = 0;
+    };
+    struct MovedOptions {
+        size_t max_iterations = 0;
+        double tolerance = 0;  // on the largest residual, relative to the largest |value|
+    };
+    // Errc::numerical when the residual does not reach the tolerance within max_iterations.
+    Result<MovedSolve> solve_moved(std::span<const size_t> moved, std::span<const Vec3> points,
+                                   std::span<const double> values, const MovedOptions& options) const;
+
     size_t size() const { return points_.size(); }
+    // The factor's rows (points but the anchors).
+    size_t rows() const { return fx_.size(); }
     bool is_anchor(size_t index) const;
     const RbfTerms& terms() const { return terms_; }
     double rcond() const { return rcond_; }

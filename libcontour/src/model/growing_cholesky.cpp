@@ -122,6 +122,12 @@ void GrowingCholesky::remove(std::span<const size_t> indices)
     }
 }
 
+void GrowingCholesky::multiply(const Eigen::VectorXd& x, Eigen::VectorXd& out) const
+{
+    const Eigen::VectorXd half = factor().transpose().triangularView<Eigen::Upper>() * x;
+    out.noalias() = factor().triangularView<Eigen::Lower>() * half;
+}
+
 void GrowingCholesky::solve_in_place(Eigen::VectorXd& b) const
 {
     factor().triangularView<Eigen::Lower>().solveInPlace(b);

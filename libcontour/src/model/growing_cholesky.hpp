@@ -33,6 +33,9 @@ public:
     // Deletes rows and columns (ascending, unique indices) by rank-one updates of the trailing factor.
     void remove(std::span<const size_t> indices);
 
+    // out := B x.
+    void multiply(const Eigen::VectorXd& x, Eigen::VectorXd& out) const;
+
     // b := B^{-1} b.
     void solve_in_place(Eigen::VectorXd& b) const;
 

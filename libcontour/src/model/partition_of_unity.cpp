@@ -50,10 +50,25 @@ double fresh_work(size_t members)
 // How a changed leaf gets from its kept factor to its new members.
 struct BorderPlan {
     bool worth_it = false;
-    std::vector<size_t> removed;  // positions in the kept factor, ascending
-    std::vector<size_t> added;    // positions in the leaf's members
-    double work = 0;              // estimated flops
+    std::vector<size_t> removed;     // positions in the kept factor, ascending
+    std::vector<size_t> added;       // positions in the leaf's members
+    std::vector<size_t> moved_from;  // positions in the kept factor, ascending: constraints moved...
+    std::vector<size_t> moved_to;    // ...to these positions in the leaf's members
+    size_t max_iterations = 0;       // of the moved system's conjugate gradients, within the fresh solve's work
+    double work = 0;                 // estimated flops
 };
+
+// Conjugate gradients on moved constraints: an iteration multiplies by the factor and its transpose
+// and solves with both (4 n^2 flops) and applies the change (4 n k); setting up computes 2 n k kernel
+// entries. The iterations planned for (the bench's moves take 3-12) before it counts as not worth it.
+constexpr double kPlannedIterations = 12;
+constexpr size_t kFewestIterations = 8;
+// Anchor candidates this much thinner than the cell's points (the dense solver refuses candidates
+// whose tetrahedron is ten times flatter than the points') are too flat to be offered alone.
+constexpr double kFlatAnchors = 0.2;
+// The moved system's largest residual, relative to the largest |value|: a fresh solve's rounding
+// leaves about this much too, far below the 1e-6 an update must match a rebuild to.
+constexpr double kMovedTolerance = 1e-9;
 
 // The cell's members ordered by distance from its centre (ties by index).
 std::vector<uint32_t> nearest_first(std::span<const Vec3> points, const PartitionCell& cell)
@@ -68,19 +83,56 @@ std::vector<uint32_t> nearest_first(std::span<const Vec3> points, const Partitio
     return order;
 }
 
-BorderPlan plan_border(const PartitionOfUnity::KeptFactor& kept, const std::vector<uint64_t>& members)
+BorderPlan plan_border(const PartitionOfUnity::KeptFactor& kept, const std::vector<uint64_t>& members,
+                       std::span<const uint64_t> member_keys)
 {
     BorderPlan plan;
     std::vector<uint64_t> now(members), before(kept.ids);
     std::sort(now.begin(), now.end());
     std::sort(before.begin(), before.end());
+    std::vector<size_t> gone, arrived;
     for (size_t i = 0; i < kept.ids.size(); ++i)
         if (!std::binary_search(now.begin(), now.end(), kept.ids[i])) {
             if (kept.rbf.is_anchor(i)) return plan;  // the projection is built on it: solve afresh
-            plan.removed.push_back(i);
+            gone.push_back(i);
         }
     for (size_t i = 0; i < members.size(); ++i)
-        if (!std::binary_search(before.begin(), before.end(), members[i])) plan.added.push_back(i);
+        if (!std::binary_search(before.begin(), before.end(), members[i])) arrived.push_back(i);
+    // Pairs of a gone and an arrived constraint with the same key, unique on both sides, are moves.
+    std::vector<std::pair<uint64_t, size_t>> gone_keys, arrived_keys;
+    if (!kept.pair_keys.empty() && !member_keys.empty()) {
+        for (size_t i : gone) gone_keys.emplace_back(kept.pair_keys[i], i);
+        for (size_t i : arrived) arrived_keys.emplace_back(member_keys[i], i);
+        std::sort(gone_keys.begin(), gone_keys.end());
+        std::sort(arrived_keys.begin(), arrived_keys.end());
+    }
+    const auto unique_at = [](const std::vector<std::pair<uint64_t, size_t>>& list, size_t at) {
+        return (at == 0 || list[at - 1].first != list[at].first) &&
+               (at + 1 == list.size() || list[at + 1].first != list[at].first);
+    };
+    std::vector<uint8_t> moved_gone(kept.ids.size(), 0), moved_arrived(members.size(), 0);
+    std::vector<std::pair<size_t, size_t>> moves;
+    for (size_t a = 0, b = 0; a < gone_keys.size() && b < arrived_keys.size();) {
+        if (gone_keys[a].first < arrived_keys[b].first) {
+            ++a;
+        } else if (arrived_keys[b].first < gone_keys[a].first) {
+            ++b;
+        } else {
+            if (unique_at(gone_keys, a) && unique_at(arrived_keys, b)) {
+                moves.emplace_back(gone_keys[a].second, arrived_keys[b].second);
+                moved_gone[gone_keys[a].second] = 1;
+                moved_arrived[arrived_keys[b].second] = 1;
+            }
+            ++a, ++b;
+        }
+    }
+    std::sort(moves.begin(), moves.end());
+    for (const auto& [from, to] : moves) plan.moved_from.push_back(from), plan.moved_to.push_back(to);
+    for (size_t i : gone)
+        if (!moved_gone[i]) plan.removed.push_back(i);
+    for (size_t i : arrived)
+        if (!moved_arrived[i]) plan.added.push_back(i);
+
     // Deleting row p of a factor of n rotates the n - p rows below it.
     double removal = 0;
     for (size_t p : plan.removed) {
@@ -90,6 +142,16 @@ BorderPlan plan_border(const PartitionOfUnity::KeptFactor& kept, const std::vect
     const auto k = static_cast<double>(plan.added.size());
     const double n = static_cast<double>(kept.ids.size() - plan.removed.size()), fresh = static_cast<double>(members.size());
     plan.work = removal + n * n * k + n * k * k + k * k * k / 3 + kKernelEntryWork * fresh * k;
+    if (!plan.moved_from.empty()) {
+        const auto m = static_cast<double>(plan.moved_from.size());
+        const double setup = 2 * kKernelEntryWork * fresh * m + 4 * fresh * fresh;
+        const double iteration = 4 * fresh * fresh + 4 * fresh * m;
+        const double room = fresh_work(members.size()) - plan.work - setup;
+        plan.max_iterations = room > 0 ? static_cast<size_t>(room / iteration) : 0;
+        // Fewer than the moves usually take: the iterations would most likely be wasted.
+        if (plan.max_iterations < kFewestIterations) return plan;
+        plan.work += setup + iteration * std::min(kPlannedIterations, static_cast<double>(plan.max_iterations));
+    }
     plan.worth_it = plan.work < fresh_work(members.size());
     return plan;
 }
@@ -100,8 +162,10 @@ Result<PartitionOfUnity> PartitionOfUnity::fit(std::span<const Vec3> points, std
                                                std::span<const uint64_t> ids, const Eigen::AlignedBox3d& domain,
                                                double coarsest, const SolveOptions& options,
                                                const PartitionOfUnity* previous, const ProgressFn* progress,
-                                               FitStats* stats)
+                                               FitStats* stats, std::span<const uint64_t> pair_keys)
 {
+    if (!pair_keys.empty() && pair_keys.size() != ids.size())
+        return Status::error(Errc::internal, "pair keys and ids differ in number");
     const KdTree tree(points);
     // Where the constraints changed since `previous`: only cells that can see those are recomputed.
     std::vector<int64_t> index_now;
@@ -141,7 +205,7 @@ Result<PartitionOfUnity> PartitionOfUnity::fit(std::span<const Vec3> points, std
     FitStats counts;
     size_t previous_at = 0;  // both leaf lists are in CellKey order: walk them together
     std::vector<size_t> to_solve;
-    std::vector<const KeptFactor*> kept_before;  // per job: the leaf's factor from `previous`, if any
+    std::vector<std::shared_ptr<const KeptFactor>> kept_before;  // per job: the leaf's factor from `previous`, if any
     for (size_t c = 0; c < cells.size(); ++c) {
         const PartitionCell& cell = cells[c];
         Leaf leaf;
@@ -152,7 +216,7 @@ Result<PartitionOfUnity> PartitionOfUnity::fit(std::span<const Vec3> points, std
         leaf.members.reserve(cell.members.size());
         for (uint32_t m : cell.members) leaf.members.push_back(ids[m]);
 
-        const KeptFactor* kept = nullptr;
+        std::shared_ptr<const KeptFactor> kept;
         if (previous != nullptr) {
             const auto& old = previous->leaves_;
             while (previous_at < old.size() && old[previous_at].key < cell.key) ++previous_at;
@@ -164,7 +228,7 @@ Result<PartitionOfUnity> PartitionOfUnity::fit(std::span<const Vec3> points, std
                     leaf.factor = before.factor;
                     leaf.rcond = before.rcond;
                 } else {
-                    kept = before.factor.get();
+                    kept = before.factor;
                 }
             }
         }
@@ -210,13 +274,19 @@ Result<PartitionOfUnity> PartitionOfUnity::fit(std::span<const Vec3> points, std
     std::vector<double> job_work(to_solve.size());
     double total_work = 0;
     detail::run_parallel_jobs(to_solve.size(), options.threads, [&](size_t job) {
-        if (kept_before[job] != nullptr) plans[job] = plan_border(*kept_before[job], pu.leaves_[to_solve[job]].members);
+        if (kept_before[job] != nullptr) {
+            std::vector<uint64_t> member_keys;
+            if (!pair_keys.empty())
+                for (uint32_t m : cells[to_solve[job]].members) member_keys.push_back(pair_keys[m]);
+            plans[job] = plan_border(*kept_before[job], pu.leaves_[to_solve[job]].members, member_keys);
+        }
         job_work[job] = plans[job].worth_it ? plans[job].work : fresh_work(cells[to_solve[job]].members.size());
         return true;
     });
     for (double w : job_work) total_work += w;
     std::vector<Status> failures(to_solve.size());
     std::vector<uint8_t> bordered(to_solve.size(), 0);
+    std::vector<size_t> iterations(to_solve.size(), 0);  // of a moved solve; 0 for none
     std::atomic<double> work{0.0};
     // Largest first, so that no thread is left with a big solve at the end.
     std::vector<size_t> hand_out(to_solve.size());
@@ -229,42 +299,94 @@ Result<PartitionOfUnity> PartitionOfUnity::fit(std::span<const Vec3> points, std
         Leaf& leaf = pu.leaves_[c];
         const auto to_cell = [&](uint32_t m) { return Vec3((points[m] - cell.centre) / cell.support); };
         std::optional<KeptFactor> solved;
+        std::shared_ptr<const KeptFactor> shared;  // the kept factor itself, when only moves changed the leaf
+        std::optional<RbfTerms> moved_terms;
         if (plans[job].worth_it) {
-            // Bordering the kept factor; should it fail, the fresh solve below has the last word.
+            // Bordering the kept factor, then solving the moved constraints on it; should either fail,
+            // the fresh solve below has the last word.
+            const BorderPlan& plan = plans[job];
             const KeptFactor& before = *kept_before[job];
-            std::vector<Vec3> new_points;
-            std::vector<double> new_values;
-            KeptFactor next;
-            next.ids.reserve(leaf.members.size());
-            for (size_t i = 0, r = 0; i < before.ids.size(); ++i) {
-                if (r < plans[job].removed.size() && plans[job].removed[r] == i)
-                    ++r;
-                else
-                    next.ids.push_back(before.ids[i]);
+            bool ok = true;
+            if (plan.removed.empty() && plan.added.empty()) {
+                shared = kept_before[job];
+            } else {
+                std::vector<Vec3> new_points;
+                std::vector<double> new_values;
+                KeptFactor next;
+                next.ids.reserve(leaf.members.size());
+                const bool keyed = !before.pair_keys.empty() && !pair_keys.empty();
+                for (size_t i = 0, r = 0; i < before.ids.size(); ++i) {
+                    if (r < plan.removed.size() && plan.removed[r] == i) {
+                        ++r;
+                    } else {
+                        next.ids.push_back(before.ids[i]);
+                        if (keyed) next.pair_keys.push_back(before.pair_keys[i]);
+                    }
+                }
+                for (size_t a : plan.added) {
+                    const uint32_t m = cell.members[a];
+                    new_points.push_back(to_cell(m));
+                    new_values.push_back(values[m]);
+                    next.ids.push_back(ids[m]);
+                    if (keyed) next.pair_keys.push_back(pair_keys[m]);
+                }
+                auto updated = before.rbf.updated(plan.removed, new_points, new_values, dense);
+                if (updated.ok()) {
+                    next.rbf = std::move(updated).value();
+                    solved = std::move(next);
+                } else {
+                    ok = false;
+                }
             }
-            for (size_t a : plans[job].added) {
-                const uint32_t m = cell.members[a];
-                new_points.push_back(to_cell(m));
-                new_values.push_back(values[m]);
-                next.ids.push_back(ids[m]);
+            if (ok && !plan.moved_from.empty()) {
+                // The moved constraints' positions in the bordered factor: removals close the gaps.
+                std::vector<size_t> moved_at;
+                std::vector<Vec3> moved_points;
+                std::vector<double> moved_values;
+                for (size_t q = 0, r = 0; q < plan.moved_from.size(); ++q) {
+                    while (r < plan.removed.size() && plan.removed[r] < plan.moved_from[q]) ++r;
+                    moved_at.push_back(plan.moved_from[q] - r);
+                    const uint32_t m = cell.members[plan.moved_to[q]];
+                    moved_points.push_back(to_cell(m));
+                    moved_values.push_back(values[m]);
+                }
+                const DenseRbf& base = solved ? solved->rbf : before.rbf;
+                DenseRbf::MovedOptions moved_options;
+                moved_options.max_iterations = plan.max_iterations;
+                moved_options.tolerance = kMovedTolerance;
+                auto moved = base.solve_moved(moved_at, moved_points, moved_values, moved_options);
+                if (moved.ok()) {
+                    iterations[job] = moved->iterations;
+                    moved_terms = std::move(moved->terms);
+                } else {
+                    ok = false;
+                }
             }
-            auto updated = before.rbf.updated(plans[job].removed, new_points, new_values, dense);
-            if (updated.ok()) {
-                next.rbf = std::move(updated).value();
-                solved = std::move(next);
+            if (ok) {
                 bordered[job] = 1;
+            } else {
+                solved.reset();
+                shared.reset();
             }
         }
-        if (!solved) {
+        if (!solved && !shared) {
             // Nearest first, anchors among the nearer half: the members a later update displaces are
             // the farthest (a nearer section takes their place), so deleting them from the end of the
             // factor costs little, and never touches an anchor. Anchors on the surface (value 0:
             // off-surface values are +-eps, never 0), which re-estimated normals do not move.
             const std::vector<uint32_t> by_distance = nearest_first(points, cell);
+            // Where the nearer half's surface points are flat (one level's loop) the solver would take
+            // its anchors among all points, off-surface ones included, and the next re-estimated
+            // normals would move them: offer it every surface point of the cell instead.
+            std::vector<uint32_t> near_surface;
+            for (size_t i = 0; 2 * i < by_distance.size(); ++i)
+                if (values[by_distance[i]] == 0) near_surface.push_back(by_distance[i]);
+            const double near_thickness = flatness(points, near_surface).thickness;
+            const bool widen = near_thickness < kFlatAnchors * flatness(points, cell.members).thickness;
             std::vector<Vec3> local_points;
             std::vector<double> local_values;
             std::vector<uint8_t> near_on_surface(by_distance.size(), 0);
-            std::vector<uint64_t> order;
+            std::vector<uint64_t> order, order_keys;
             local_points.reserve(by_distance.size());
             local_values.reserve(by_distance.size());
             order.reserve(by_distance.size());
@@ -273,7 +395,8 @@ Result<PartitionOfUnity> PartitionOfUnity::fit(std::span<const Vec3> points, std
                 local_points.push_back(to_cell(m));
                 local_values.push_back(values[m]);
                 order.push_back(ids[m]);
-                near_on_surface[i] = 2 * i < by_distance.size() && values[m] == 0;
+                if (!pair_keys.empty()) order_keys.push_back(pair_keys[m]);
+                near_on_surface[i] = (widen || 2 * i < by_distance.size()) && values[m] == 0;
             }
             auto fitted = DenseRbf::fit(local_points, local_values, near_on_surface, dense);
             if (!fitted.ok()) {
@@ -282,11 +405,13 @@ Result<PartitionOfUnity> PartitionOfUnity::fit(std::span<const Vec3> points, std
                 failures[job] = fitted.status().with_context(describe(cell));
                 return true;
             }
-            solved = KeptFactor{std::move(fitted).value(), std::move(order)};
+            solved = KeptFactor{std::move(fitted).value(), std::move(order), std::move(order_keys)};
         }
-        leaf.rcond = solved->rbf.rcond();
-        leaf.fit = std::make_shared<const RbfTerms>(solved->rbf.terms());
-        if (keep_factor[c]) leaf.factor = std::make_shared<const KeptFactor>(std::move(*solved));
+        // A moved solve's condition is its factor's (a nearby system): far worse would not have converged.
+        leaf.rcond = solved ? solved->rbf.rcond() : shared->rbf.rcond();
+        leaf.fit = std::make_shared<const RbfTerms>(moved_terms ? std::move(*moved_terms) : solved->rbf.terms());
+        if (keep_factor[c])
+            leaf.factor = solved ? std::make_shared<const KeptFactor>(std::move(*solved)) : std::move(shared);
         work.fetch_add(job_work[job]);
         return true;
     };
@@ -304,6 +429,8 @@ Result<PartitionOfUnity> PartitionOfUnity::fit(std::span<const Vec3> points, std
     if (!to_solve.empty() && !report_progress()) return Status::error(Errc::cancelled, "RBF solve cancelled");
     counts.solved = to_solve.size();
     counts.bordered = static_cast<size_t>(std::count(bordered.begin(), bordered.end(), uint8_t{1}));
+    for (size_t job = 0; job < to_solve.size(); ++job)
+        if (bordered[job] && !plans[job].moved_from.empty()) ++counts.moved, counts.iterations += iterations[job];
     for (const Leaf& leaf : pu.leaves_)
         if (leaf.factor) counts.factor_bytes += leaf.factor->memory_bytes();
 

@@ -27,10 +27,16 @@ public:
     // A leaf's solver kept for the next update, so that a changed leaf borders its Cholesky factor
     // instead of solving again: the dense interpolant and the identity of each of its points
     // (bordering appends, so their order is not the leaf's canonical one).
+    // After re-estimated normals moved some of its points, the factor stays that of the points
+    // before the move (ids and pair keys say which): a later update moves them again from there.
     struct KeptFactor {
         DenseRbf rbf;
         std::vector<uint64_t> ids;
-        size_t memory_bytes() const { return rbf.memory_bytes() + ids.capacity() * sizeof(uint64_t); }
+        std::vector<uint64_t> pair_keys;  // empty when fit() had none
+        size_t memory_bytes() const
+        {
+            return rbf.memory_bytes() + (ids.capacity() + pair_keys.capacity()) * sizeof(uint64_t);
+        }
     };
 
     struct Leaf {
@@ -47,6 +53,8 @@ public:
     struct FitStats {
         size_t solved = 0, reused = 0;
         size_t bordered = 0;      // of the solved: updated from a kept factor
+        size_t moved = 0;         // of the bordered: with moved constraints solved iteratively on it
+        size_t iterations = 0;    // conjugate-gradient iterations of those, in all
         size_t factor_bytes = 0;  // held by the kept factors
     };
 
@@ -54,10 +62,14 @@ public:
     // only for identical constraints. A leaf of `previous` with the same cell, radius and ids is
     // reused instead of solved again; one whose ids changed a little borders its kept factor.
     // Factors are kept for the largest leaves, within options.partition.factor_budget bytes.
+    // pair_keys (empty, or one per constraint): a constraint that left a leaf and one that came with
+    // the same key are one constraint moved (an off-surface point whose normal turned); the leaf
+    // then keeps its factor and solves the moved system by preconditioned conjugate gradients.
     static Result<PartitionOfUnity> fit(std::span<const Vec3> points, std::span<const double> values,
                                         std::span<const uint64_t> ids, const Eigen::AlignedBox3d& domain,
                                         double coarsest, const SolveOptions& options, const PartitionOfUnity* previous,
-                                        const ProgressFn* progress, FitStats* stats);
+                                        const ProgressFn* progress, FitStats* stats,
+                                        std::span<const uint64_t> pair_keys = {});
 
     double value(const Vec3& local) const;
     void values(std::span<const Vec3> local, std::span<double> out) const;

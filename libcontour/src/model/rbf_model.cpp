@@ -205,15 +205,25 @@ Status RbfModel::solve(std::vector<OrientedPolyline> polylines, bool incremental
     } else {
         const PartitionOfUnity* previous = incremental && state.partition ? &*state.partition : nullptr;
         PartitionOfUnity::FitStats fit_stats;
+        // A constraint's key says which sample it belongs to: an off-surface point whose normal
+        // turned keeps its key and gets a new id, so a cell may solve it as moved.
+        std::vector<uint64_t> pair_keys(constraints.size());
+        for (size_t i = 0; i < constraints.size(); ++i) {
+            const ConstraintKey& key = constraints[i].key;
+            pair_keys[i] = static_cast<uint64_t>(key.polyline_id) * 0x9E3779B97F4A7C15ull ^
+                           (static_cast<uint64_t>(key.sample) << 2 | static_cast<uint64_t>(key.kind));
+        }
         CT_ASSIGN_OR_RETURN(
             PartitionOfUnity fitted,
             PartitionOfUnity::fit(points, values, ids, local_bounds, state.frame.coarsest_cell * state.frame.scale,
-                                  solve, previous, progress, &fit_stats));
+                                  solve, previous, progress, &fit_stats, pair_keys));
         partition = std::move(fitted);
         update.incremental = fit_stats.reused > 0;
         update.cells_solved = fit_stats.solved;
         update.cells_reused = fit_stats.reused;
         update.cells_bordered = fit_stats.bordered;
+        update.cells_moved = fit_stats.moved;
+        update.moved_iterations = fit_stats.iterations;
         factor_bytes = fit_stats.factor_bytes;
         // An id below state.next_id is one the model held (assign_ids numbers new constraints from it).
         const uint64_t first_new = incremental ? state.next_id : 0;

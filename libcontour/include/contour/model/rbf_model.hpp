@@ -38,6 +38,8 @@ struct UpdateStats {
     size_t cells_solved = 0;    // partition of unity: local systems solved...
     size_t cells_reused = 0;    // ...and kept from before the update
     size_t cells_bordered = 0;  // of the solved: by bordering a kept factor instead of afresh
+    size_t cells_moved = 0;     // of the bordered: moved constraints solved iteratively on the factor
+    size_t moved_iterations = 0;  // the conjugate-gradient iterations of those, in all
 };
 
 struct ModelStats {
