@@ -12,7 +12,9 @@
 namespace contour::tablet {
 
 // Writes DIR/photos/*.png (all five, for --camera sim:DIR/photos), DIR/views/NAME/NAME.png
-// (the camera held over one sketch) and DIR/session.script (screenshots of every screen).
+// (the camera held over one sketch), DIR/session.script (screenshots of every screen) and
+// DIR/doubtful.script (for a project of its own: a network with doubtful nodes and suggested
+// pins, a suggested segment tapped and flipped, its normals written before and after).
 Status write_demo(const std::string& dir);
 
 }  // namespace contour::tablet

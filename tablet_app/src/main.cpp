@@ -19,6 +19,7 @@
 #include <backends/imgui_impl_sdl.h>
 #include <imgui.h>
 
+#include <array>
 #include <charconv>
 #include <cstdio>
 #include <cstring>
@@ -133,6 +134,49 @@ public:
         ui_.view.yaw_deg = yaw_deg;
         ui_.view.pitch_deg = pitch_deg;
         ui_.view.zoom = zoom;
+    }
+
+    // As a touch screen's driver does: a finger down, frames, the finger up, frames; TouchInput
+    // takes the events from SDL's queue as it takes a real finger's.
+    contour::Status tap(double x, double y) override
+    {
+        int w = 0, h = 0;
+        SDL_GetWindowSize(window_, &w, &h);
+        if (!(x >= 0 && y >= 0 && x < w && y < h))
+            return contour::Status::error(contour::Errc::invalid_argument, "the tap is outside the window");
+        SDL_Event event{};
+        event.tfinger.touchId = 1;
+        event.tfinger.fingerId = 1;
+        event.tfinger.x = static_cast<float>(x / w);
+        event.tfinger.y = static_cast<float>(y / h);
+        event.tfinger.pressure = 1.0f;
+        // The pointer pacer moves, presses and releases on frames of their own; ImGui settles after.
+        for (const Uint32 type : {static_cast<Uint32>(SDL_FINGERDOWN), static_cast<Uint32>(SDL_FINGERUP)}) {
+            event.type = type;
+            event.tfinger.timestamp = SDL_GetTicks();
+            if (SDL_PushEvent(&event) < 0)
+                return contour::Status::error(contour::Errc::internal, std::string("SDL_PushEvent: ") + SDL_GetError());
+            for (int i = 0; i < 4; ++i) run_frame();
+        }
+        return contour::Status::success();
+    }
+
+    contour::Result<std::array<double, 2>> button_position(const std::string& label) override
+    {
+        run_frame();  // the layout of the screen as it is now
+        const std::optional<ImVec2> at = button_centre(label);
+        if (!at) return contour::Status::error(contour::Errc::not_found, "no button '" + label + "' on " + ui_.session.screen());
+        return std::array<double, 2>{at->x, at->y};
+    }
+
+    contour::Result<std::array<double, 2>> segment_position(int64_t polyline_id, int32_t segment) override
+    {
+        run_frame();
+        const std::optional<ImVec2> at = segment_centre(ui_, polyline_id, segment);
+        if (!at)
+            return contour::Status::error(contour::Errc::not_found, "segment " + std::to_string(segment) + " of polyline " +
+                                                                        std::to_string(polyline_id) + " is not in a 3D view");
+        return std::array<double, 2>{at->x, at->y};
     }
 
     std::string screenshot_dir;

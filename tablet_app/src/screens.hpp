@@ -32,6 +32,8 @@ struct Ui {
     bool adding_points = false;
     char station_name[64] = "";
     double station_xyz[3] = {0, 0, 0};
+    // The 3D view's rectangle (left, top, width, height) in the last frame it was drawn, for scripted taps.
+    std::array<float, 4> scene_rect{};
     int64_t picked_polyline = -1;
     int32_t picked_segment = -1;
     char export_path[512] = "orebody.ply";
@@ -50,6 +52,12 @@ void draw_export(Ui& ui);
 
 // Shared pieces.
 bool touch_button(const char* label, float width = 0.0f);
+
+// Where the scripted mode's taps land: the centre of the touch_button labelled `label` (its
+// text before any "##") in the last frame drawn, and the middle of a model polyline's segment in
+// the last 3D view drawn.
+std::optional<ImVec2> button_centre(const std::string& label);
+std::optional<ImVec2> segment_centre(const Ui& ui, int64_t polyline_id, int32_t segment);
 void report(Ui& ui, const Status& status);
 
 // The current photo fitted into the region at the cursor; maps photo pixels to screen and back.

@@ -3,10 +3,38 @@
 
 #include <algorithm>
 #include <chrono>
+#include <string>
+#include <vector>
 
 namespace contour::tablet {
 
-bool touch_button(const char* label, float width) { return ImGui::Button(label, ImVec2(width, dp(kTouchTargetDp))); }
+namespace {
+
+struct DrawnButton {
+    std::string label;
+    ImVec2 centre;
+};
+// The touch buttons of the frame being drawn and of the last one (ImGui keeps no list of its items).
+std::vector<DrawnButton> drawing_buttons, drawn_buttons;
+
+}  // namespace
+
+bool touch_button(const char* label, float width)
+{
+    const bool pressed = ImGui::Button(label, ImVec2(width, dp(kTouchTargetDp)));
+    const ImVec2 low = ImGui::GetItemRectMin(), high = ImGui::GetItemRectMax();
+    std::string text = label;
+    text = text.substr(0, text.find("##"));
+    drawing_buttons.push_back({std::move(text), ImVec2(0.5f * (low.x + high.x), 0.5f * (low.y + high.y))});
+    return pressed;
+}
+
+std::optional<ImVec2> button_centre(const std::string& label)
+{
+    for (const DrawnButton& button : drawn_buttons)
+        if (button.label == label) return button.centre;
+    return std::nullopt;
+}
 
 void report(Ui& ui, const Status& status)
 {
@@ -37,6 +65,9 @@ PhotoFrame draw_photo(Ui& ui, ImVec2 size, float brightness, const char* id)
 
 void draw_ui(Ui& ui)
 {
+    drawn_buttons.swap(drawing_buttons);
+    drawing_buttons.clear();
+    ui.scene_rect = {};
     Session& session = ui.session;
     if (ui.poll_in_draw) report(ui, session.poll_update());
     report(ui, session.save_georef_draft_if_due(std::chrono::steady_clock::now()));

@@ -56,11 +56,28 @@ void progress_bar(Ui& ui)
 
 }  // namespace
 
+std::optional<ImVec2> segment_centre(const Ui& ui, int64_t polyline_id, int32_t segment)
+{
+    if (!(ui.scene_rect[2] > 0) || segment < 0) return std::nullopt;
+    const Viewport v{ui.scene_rect[0], ui.scene_rect[1], ui.scene_rect[2], ui.scene_rect[3]};
+    for (const SceneLine& line : ui.session.scene().lines) {
+        const size_t i = 3 * static_cast<size_t>(segment);
+        if (line.polyline_id != polyline_id || i + 5 >= line.xyz.size()) continue;
+        const ScreenPoint a = project(ui, v, &line.xyz[i]), b = project(ui, v, &line.xyz[i + 3]);
+        const ImVec2 middle(0.5f * (a.x + b.x), 0.5f * (a.y + b.y));
+        if (middle.x < v.left || middle.y < v.top || middle.x >= v.left + v.width || middle.y >= v.top + v.height)
+            return std::nullopt;  // out of the view: a tap there would hit something else
+        return middle;
+    }
+    return std::nullopt;
+}
+
 void draw_scene(Ui& ui, ImVec2 size, bool mesh, bool normals)
 {
     const ImVec2 top_left = ImGui::GetCursorScreenPos();
     ImGui::InvisibleButton("scene", ImVec2(std::max(size.x, 1.0f), std::max(size.y, 1.0f)));
     const Viewport v{top_left.x, top_left.y, size.x, size.y};
+    ui.scene_rect = {v.left, v.top, v.width, v.height};
     const ImGuiIO& io = ImGui::GetIO();
     if (ImGui::IsItemActive() && (io.MouseDelta.x != 0 || io.MouseDelta.y != 0)) ui.view.orbit(io.MouseDelta.x, io.MouseDelta.y);
     if (ImGui::IsItemHovered() || ui.gesture.zoom != 1.0f) {
@@ -105,6 +122,8 @@ void draw_scene(Ui& ui, ImVec2 size, bool mesh, bool normals)
                 if (line.polyline_id != suggestion.polyline_id || i + 5 >= line.xyz.size()) continue;
                 const ScreenPoint a = project(ui, v, &line.xyz[i]), b = project(ui, v, &line.xyz[i + 3]);
                 draw->AddLine({a.x, a.y}, {b.x, b.y}, kSuggestedColour, dp(8));
+                // A segment is a few pixels long: a ring, a touch target across, shows where to tap.
+                draw->AddCircle({0.5f * (a.x + b.x), 0.5f * (a.y + b.y)}, dp(kTouchTargetDp) / 2, kSuggestedColour, 0, dp(4));
             }
         // Pins saved in the project, in green (a handful of rows: read each frame).
         if (auto pins = ui.session.store().pins(); pins.ok())

@@ -30,6 +30,11 @@ const std::vector<ScriptCommandSpec>& script_commands()
         {"restore_model", 1, "restore_model VERSION: shows an earlier model version"},
         {"export", 1, "export FILE: saves the current mesh (.ply .obj .stl .dxf .dtm)"},
         {"select_sketch", 1, "select_sketch ID"},
+        {"normals", 1, "normals FILE: writes the model's vertex normals (N.csv: polyline_id,vertex,x,y,z,nx,ny,nz)"},
+        {"tap", 2, "tap X Y: a finger taps the window at X, Y (pixels)"},
+        {"tap_button", 1, "tap_button LABEL: taps the button labelled LABEL (underscores for spaces)"},
+        {"tap_segment", 2, "tap_segment POLYLINE SEGMENT: taps the segment where the 3D view draws it"},
+        {"tap_suggested", 0, "tap_suggested: taps the best suggested pin's segment in the 3D view"},
     };
     return commands;
 }

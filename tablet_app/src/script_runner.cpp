@@ -46,6 +46,12 @@ Status finish_update(Session& session, ScriptHooks& hooks, FrameTimes* times = n
     return status;
 }
 
+Status tap_at(ScriptHooks& hooks, const Result<std::array<double, 2>>& where)
+{
+    CT_RETURN_IF_ERROR(where.status());
+    return hooks.tap((*where)[0], (*where)[1]);
+}
+
 Status run(Session& session, const ScriptCommand& c, ScriptHooks& hooks)
 {
     const std::string& name = c.name;
@@ -133,10 +139,41 @@ Status run(Session& session, const ScriptCommand& c, ScriptHooks& hooks)
         return session.restore_version(static_cast<int64_t>(n[0]));
     }
     if (name == "export") return session.export_mesh(c.words[0]);
+    if (name == "normals") return session.write_normals(c.words[0]);
+    if (name == "tap") {
+        CT_RETURN_IF_ERROR(need_numbers(c, 2));
+        return hooks.tap(n[0], n[1]);
+    }
+    if (name == "tap_button") {
+        std::string label = c.words[0];
+        std::replace(label.begin(), label.end(), '_', ' ');
+        return tap_at(hooks, hooks.button_position(label));
+    }
+    if (name == "tap_segment") {
+        CT_RETURN_IF_ERROR(need_numbers(c, 2));
+        return tap_at(hooks, hooks.segment_position(static_cast<int64_t>(n[0]), static_cast<int32_t>(n[1])));
+    }
+    if (name == "tap_suggested") {
+        if (session.scene().suggestions.empty()) return Status::error(Errc::not_found, "no suggested pin to tap");
+        const ct_pin_suggestion& best = session.scene().suggestions.front();
+        return tap_at(hooks, hooks.segment_position(best.polyline_id, best.segment));
+    }
     return Status::error(Errc::internal, "no handler for '" + name + "'");
 }
 
 }  // namespace
+
+Status ScriptHooks::tap(double, double) { return Status::error(Errc::unsupported, "taps need the app's window"); }
+
+Result<std::array<double, 2>> ScriptHooks::button_position(const std::string&)
+{
+    return Status::error(Errc::unsupported, "buttons need the app's window");
+}
+
+Result<std::array<double, 2>> ScriptHooks::segment_position(int64_t, int32_t)
+{
+    return Status::error(Errc::unsupported, "the 3D view needs the app's window");
+}
 
 Status run_script_command(Session& session, const ScriptCommand& command, ScriptHooks& hooks)
 {

@@ -6,6 +6,8 @@
 #include "script.hpp"
 #include "session.hpp"
 
+#include <array>
+
 namespace contour::tablet {
 
 class ScriptHooks {
@@ -15,6 +17,11 @@ public:
     virtual void frame() = 0;
     virtual Status screenshot(const std::string& screen) = 0;
     virtual void orbit(double yaw_deg, double pitch_deg, double zoom) = 0;
+    // A finger's tap at window pixel (x, y), through SDL's finger events as a touch screen sends them.
+    virtual Status tap(double x, double y);
+    // Where the last frame drew the button labelled `label`, and the middle of a model polyline's segment.
+    virtual Result<std::array<double, 2>> button_position(const std::string& label);
+    virtual Result<std::array<double, 2>> segment_position(int64_t polyline_id, int32_t segment);
 };
 
 Status run_script_command(Session& session, const ScriptCommand& command, ScriptHooks& hooks);

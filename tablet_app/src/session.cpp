@@ -563,6 +563,15 @@ Status Session::pin_suggested()
     return Status::success();
 }
 
+Status Session::write_normals(const std::string& path)
+{
+    const ct_model* model = worker_.model();
+    if (model == nullptr) return Status::error(Errc::invalid_argument, "no model to read normals from: update the model first");
+    if (ct_model_write_normals_csv(model, path.c_str()) != CT_OK) return capi_error("writing " + path);
+    message = "wrote the normals to " + path;
+    return Status::success();
+}
+
 Status Session::export_mesh(const std::string& path)
 {
     CT_ASSIGN_OR_RETURN(const std::vector<ModelVersion> versions, store_.model_versions());

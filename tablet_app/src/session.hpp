@@ -116,6 +116,8 @@ public:
     Status pin_segment(int64_t polyline_id, int32_t segment, bool flip);
     Status restore_version(int64_t version);
     Status export_mesh(const std::string& path);
+    // The last update's vertex normals as an N.csv file.
+    Status write_normals(const std::string& path);
 
     // The last message for the status bar.
     std::string message;

@@ -1,13 +1,18 @@
-// Touch for ImGui 1.86 (pacing, SDL finger events, gestures), the script parser and the 3D view's camera.
+// Touch for ImGui 1.86 (pacing, SDL finger events, gestures), the script parser, the scripted taps
+// and the 3D view's camera.
 #include "orbit_view.hpp"
 #include "pointer_pacer.hpp"
 #include "script.hpp"
+#include "script_runner.hpp"
 #include "touch_input.hpp"
+
+#include "../core/test_support.hpp"
 
 #include <imgui.h>
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -74,6 +79,60 @@ TEST(Script, ParsesCommandsAndRefusesTyposWithTheLine)
     auto count = parse_script("crop 1 2 3\n", "s.txt");
     ASSERT_FALSE(count.ok());
     EXPECT_NE(count.status().message().find("s.txt:1: expected crop"), std::string::npos);
+}
+
+namespace {
+
+// The window's side of the scripted taps: where things are drawn, and the taps it was given.
+class TapHooks : public ScriptHooks {
+public:
+    void frame() override {}
+    contour::Status screenshot(const std::string&) override { return contour::Status::success(); }
+    void orbit(double, double, double) override {}
+    contour::Status tap(double x, double y) override
+    {
+        taps.push_back({x, y});
+        return contour::Status::success();
+    }
+    contour::Result<std::array<double, 2>> button_position(const std::string& label) override
+    {
+        if (label != "Flip and pin") return contour::Status::error(contour::Errc::not_found, "no button " + label);
+        return std::array<double, 2>{1100, 400};
+    }
+    contour::Result<std::array<double, 2>> segment_position(int64_t polyline, int32_t segment) override
+    {
+        return std::array<double, 2>{static_cast<double>(polyline % 1000), static_cast<double>(segment)};
+    }
+    std::vector<std::array<double, 2>> taps;
+};
+
+}  // namespace
+
+TEST(Script, TapsLandWhereTheWindowDrawsTheButtonOrTheSegment)
+{
+    const auto dir = contour::testing::scratch_dir("tablet_taps");
+    auto session = Session::open((dir / "P.db").string());
+    ASSERT_TRUE(session.ok()) << session.status().to_string();
+    auto commands = parse_script("tap 12 34\ntap_button Flip_and_pin\ntap_segment 20001 7\n", "taps.script");
+    ASSERT_TRUE(commands.ok()) << commands.status().to_string();
+    TapHooks hooks;
+    for (const ScriptCommand& command : *commands) {
+        const contour::Status status = run_script_command(**session, command, hooks);
+        ASSERT_TRUE(status.ok()) << status.to_string();
+    }
+    EXPECT_EQ(hooks.taps, (std::vector<std::array<double, 2>>{{12, 34}, {1100, 400}, {1, 7}}));
+    // A button that is not on the screen, a suggestion before any model, and taps without a window fail.
+    auto missing = parse_script("tap_button Pin_it\ntap_suggested\n", "taps.script");
+    ASSERT_TRUE(missing.ok());
+    EXPECT_EQ(run_script_command(**session, (*missing)[0], hooks).code(), contour::Errc::not_found);
+    EXPECT_EQ(run_script_command(**session, (*missing)[1], hooks).code(), contour::Errc::not_found);
+    class NoWindow : public ScriptHooks {
+        void frame() override {}
+        contour::Status screenshot(const std::string&) override { return contour::Status::success(); }
+        void orbit(double, double, double) override {}
+    } headless;
+    EXPECT_EQ(run_script_command(**session, (*commands)[0], headless).code(), contour::Errc::unsupported);
+    EXPECT_FALSE(parse_script("tap 12\n", "taps.script").ok());
 }
 
 TEST(OrbitView, ProjectsTheCentreToTheMiddleAndOrbitsAboutTheVertical)

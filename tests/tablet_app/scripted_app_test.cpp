@@ -1,6 +1,7 @@
 // The app itself under Xvfb with Mesa: the demo session in its window at the
 // two tablet sizes; each screen's screenshot is checked for what that screen
-// must show, and the database for what the session saved.
+// must show, and the database for what the session saved. The doubtful demo:
+// its highlights, and a segment tapped and flipped through SDL finger events.
 #include "demo_sketches.hpp"
 #include "worker_priority.hpp"
 
@@ -10,11 +11,13 @@
 #include <sqlite3.h>
 #include <stb_image.h>
 
+#include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <map>
 #include <ostream>
 #include <set>
 #include <string>
@@ -220,4 +223,83 @@ TEST(ScriptedApp, AForeignDatabaseGetsAMessageNotACrash)
         const std::string text((std::istreambuf_iterator<char>(err)), {});
         EXPECT_NE(text.find("is not a libcontour project"), std::string::npos) << text;
     }
+}
+
+namespace {
+
+// N.csv (polyline_id,vertex,x,y,z,nx,ny,nz): each vertex's normal by (polyline, vertex).
+std::map<std::pair<int64_t, int>, std::array<double, 3>> read_normals(const fs::path& path)
+{
+    std::map<std::pair<int64_t, int>, std::array<double, 3>> out;
+    std::ifstream in(path);
+    std::string line;
+    std::getline(in, line);  // the header
+    while (std::getline(in, line)) {
+        long long id = 0;
+        int vertex = 0;
+        double x = 0, y = 0, z = 0, nx = 0, ny = 0, nz = 0;
+        if (std::sscanf(line.c_str(), "%lld,%d,%lf,%lf,%lf,%lf,%lf,%lf", &id, &vertex, &x, &y, &z, &nx, &ny, &nz) == 8)
+            out[{id, vertex}] = {nx, ny, nz};
+    }
+    return out;
+}
+
+double dot(const std::array<double, 3>& a, const std::array<double, 3>& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+}  // namespace
+
+TEST(ScriptedApp, DoubtfulNodesAndSuggestionsShowAndATappedSegmentFlips)
+{
+    if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed";
+    const fs::path dir = contour::testing::scratch_dir("tablet_app_doubtful");
+    ASSERT_TRUE(contour::tablet::write_demo(dir.string()).ok());
+    const fs::path shots = dir / "shots";
+    const char* asan = std::getenv("ASAN_OPTIONS");
+    const std::string asan_options = std::string(asan != nullptr ? asan : "") + ":detect_leaks=0";
+    const std::string command = "ASAN_OPTIONS='" + asan_options +
+                                "' LIBGL_ALWAYS_SOFTWARE=1 xvfb-run -a -s '-screen 0 1280x800x24' " +
+                                std::string(CONTOUR_TABLET_APP) + " --project " + (dir / "D.db").string() +
+                                " --update-nice 0 --update-threads 2 --script " + (dir / "doubtful.script").string() +
+                                " --screenshot-dir " + shots.string() + " --size 1280x800 --scale 1 2> " +
+                                (dir / "stderr.txt").string();
+    const int status = std::system(command.c_str());
+    std::ifstream err(dir / "stderr.txt");
+    ASSERT_EQ(status, 0) << std::string(std::istreambuf_iterator<char>(err), {});
+
+    // The 3D view, left of the tool panel (whose legend has the same colours), under the tabs.
+    const Shot before = load(shots / "01_Normals.png");
+    ASSERT_EQ(before.width, 1280);
+    const auto in_view = [](const Shot& shot, const std::function<bool(const uint8_t*)>& match) {
+        return count(shot, 0, 66, shot.width - 350, shot.height - 45, match);
+    };
+    // Two doubtful nodes where the kinked rib meets the middle face: red discs of 10 dp.
+    EXPECT_GT(in_view(before, [](const uint8_t* p) { return near(p, 255, 40, 40, 30); }), 400u);
+    // Two suggested pins, each ringed in magenta a touch target across.
+    EXPECT_GT(in_view(before, [](const uint8_t* p) { return near(p, 255, 0, 255, 30); }), 600u);
+    // Tapped: the picked segment is drawn over in white, 10 dp wide.
+    const auto white = [](const uint8_t* p) { return near(p, 255, 255, 255, 10); };
+    EXPECT_GT(in_view(load(shots / "02_Normals.png"), white), in_view(before, white) + 100);
+
+    // The pin the taps made is in the project: on the best suggestion's segment.
+    const std::string db = (dir / "D.db").string();
+    ASSERT_EQ(query(db, "SELECT count(*) FROM pins"), "1");
+    const int64_t polyline = std::stoll(query(db, "SELECT sketch_id * 10000 + line_id FROM pins"));
+    const int segment = std::stoi(query(db, "SELECT segment FROM pins"));
+    EXPECT_EQ(query(db, "SELECT count(*) FROM model_versions"), "3");
+    // The flip turned the segment's normals over; flipping it back restored every normal.
+    const auto first = read_normals(dir / "normals_before.csv");
+    const auto flipped = read_normals(dir / "normals_flipped.csv");
+    const auto restored = read_normals(dir / "normals_restored.csv");
+    ASSERT_GT(first.size(), 100u);
+    ASSERT_EQ(flipped.size(), first.size());
+    ASSERT_EQ(restored.size(), first.size());
+    for (const int vertex : {segment, segment + 1}) {
+        ASSERT_EQ(first.count({polyline, vertex}), 1u) << polyline << " " << vertex;
+        EXPECT_LT(dot(first.at({polyline, vertex}), flipped.at({polyline, vertex})), -0.9) << vertex;
+    }
+    for (const auto& [key, normal] : first) EXPECT_GT(dot(normal, restored.at(key)), 0.99) << key.first << " " << key.second;
+    // The pin is the estimate as it was first shown.
+    const std::array<double, 3> pin{std::stod(query(db, "SELECT nx FROM pins")), std::stod(query(db, "SELECT ny FROM pins")),
+                                    std::stod(query(db, "SELECT nz FROM pins"))};
+    EXPECT_GT(dot(pin, first.at({polyline, segment})), 0.9);
 }
