@@ -34,8 +34,8 @@ void CaptureThread::run()
         if (paused_.load() && stills_wanted_.load() == 0) {
             // Nobody looks: the device stops streaming instead of filling buffers for nothing.
             if (streaming_.load()) {
-                streaming_.store(false);
                 ended = source_->stop();
+                streaming_.store(false);  // after the stop: who sees false sees the source stopped
                 if (!ended.ok()) break;
             }
             std::unique_lock lock(wake_mutex_);

@@ -1,8 +1,12 @@
 // A paused CaptureThread stops its source and takes no frames; a still asked
 // for meanwhile starts the source for that frame only; resuming starts it again.
-// On the simulated camera, behind a wrapper that counts the calls it gets.
+// On the simulated camera, behind a wrapper that counts the calls it gets, and
+// on the fake V4L2 driver: paused, the stream is off and its buffers unmapped.
 #include "contour/capture/capture_thread.hpp"
 #include "contour/capture/sim_source.hpp"
+#include "contour/capture/v4l2_source.hpp"
+
+#include "fake_v4l2_device.hpp"
 
 #include "../core/test_support.hpp"
 
@@ -134,6 +138,34 @@ TEST(CaptureThread, StoppingAPausedThreadDoesNotStopItsSourceTwice)
     EXPECT_TRUE(thread.stop().ok());
     EXPECT_EQ(calls.stops.load(), 1);
     EXPECT_FALSE(thread.running());
+}
+
+TEST(CaptureThread, APausedV4l2DeviceStreamsOffAndReleasesItsBuffersThenStreamsAgain)
+{
+    testing::FakeV4l2Device device(testing::FakeV4l2Device::webcam_formats());
+    {
+        std::unique_ptr<FrameSource> source = make_v4l2_source("/dev/video0", device.seam());
+        ASSERT_TRUE(source->open().ok());
+        CaptureConfig config;
+        config.size = {320, 240};
+        ASSERT_TRUE(source->configure(config).ok());
+        ASSERT_TRUE(source->start().ok());
+        FrameQueue queue(3);
+        CaptureThread thread(std::move(source), queue);
+        ASSERT_TRUE(queue.pop(60s).has_value());
+        thread.set_paused(true);
+        ASSERT_TRUE(wait_streaming(thread, false));
+        // The thread sleeps now: the device is the test's to look at.
+        EXPECT_FALSE(device.streaming());
+        EXPECT_EQ(device.maps, device.unmaps);
+        EXPECT_GT(device.maps, 0);
+        drain(queue);
+        thread.set_paused(false);
+        ASSERT_TRUE(queue.pop(60s).has_value());
+        EXPECT_TRUE(thread.stop().ok());
+    }
+    EXPECT_EQ(device.maps, device.unmaps);
+    EXPECT_EQ(device.opens, device.closes);
 }
 
 }  // namespace
