@@ -6,7 +6,6 @@
 #include "contour/io/normals_csv.hpp"
 #include "contour/io/pins_csv.hpp"
 #include "contour/io/polyline_csv.hpp"
-#include "contour/normals/network_bounds.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -48,8 +47,6 @@ Status to_pipeline_options(const ct_model_options& in, contour::ModelPipelineOpt
     out.cell_fraction = in.cell_fraction;
     out.simplify_error_fraction = in.simplify_error_fraction;
     out.model.solve.threads = static_cast<unsigned>(in.threads);
-    // The model is kept and updated: its frame must be the one a new model of the same data gets.
-    out.model.constraints.stable_frame = true;
     return Status::success();
 }
 
@@ -104,21 +101,10 @@ double seconds_since(std::chrono::steady_clock::time_point start)
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-Status cancelled(const char* stage) { return Status::error(Errc::cancelled, std::string("cancelled during ") + stage); }
-
 bool same_frame(const contour::ModelFrame& a, const contour::ModelFrame& b)
 {
     return a.origin == b.origin && a.scale == b.scale && a.spacing == b.spacing && a.offset == b.offset &&
            a.merge_radius == b.merge_radius && a.coarsest_cell == b.coarsest_cell;
-}
-
-// The normals' default tolerances from the rounded diagonal, as the model's frame: a section that
-// stretches the box a little then leaves the normals of polylines far from it as they were, and
-// their constraints need no new solve.
-contour::NormalOptions stable_normal_options(const ct_model& m)
-{
-    return contour::with_default_scales(m.options.normals,
-                                        contour::stable_diagonal(contour::polyline_diagonal(m.polylines)));
 }
 
 // In place while the data gives the kept field's frame (only the changed constraints are solved
@@ -144,49 +130,19 @@ Status solve_field(ct_model& m, const std::vector<contour::OrientedPolyline>& or
 // The stages of run_model_pipeline, with the field kept in `m` instead of built and dropped.
 contour::Result<contour::ModelPipelineResult> update_model(ct_model& m, const StageProgress& progress)
 {
-    const auto go_on = [&](const char* stage, double fraction) { return !progress || progress(stage, fraction); };
-    const auto stage_progress = [&](const char* stage) {
-        return progress ? contour::ProgressFn([&progress, stage](double f) { return progress(stage, f); })
-                        : contour::ProgressFn();
-    };
+    contour::ModelPipelineOptions options = m.options;
+    options.progress = progress;
     contour::ModelPipelineResult out;
+    CT_RETURN_IF_ERROR(contour::run_normals_stage(m.polylines, m.pins, options, out));
 
-    auto start = std::chrono::steady_clock::now();
-    if (!go_on("normals", 0.0)) return cancelled("normals");
-    CT_ASSIGN_OR_RETURN(contour::NormalEstimator estimator,
-                        contour::NormalEstimator::create(m.polylines, stable_normal_options(m)));
-    for (const contour::SegmentPin& pin : m.pins) CT_RETURN_IF_ERROR(estimator.pin(pin));
-    out.normals = estimator.result();
-    out.seconds.normals = seconds_since(start);
-    if (!go_on("normals", 1.0)) return cancelled("normals");
-
-    start = std::chrono::steady_clock::now();
-    CT_RETURN_IF_ERROR(solve_field(m, contour::oriented_polylines(m.polylines, out.normals), stage_progress("solve")));
+    const auto start = std::chrono::steady_clock::now();
+    const contour::ProgressFn solve_progress =
+        progress ? contour::ProgressFn([&progress](double f) { return progress("solve", f); }) : contour::ProgressFn();
+    CT_RETURN_IF_ERROR(solve_field(m, contour::oriented_polylines(m.polylines, out.normals), solve_progress));
     out.model = m.field->stats();
     out.seconds.solve = seconds_since(start);
 
-    start = std::chrono::steady_clock::now();
-    out.cell_size = m.options.cell_size > 0.0 ? m.options.cell_size
-                                              : m.options.cell_fraction * contour::polyline_diagonal(m.polylines);
-    contour::MarchingCubesOptions mc;
-    mc.cell_size = out.cell_size;
-    mc.progress = stage_progress("mesh");
-    CT_ASSIGN_OR_RETURN(contour::Mesh raw, contour::marching_cubes(*m.field, mc, &out.isosurface));
-    out.seconds.mesh = seconds_since(start);
-    if (raw.empty()) return Status::error(Errc::degenerate, "the model encloses no volume inside its bounds");
-
-    start = std::chrono::steady_clock::now();
-    if (!go_on("remesh", 0.0)) return cancelled("remesh");
-    if (m.options.simplify_error_fraction > 0.0) {
-        contour::RemeshOptions remesh;
-        remesh.simplify.max_error = m.options.simplify_error_fraction * out.cell_size;
-        remesh.simplify.threads = m.options.model.solve.threads;
-        CT_ASSIGN_OR_RETURN(out.mesh, contour::remesh(raw, remesh, &out.simplify));
-    } else {
-        out.mesh = std::move(raw);
-    }
-    out.seconds.remesh = seconds_since(start);
-    if (!go_on("remesh", 1.0)) return cancelled("remesh");
+    CT_RETURN_IF_ERROR(contour::run_mesh_stages(*m.field, m.polylines, options, out));
     return out;
 }
 

@@ -230,10 +230,10 @@ struct RenormalledCase {
     std::vector<contour::OrientedPolyline> after;
 };
 
-// The normals' tolerances from the rounded diagonal, as ct_model_update resolves them.
+// The normals' tolerances from the rounded diagonal, as the pipeline and ct_model_update resolve them.
 contour::NormalOptions stable_normal_options(const std::vector<Polyline3>& lines)
 {
-    return contour::with_default_scales({}, contour::stable_diagonal(contour::polyline_diagonal(lines)));
+    return contour::pipeline_normal_options(lines, {});
 }
 
 const RenormalledCase& renormalled_case()
@@ -259,9 +259,7 @@ const RenormalledCase& renormalled_case()
 
 contour::ModelOptions stable_frame_options()
 {
-    contour::ModelOptions options;
-    options.constraints.stable_frame = true;
-    return options;
+    return contour::ModelPipelineOptions{}.model;
 }
 
 void BM_model_update_new_normals(benchmark::State& state)

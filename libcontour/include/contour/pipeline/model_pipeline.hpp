@@ -17,8 +17,16 @@
 namespace contour {
 
 struct ModelPipelineOptions {
+    // The normals' tolerances left at 0 are resolved from the rounded diagonal (stable_diagonal),
+    // as the model's frame is: see pipeline_normal_options.
     NormalOptions normals;
-    ModelOptions model;
+    // In the stable frame (ConstraintOptions::stable_frame): the C ABI keeps its model and updates
+    // it, and `contour model` then gets the model a ct_model of the same data holds.
+    ModelOptions model = [] {
+        ModelOptions options;
+        options.constraints.stable_frame = true;
+        return options;
+    }();
     // Marching-cubes cell, metres. 0: cell_fraction of the polylines' bounding-box diagonal.
     double cell_size = 0.0;
     double cell_fraction = 1.0 / 150.0;
@@ -54,6 +62,20 @@ struct ModelPipelineResult {
 Result<ModelPipelineResult> run_model_pipeline(const std::vector<Polyline3>& polylines,
                                                const std::vector<SegmentPin>& pins,
                                                const ModelPipelineOptions& options = {});
+
+// The stages around the field, for a caller that keeps its model between runs (the C ABI): the
+// normals with pins into out.normals, and marching cubes of the solved field at the pipeline's cell
+// with remeshing into out.mesh (with their stats and seconds). run_model_pipeline is these two
+// around RbfModel::build.
+Status run_normals_stage(const std::vector<Polyline3>& polylines, const std::vector<SegmentPin>& pins,
+                         const ModelPipelineOptions& options, ModelPipelineResult& out);
+Status run_mesh_stages(const ScalarField& field, const std::vector<Polyline3>& polylines,
+                       const ModelPipelineOptions& options, ModelPipelineResult& out);
+
+// options.normals with the estimator's data-relative tolerances resolved from the rounded diagonal
+// of `polylines` (where they are 0): a section that stretches the box a little then leaves the
+// normals far from it as they were, so a kept model solves only near the section.
+NormalOptions pipeline_normal_options(const std::vector<Polyline3>& polylines, const ModelPipelineOptions& options);
 
 // The polylines with their vertex normals, as the model takes them.
 std::vector<OrientedPolyline> oriented_polylines(const std::vector<Polyline3>& polylines, const NormalResult& normals);
