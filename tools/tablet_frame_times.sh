@@ -4,9 +4,10 @@
 #   tools/tablet_frame_times.sh [--build DIR] [--runs N] [--size WxH] [--scale S] [-- APP_OPTIONS...]
 #
 # Writes the demo project (contour_tablet_demo), runs its whole scripted session once
-# under Xvfb with Mesa's software GL, then reopens the project N times (default 3) and
-# times one update on the Model screen (the mesh drawn every frame) and one on the
-# Capture screen with the simulated camera's live preview (update_timed). Prints, per
+# under Xvfb with Mesa's software GL, then N times (default 3) reopens the project to
+# time one update on the Model screen (the mesh drawn every frame), and again to time one
+# on the Capture screen with the simulated camera's live preview (update_timed; each a
+# fresh build: the app keeps its model only while it runs). Prints, per
 # screen, the frame times pooled over the runs (median, p95, max), the interval between
 # frame starts, the UI thread's own CPU time per frame, and the update's duration, with
 # the machine's load. APP_OPTIONS go to contour_tablet (e.g. --update-nice 0 --update-threads 2).
@@ -50,14 +51,12 @@ run_app() {  # SCRIPT [APP_OPTIONS...]: the app in a fresh Xvfb as big as the wi
 }
 
 run_app "$work/demo/session.script" "$@"  # builds the project and its first models
+# Each timed update in an app of its own: a reopened project builds its model afresh, whereas
+# a second update in the same app would find its kept model up to date and re-solve nothing.
 for ((i = 1; i <= runs; i++)); do
-    cat > "$work/timed.script" <<EOF
-screen Model
-update_timed $work/model_$i.json
-camera sim:$work/demo/photos
-screen Capture
-update_timed $work/capture_$i.json
-EOF
+    printf 'screen Model\nupdate_timed %s\n' "$work/model_$i.json" > "$work/timed.script"
+    run_app "$work/timed.script" "$@"
+    printf 'camera sim:%s\nscreen Capture\nupdate_timed %s\n' "$work/demo/photos" "$work/capture_$i.json" > "$work/timed.script"
     run_app "$work/timed.script" "$@"
 done
 
