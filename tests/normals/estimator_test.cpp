@@ -175,6 +175,29 @@ TEST(NormalEstimator, ParallelSectionsThatNeverCrossGetInSectionOutwardNormals)
         }
 }
 
+// A loop met by one arc has one node, so its one piece starts mid-loop and
+// wraps past its last segment to the first: every vertex still gets its own
+// piece's normal.
+TEST(NormalEstimator, ALoopWithOneNodeIsOnePieceAllRound)
+{
+    const Ellipsoid lens;
+    std::vector<Polyline3> lines{lens.section(2, 0.0, 80, 1)};
+    const Polyline3 across = lens.section(0, 0.0, 80, 2);
+    Polyline3 arc;  // the y > 0 half of the x = 0 section: it meets the loop once, at (0, b, 0)
+    arc.id = 2;
+    for (const Vec3& p : across.points)
+        if (p.y() - lens.centre.y() > 1.0) arc.points.push_back(p);
+    lines.push_back(arc);
+    Result<NormalResult> result = estimate_normals(lines, {});
+    ASSERT_TRUE(result.ok()) << result.status().to_string();
+    ASSERT_EQ(result->stats.nodes, 1);
+    for (size_t i = 0; i < lines[0].points.size(); ++i) {
+        const Vec3& n = result->vertex_normals[0][i];
+        EXPECT_NEAR(n.norm(), 1.0, 1e-9) << "vertex " << i;
+        EXPECT_GT(n.dot(lens.outward_normal(lines[0].points[i])), 0.9) << "vertex " << i;
+    }
+}
+
 TEST(NormalEstimator, ASinglePolylineAndACoplanarSetGiveDocumentedResults)
 {
     const Ellipsoid lens;

@@ -80,6 +80,7 @@ struct EstimatorState {
     std::vector<char> piece_changed;  // scratch of resort_component
     std::vector<Control> scratch_controls;
     std::vector<Relation> scratch_relations;
+    std::vector<Vec3> scratch_normals;  // of materialise_polyline
     std::unique_ptr<BallSums> ball_sums;  // for the local centre of the global sign rule, built on first use
     BallMeans local_centres;
     OrientationOutcome outcome;

@@ -20,8 +20,9 @@ namespace {
 std::string where(const Polyline3& line) { return "polyline " + std::to_string(line.id); }
 
 // Drops repeated vertices (and a repeated closing vertex), keeping the map
-// from input vertices and segments to the working ones.
-Result<WorkingPolyline> clean_polyline(const Polyline3& line, double duplicate_distance)
+// from input vertices and segments to the working ones. Points are taken
+// relative to `origin`.
+Result<WorkingPolyline> clean_polyline(const Polyline3& line, const Vec3& origin, double duplicate_distance)
 {
     WorkingPolyline w;
     w.id = line.id;
@@ -34,9 +35,10 @@ Result<WorkingPolyline> clean_polyline(const Polyline3& line, double duplicate_d
     w.vertex_of_input.resize(line.points.size());
     w.points.reserve(line.points.size());
     w.segment_original.reserve(line.points.size());
+    const double duplicate_squared = duplicate_distance * duplicate_distance;
     for (size_t i = 0; i < line.points.size(); ++i) {
-        const Vec3& p = line.points[i];
-        if (!w.points.empty() && (p - w.points.back()).norm() <= duplicate_distance) {
+        const Vec3 p = line.points[i] - origin;
+        if (!w.points.empty() && (p - w.points.back()).squaredNorm() <= duplicate_squared) {
             w.vertex_of_input[i] = static_cast<int32_t>(w.points.size()) - 1;
             continue;
         }
@@ -49,7 +51,7 @@ Result<WorkingPolyline> clean_polyline(const Polyline3& line, double duplicate_d
     // the input repeated its first vertex at the end: then that repeat is
     // dropped and the segment reaching it closes the loop.
     int32_t closing_segment = w.input_vertex_count - 1;
-    if (w.closed && w.points.size() > 1 && (w.points.back() - w.points.front()).norm() <= duplicate_distance) {
+    if (w.closed && w.points.size() > 1 && (w.points.back() - w.points.front()).squaredNorm() <= duplicate_squared) {
         const auto last = static_cast<int32_t>(w.points.size()) - 1;
         for (int32_t& v : w.vertex_of_input)
             if (v == last) v = 0;
@@ -83,8 +85,9 @@ void fit_plane(WorkingPolyline& w)
 void subdivide_long_segments(WorkingPolyline& w, double max_length)
 {
     bool any_long = false;
+    const double max_squared = max_length * max_length;
     for (int32_t s = 0; s < w.segment_count() && !any_long; ++s)
-        any_long = (w.segment_end(s) - w.segment_start(s)).norm() > max_length;
+        any_long = (w.segment_end(s) - w.segment_start(s)).squaredNorm() > max_squared;
     if (!any_long) return;  // the usual case for digitised sections: nothing to copy
     std::vector<Vec3> points;
     std::vector<int32_t> origin;
@@ -194,50 +197,68 @@ std::vector<int32_t> cluster_crossings(const std::vector<Crossing>& crossings, d
 }
 
 // Inserts the split vertices and records which vertex carries which node. A
-// split within `snap` of a vertex is put on that vertex instead.
+// split within `snap` of a vertex is put on that vertex instead (the first
+// request for a vertex wins).
 void insert_splits(WorkingPolyline& w, const std::vector<SplitRequest>& requests, double snap)
 {
     const int32_t segments = w.segment_count();
     const auto n = static_cast<int32_t>(w.points.size());
-    std::vector<int32_t> vertex_node(w.points.size(), -1);
     std::vector<SplitRequest> interior;
+    std::vector<std::pair<int32_t, int32_t>> on_vertex;  // (vertex, node)
+    interior.reserve(requests.size());
     for (const SplitRequest& r : requests) {
         const double length = (w.segment_end(r.segment) - w.segment_start(r.segment)).norm();
         int32_t vertex = -1;
         if (r.t * length <= snap) vertex = r.segment;
         else if ((1.0 - r.t) * length <= snap) vertex = (r.segment + 1) % n;
         if (vertex < 0) interior.push_back(r);
-        else if (vertex_node[static_cast<size_t>(vertex)] < 0) vertex_node[static_cast<size_t>(vertex)] = r.node;
+        else on_vertex.emplace_back(vertex, r.node);
     }
     std::sort(interior.begin(), interior.end(),
               [](const SplitRequest& x, const SplitRequest& y) { return std::tie(x.segment, x.t) < std::tie(y.segment, y.t); });
-
-    std::vector<Vec3> points;
-    std::vector<int32_t> origin;
-    std::vector<int32_t> node_of_vertex;
-    points.reserve(w.points.size() + interior.size());
-    origin.reserve(w.points.size() + interior.size());
-    node_of_vertex.reserve(w.points.size() + interior.size());
-    std::vector<int32_t> new_index(w.points.size());
-    size_t next = 0;
-    for (int32_t v = 0; v < n; ++v) {
-        new_index[static_cast<size_t>(v)] = static_cast<int32_t>(points.size());
-        points.push_back(w.points[static_cast<size_t>(v)]);
-        node_of_vertex.push_back(vertex_node[static_cast<size_t>(v)]);
-        if (v >= segments) break;
-        const Vec3 a = w.segment_start(v);
-        const Vec3 b = w.segment_end(v);
-        for (; next < interior.size() && interior[next].segment == v; ++next) {
-            points.push_back(a + interior[next].t * (b - a));
-            node_of_vertex.push_back(interior[next].node);
-            origin.push_back(w.segment_original[static_cast<size_t>(v)]);
+    // Vertex v moves up by the number of splits on the segments before it.
+    // Asked in ascending order but for a closed loop's return to vertex 0, so
+    // a cursor that restarts when asked for an earlier vertex is linear.
+    size_t cursor = 0;
+    auto shifted = [&interior, &cursor](int32_t v) {
+        if (cursor > 0 && interior[cursor - 1].segment >= v) cursor = 0;
+        while (cursor < interior.size() && interior[cursor].segment < v) ++cursor;
+        return v + static_cast<int32_t>(cursor);
+    };
+    const auto extra = static_cast<int32_t>(interior.size());
+    w.node_of_vertex.assign(static_cast<size_t>(n + extra), -1);
+    if (extra > 0) {
+        // In place, from the back: every vertex moves up before the slots
+        // below it are written, and a segment's end is read before it moves.
+        w.points.resize(static_cast<size_t>(n + extra));
+        w.segment_original.resize(static_cast<size_t>(segments + extra));
+        int32_t pending = extra;       // splits not yet placed: interior[0, pending)
+        Vec3 end = w.points.front();   // the closing segment's end; then each vertex's successor
+        for (int32_t v = n - 1; v >= 0; --v) {
+            const Vec3 start = w.points[static_cast<size_t>(v)];
+            int32_t on_segment = 0;
+            while (on_segment < pending && interior[static_cast<size_t>(pending - on_segment - 1)].segment == v) ++on_segment;
+            pending -= on_segment;
+            const auto at = static_cast<size_t>(v + pending);
+            if (v < segments) {
+                const int32_t original = w.segment_original[static_cast<size_t>(v)];
+                for (int32_t i = 0; i <= on_segment; ++i) w.segment_original[at + static_cast<size_t>(i)] = original;
+                for (int32_t i = 0; i < on_segment; ++i) {
+                    const SplitRequest& r = interior[static_cast<size_t>(pending + i)];
+                    w.points[at + 1 + static_cast<size_t>(i)] = start + r.t * (end - start);
+                    w.node_of_vertex[at + 1 + static_cast<size_t>(i)] = r.node;
+                }
+            }
+            w.points[at] = start;
+            end = start;
         }
-        origin.push_back(w.segment_original[static_cast<size_t>(v)]);
+        for (int32_t& v : w.vertex_of_input) v = shifted(v);
     }
-    for (int32_t& v : w.vertex_of_input) v = new_index[static_cast<size_t>(v)];
-    w.points = std::move(points);
-    w.segment_original = std::move(origin);
-    w.node_of_vertex = std::move(node_of_vertex);
+    cursor = 0;
+    for (const auto& [vertex, node] : on_vertex) {
+        int32_t& slot = w.node_of_vertex[static_cast<size_t>(shifted(vertex))];
+        if (slot < 0) slot = node;
+    }
 }
 
 void measure_segments(WorkingPolyline& w)
@@ -249,7 +270,7 @@ void measure_segments(WorkingPolyline& w)
         const Vec3 d = w.segment_end(s) - w.segment_start(s);
         const double n = d.norm();
         w.lengths[static_cast<size_t>(s)] = n;
-        w.directions[static_cast<size_t>(s)] = n > 0.0 ? Vec3(d / n) : Vec3::UnitX();
+        w.directions[static_cast<size_t>(s)] = n > 0.0 ? Vec3(d * (1.0 / n)) : Vec3::UnitX();
     }
 }
 
@@ -393,18 +414,17 @@ Result<Network> build_network(const std::vector<Polyline3>& polylines, const Net
                 return Status::error(Errc::invalid_argument, "polyline id " + std::to_string(line.id) + " is used twice");
     }
     Network net;
+    // One pass checks every vertex and finds the data's box.
+    Eigen::AlignedBox3d box;
     for (const Polyline3& line : polylines)
-        for (size_t i = 0; i < line.points.size(); ++i)
+        for (size_t i = 0; i < line.points.size(); ++i) {
             if (!is_usable_point(line.points[i]))
                 return Status::error(Errc::invalid_argument, "polyline " + std::to_string(line.id) + " vertex " +
                                                                  std::to_string(i) + " has a non-finite coordinate or one beyond 1e12");
-    net.diagonal = data_diagonal(polylines);
-    {
-        Eigen::AlignedBox3d box;
-        for (const Polyline3& line : polylines)
-            for (const Vec3& p : line.points) box.extend(p);
-        net.origin = box.center();
-    }
+            box.extend(line.points[i]);
+        }
+    net.diagonal = box.isEmpty() ? 0.0 : box.diagonal().norm();
+    net.origin = box.isEmpty() ? Vec3::Zero() : Vec3(box.center());
     if (!(net.diagonal > 0.0)) return Status::error(Errc::degenerate, "all vertices coincide");
     if (settings.tolerance < 0.0 || !std::isfinite(settings.tolerance) || settings.max_segment_length < 0.0 ||
         !std::isfinite(settings.max_segment_length))
@@ -418,9 +438,9 @@ Result<Network> build_network(const std::vector<Polyline3>& polylines, const Net
     const double duplicate_distance = 1e-9 * net.diagonal;
 
     size_t vertex_count = 0;
+    net.polylines.reserve(polylines.size());
     for (const Polyline3& line : polylines) {
-        CT_ASSIGN_OR_RETURN(WorkingPolyline w, clean_polyline(line, duplicate_distance));
-        for (Vec3& p : w.points) p -= net.origin;
+        CT_ASSIGN_OR_RETURN(WorkingPolyline w, clean_polyline(line, net.origin, duplicate_distance));
         fit_plane(w);
         subdivide_long_segments(w, max_length);
         for (const Vec3& p : line.points) net.centroid += p - net.origin;
@@ -442,6 +462,7 @@ Result<Network> build_network(const std::vector<Polyline3>& polylines, const Net
     std::vector<std::vector<double>> arcs(net.polylines.size());
     for (size_t l = 0; l < net.polylines.size(); ++l) arcs[l] = cumulative_lengths(net.polylines[l]);
     std::vector<Incidence> incidences;
+    incidences.reserve(2 * crossings.size());
     for (size_t c = 0; c < crossings.size(); ++c) {
         const Crossing& x = crossings[c];
         for (int side = 0; side < 2; ++side) {
@@ -478,6 +499,11 @@ Result<Network> build_network(const std::vector<Polyline3>& polylines, const Net
         incidences = std::move(sorted);
     }
     std::vector<std::vector<SplitRequest>> splits(net.polylines.size());
+    {
+        std::vector<int32_t> per_polyline(net.polylines.size(), 0);
+        for (const Incidence& x : incidences) ++per_polyline[static_cast<size_t>(x.polyline)];
+        for (size_t l = 0; l < splits.size(); ++l) splits[l].reserve(static_cast<size_t>(per_polyline[l]));
+    }
     for (size_t i = 0; i < incidences.size();) {
         size_t best = i;
         size_t j = i + 1;

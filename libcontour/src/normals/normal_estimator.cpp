@@ -325,7 +325,12 @@ bool settle_weak_clusters(EstimatorState& s, int32_t component, const std::vecto
         pieces.clear();
         for (; i < piece_roots.size() && piece_roots[i].first == root; ++i) pieces.push_back(piece_roots[i].second);
         if (root == main_root) continue;
-        const double score = closed_body_score(s, pieces, true);
+        // The score is the central flux plus the local one, each in -1..1: a
+        // central flux of at least 1 - link leaves the local one no way to
+        // flip the cluster, and its ball query is the dearer half.
+        const double central = flux_score(s, pieces, s.net.centroid);
+        if (central >= 1.0 - link[static_cast<size_t>(root)]) continue;
+        const double score = central + flux_score(s, pieces, local_centre(s, pieces));
         if (score >= 0.0 || -score <= link[static_cast<size_t>(root)]) continue;
         flip[static_cast<size_t>(root)] = 1;
         flipped = true;
@@ -484,12 +489,20 @@ void materialise_polyline(EstimatorState& s, int32_t l)
 {
     const WorkingPolyline& w = s.net.polylines[static_cast<size_t>(l)];
     const int32_t segments = w.segment_count();
-    std::vector<Vec3> working(static_cast<size_t>(segments));
-    for (int32_t ws = 0; ws < segments; ++ws) {
+    std::vector<Vec3>& working = s.scratch_normals;
+    working.resize(static_cast<size_t>(segments));
+    // A piece's segments are consecutive, but a closed polyline's last piece
+    // wraps to segment 0 (and a single piece may start mid-loop): copy them
+    // run by run, a run ending where the piece does or the polyline does.
+    for (int32_t ws = 0; ws < segments;) {
         const int32_t piece = w.piece_of_segment[static_cast<size_t>(ws)];
         const Piece& p = s.net.pieces[static_cast<size_t>(piece)];
-        const int32_t k = (ws - p.first_segment + segments) % segments;
-        working[static_cast<size_t>(ws)] = s.piece_normal(piece, k);
+        const std::span<const Vec3> normals = s.piece_normals[static_cast<size_t>(piece)];
+        const double flip = s.piece_flip[static_cast<size_t>(piece)];
+        auto k = static_cast<size_t>((ws - p.first_segment + segments) % segments);
+        const auto count = static_cast<size_t>(p.segment_count);
+        for (; ws < segments && k < count && w.piece_of_segment[static_cast<size_t>(ws)] == piece; ++ws, ++k)
+            working[static_cast<size_t>(ws)] = flip * normals[k];
     }
     const auto input_segments = static_cast<size_t>(w.input_segment_count());
     std::vector<Vec3>& seg_out = s.result.segment_normals[static_cast<size_t>(l)];
@@ -735,6 +748,12 @@ const NormalResult& NormalEstimator::result()
     return impl_->result;
 }
 
+NormalResult NormalEstimator::take_result() &&
+{
+    normals::materialise(*impl_);
+    return std::move(impl_->result);
+}
+
 const std::vector<Polyline3>& NormalEstimator::polylines() const { return impl_->input; }
 const NormalOptions& NormalEstimator::options() const { return impl_->options; }
 
@@ -743,7 +762,7 @@ Result<NormalResult> estimate_normals(const std::vector<Polyline3>& polylines, c
 {
     CT_ASSIGN_OR_RETURN(NormalEstimator estimator, NormalEstimator::create(polylines, options));
     for (const SegmentPin& pin : pins) CT_RETURN_IF_ERROR(estimator.pin(pin));
-    return estimator.result();
+    return std::move(estimator).take_result();
 }
 
 }  // namespace contour

@@ -38,17 +38,20 @@ Vec3 encode_normal(const Vec3& normal, const Vec3& l, const PieceFrame& frame)
 
 Vec3 decode_normal(const Vec3& code, const Vec3& l, const PieceFrame& frame)
 {
-    Vec3 n;
     if (frame.section_frame) {
+        // m = l x p is perpendicular to the unit p, so |alpha m/|m| + beta p|
+        // is |(alpha, beta)|: one scale for both terms, no second norm.
         const Vec3 m = l.cross(frame.plane_normal);
-        const double mn = m.norm();
-        n = mn > 1e-9 ? Vec3(code.x() * (m / mn) + code.y() * frame.plane_normal) : frame.plane_normal;
-    } else {
-        n = l.cross(code);
+        const double mm = m.squaredNorm();
+        const double cc = code.x() * code.x() + code.y() * code.y();
+        if (!(mm > 1e-18) || !(cc > 1e-24)) return frame.plane_normal;
+        const double inv = 1.0 / std::sqrt(cc);
+        return (code.x() * inv / std::sqrt(mm)) * m + (code.y() * inv) * frame.plane_normal;
     }
+    const Vec3 n = l.cross(code);
     const double nn = n.norm();
     if (nn > 1e-12) return n / nn;
-    return frame.section_frame ? frame.plane_normal : any_perpendicular(l);
+    return any_perpendicular(l);
 }
 
 void piece_controls(const Network& net, int32_t piece_index, const std::vector<NodeEstimate>& nodes, const PinLookup& pins,
@@ -99,15 +102,16 @@ void interpolate_piece(const Network& net, int32_t piece_index, const std::vecto
     const WorkingPolyline& w = net.polylines[static_cast<size_t>(piece.polyline)];
     const int32_t segments = w.segment_count();
     const bool wraps = w.closed && piece.node_begin < 0 && oriented.size() > 1;
+    const bool any_pin = pins.any_on(piece.polyline);
     double arc = 0.0;
     size_t next = 0;  // first control with arc > the current position
-    for (int32_t k = 0; k < piece.segment_count; ++k) {
-        const int32_t s = piece.segment(k, segments);
+    int32_t s = piece.first_segment;
+    for (int32_t k = 0; k < piece.segment_count; ++k, s = s + 1 < segments ? s + 1 : 0) {
         const Vec3& l = w.segment_direction(s);
         const double length = w.segment_length(s);
         const double at = arc + 0.5 * length;
         arc += length;
-        if (const Vec3* pin = pins(piece.polyline, s)) {
+        if (const Vec3* pin = any_pin ? pins(piece.polyline, s) : nullptr) {
             out[static_cast<size_t>(k)] = pin->normalized();  // a pinned normal is never changed
             continue;
         }
@@ -136,8 +140,9 @@ void interpolate_piece(const Network& net, int32_t piece_index, const std::vecto
             // poor (a shallow crossing) gives way to a sure one nearby.
             const double wa = (1.0 - weight) * std::max(before->reliability, kReliabilityFloor);
             const double wb = weight * std::max(after->reliability, kReliabilityFloor);
-            code = (wa * a + wb * b) / (wa + wb);
-            if (code.norm() < 1e-9) code = weight < 0.5 ? a : b;
+            // Decoding normalises, so the blend is left unscaled (wa + wb >= the floor).
+            code = wa * a + wb * b;
+            if (code.squaredNorm() < 1e-18 * (wa + wb) * (wa + wb)) code = weight < 0.5 ? a : b;
         }
         out[static_cast<size_t>(k)] = decode_normal(code, l, frame);
     }

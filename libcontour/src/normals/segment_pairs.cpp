@@ -118,13 +118,25 @@ private:
         const Slab& slab = slabs_[other];
         const WorkingPolyline& w = lines_[line];
         near.clear();
-        double previous = slab.normal.dot(w.points.front()) - slab.offset;
-        const auto n = static_cast<int32_t>(w.points.size());
-        for (int32_t s = 0; s < w.segment_count(); ++s) {
-            const double next = slab.normal.dot(w.points[static_cast<size_t>(s + 1 < n ? s + 1 : 0)]) - slab.offset;
-            if (std::min(previous, next) <= slab.half_width && std::max(previous, next) >= -slab.half_width)
-                near.push_back(first_[line] + s);
+        // Heights above the other's plane, each point's once: a segment is
+        // near when its two heights straddle or touch the slab.
+        const double nx = slab.normal.x(), ny = slab.normal.y(), nz = slab.normal.z();
+        const double offset = slab.offset, half = slab.half_width;
+        auto height = [&](const Vec3& p) { return nx * p.x() + ny * p.y() + nz * p.z() - offset; };
+        const Vec3* points = w.points.data();
+        const size_t n = w.points.size();
+        const int32_t first = first_[line];
+        double previous = height(points[0]);
+        for (size_t v = 1; v < n; ++v) {
+            const double next = height(points[v]);
+            if (std::min(previous, next) <= half && std::max(previous, next) >= -half)
+                near.push_back(first + static_cast<int32_t>(v) - 1);
             previous = next;
+        }
+        if (w.closed) {  // the closing segment, back to the first point
+            const double next = height(points[0]);
+            if (std::min(previous, next) <= half && std::max(previous, next) >= -half)
+                near.push_back(first + static_cast<int32_t>(n) - 1);
         }
     }
 

@@ -39,6 +39,8 @@ public:
 
     // The current normals, nodes, doubts and suggestions.
     const NormalResult& result();
+    // The same, moved out of an estimator that is done with (no copy).
+    NormalResult take_result() &&;
 
     const std::vector<Polyline3>& polylines() const;
     const NormalOptions& options() const;
