@@ -86,10 +86,16 @@ void ModelWorker::fail(const std::string& what)
 bool ModelWorker::sync(const ModelInput& input)
 {
     const auto give_up = [this](const std::string& what) {
-        fail(what);
-        model_.reset();  // half brought up to date: the next update starts from nothing
+        const std::string reason = what + ": " + ct_last_error();
+        const int code = ct_last_error_code();
+        // Half brought up to date: the next update starts from nothing. Dropped before the state
+        // says failed, after which the UI may look at the model.
+        model_.reset();
         applied_sketches_.clear();
         applied_pins_.clear();
+        std::lock_guard lock(mutex_);
+        error_ = reason;
+        state_ = code == CT_ECANCELLED ? State::cancelled : State::failed;
         return false;
     };
     // The thread count is fixed when a model is made: another one makes a new model.

@@ -123,3 +123,18 @@ TEST(KeptModel, AnUpdateAfterANewSketchIsIncrementalAndEqualsAFreshBuild)
     // The centre is inside the body, the probes are not all on one side.
     EXPECT_LT(kept.values[0], 0);
 }
+
+TEST(KeptModel, ASketchThatCannotBePlacedLeavesNoHalfUpdatedModel)
+{
+    ModelWorker worker;
+    worker.set_settings({1, 0});
+    ModelInput input;
+    input.sketches.push_back({7, "not a SKETCH.json", {1}, {{0, 0, 10, 0}}});
+    ASSERT_TRUE(worker.start(input));
+    worker.wait();
+    EXPECT_EQ(worker.state(), ModelWorker::State::failed);
+    EXPECT_NE(worker.error().find("georeferencing sketch 7"), std::string::npos) << worker.error();
+    EXPECT_EQ(worker.finish(), nullptr);
+    EXPECT_EQ(worker.state(), ModelWorker::State::idle);
+    EXPECT_EQ(worker.model(), nullptr);  // dropped: the next update builds a new one
+}
