@@ -125,6 +125,14 @@ void draw_scene(Ui& ui, ImVec2 size, bool mesh, bool normals)
                 // A segment is a few pixels long: a ring, a touch target across, shows where to tap.
                 draw->AddCircle({0.5f * (a.x + b.x), 0.5f * (a.y + b.y)}, dp(kTouchTargetDp) / 2, kSuggestedColour, 0, dp(4));
             }
+        // The tapped segment in white, under its pin: a pinned one shows green in a white border.
+        if (ui.picked_polyline >= 0)
+            for (const SceneLine& line : scene.lines) {
+                const size_t i = 3 * static_cast<size_t>(ui.picked_segment);
+                if (line.polyline_id != ui.picked_polyline || i + 5 >= line.xyz.size()) continue;
+                const ScreenPoint a = project(ui, v, &line.xyz[i]), b = project(ui, v, &line.xyz[i + 3]);
+                draw->AddLine({a.x, a.y}, {b.x, b.y}, IM_COL32_WHITE, dp(14));
+            }
         // Pins saved in the project, in green (a handful of rows: read each frame).
         if (auto pins = ui.session.store().pins(); pins.ok())
             for (const Pin& pin : *pins)
@@ -135,13 +143,6 @@ void draw_scene(Ui& ui, ImVec2 size, bool mesh, bool normals)
                     const ScreenPoint a = project(ui, v, &line.xyz[i]), b = project(ui, v, &line.xyz[i + 3]);
                     draw->AddLine({a.x, a.y}, {b.x, b.y}, kPinnedColour, dp(8));
                 }
-        if (ui.picked_polyline >= 0)
-            for (const SceneLine& line : scene.lines) {
-                const size_t i = 3 * static_cast<size_t>(ui.picked_segment);
-                if (line.polyline_id != ui.picked_polyline || i + 5 >= line.xyz.size()) continue;
-                const ScreenPoint a = project(ui, v, &line.xyz[i]), b = project(ui, v, &line.xyz[i + 3]);
-                draw->AddLine({a.x, a.y}, {b.x, b.y}, IM_COL32_WHITE, dp(10));
-            }
         // A tap, not an orbit drag, picks a segment.
         if (ImGui::IsItemDeactivated() && io.MouseDragMaxDistanceSqr[0] < dp(10) * dp(10)) {
             const auto [polyline, segment] = pick_segment(ui, v, io.MousePos);

@@ -276,9 +276,9 @@ TEST(ScriptedApp, DoubtfulNodesAndSuggestionsShowAndATappedSegmentFlips)
     EXPECT_GT(in_view(before, [](const uint8_t* p) { return near(p, 255, 40, 40, 30); }), 400u);
     // Two suggested pins, each ringed in magenta a touch target across.
     EXPECT_GT(in_view(before, [](const uint8_t* p) { return near(p, 255, 0, 255, 30); }), 600u);
-    // Tapped: the picked segment is drawn over in white, 10 dp wide.
-    const auto white = [](const uint8_t* p) { return near(p, 255, 255, 255, 10); };
-    EXPECT_GT(in_view(load(shots / "02_Normals.png"), white), in_view(before, white) + 100);
+    // Tapped and flipped: the segment is drawn in white, 14 dp wide, and its pin in green over it.
+    const auto marked = [](const uint8_t* p) { return near(p, 255, 255, 255, 10) || near(p, 0, 255, 90, 30); };
+    EXPECT_GT(in_view(load(shots / "02_Normals.png"), marked), in_view(before, marked) + 100);
 
     // The pin the taps made is in the project: on the best suggestion's segment.
     const std::string db = (dir / "D.db").string();
