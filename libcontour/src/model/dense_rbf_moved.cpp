@@ -1,7 +1,7 @@
 // DenseRbf::solve_moved: re-estimated normals move off-surface constraints by a small fraction of
 // eps. The projected kernel matrix then changes in those rows and columns only, B' = B + dB, and
 // conjugate gradients preconditioned by B's kept factor converge in a few iterations, each costing
-// two triangular products and two triangular solves (4 n^2 flops) instead of a refit's n^3 / 3.
+// two triangular solves (2 n^2 flops) and the change (4 n k) instead of a refit's n^3 / 3.
 #include "dense_rbf.hpp"
 
 #include <algorithm>
@@ -58,8 +58,7 @@ Result<DenseRbf::MovedSolve> DenseRbf::solve_moved(std::span<const size_t> moved
     Eigen::MatrixXd corner(idx(k), idx(k));
     for (size_t c = 0; c < k; ++c) corner.row(idx(c)) = change.row(idx(rows[c]));
     Eigen::VectorXd gathered(idx(k)), scattered(idx(k));
-    const auto multiply = [&](const Eigen::VectorXd& x, Eigen::VectorXd& out) {
-        cholesky_.multiply(x, out);
+    const auto add_change = [&](const Eigen::VectorXd& x, Eigen::VectorXd& out) {
         for (size_t c = 0; c < k; ++c) gathered[idx(c)] = x[idx(rows[c])];
         out.noalias() += change * gathered;
         scattered.noalias() = change.transpose() * x;
@@ -74,40 +73,53 @@ Result<DenseRbf::MovedSolve> DenseRbf::solve_moved(std::span<const size_t> moved
     for (double v : values) scale = std::max(scale, std::abs(v));
     const double target = options.tolerance * scale;
 
-    // The unmoved system's solution of the new right-hand side is the first guess.
-    Eigen::VectorXd z = rhs;
-    cholesky_.solve_in_place(z);
-    Eigen::VectorXd residual(idx(n)), product(idx(n));
-    multiply(z, product);
-    residual = rhs - product;
+    // Conjugate gradients on L^{-1} B' L^{-T} y = L^{-1} rhs, z = L^{-T} y: the operator is I plus
+    // L^{-1} dB L^{-T}, two triangular solves an iteration. Its residual t and the true one,
+    // r = L t, satisfy |r|_inf <= |L|_2 |t|_2 <= sqrt(|B|_1) |t|_2: stopping there is safe.
+    double norm1 = 0;
+    for (double sum : column_sums_) norm1 = std::max(norm1, sum);
+    const double tilde_target = target / std::sqrt(std::max(norm1, 1e-300));
+    Eigen::VectorXd y = rhs;
+    cholesky_.solve_lower_in_place(y);  // the unmoved system's solution of the new right-hand side
+    Eigen::VectorXd work(idx(n)), product(idx(n));
+    const auto apply = [&](const Eigen::VectorXd& v, Eigen::VectorXd& out) {
+        work = v;
+        cholesky_.solve_upper_in_place(work);
+        out.setZero();
+        add_change(work, out);
+        cholesky_.solve_lower_in_place(out);
+        out += v;
+    };
+    apply(y, product);
+    Eigen::VectorXd residual = rhs;
+    cholesky_.solve_lower_in_place(residual);
+    residual -= product;
+    Eigen::VectorXd direction = residual;
+    double rho = residual.squaredNorm();
     MovedSolve result;
-    Eigen::VectorXd preconditioned = residual, direction;
-    cholesky_.solve_in_place(preconditioned);
-    direction = preconditioned;
-    double rho = residual.dot(preconditioned);
-    while (!(residual.lpNorm<Eigen::Infinity>() <= target)) {
+    while (!(std::sqrt(rho) <= tilde_target)) {
         if (result.iterations == options.max_iterations)
             return Status::error(Errc::numerical, "the moved RBF system did not converge in " +
                                                       std::to_string(options.max_iterations) + " iterations");
         ++result.iterations;
-        multiply(direction, product);
+        apply(direction, product);
         const double curvature = direction.dot(product);
         if (!(curvature > 0)) return Status::error(Errc::numerical, "the moved RBF system is not positive definite");
         const double step = rho / curvature;
-        z.noalias() += step * direction;
+        y.noalias() += step * direction;
         residual.noalias() -= step * product;
-        preconditioned = residual;
-        cholesky_.solve_in_place(preconditioned);
-        const double next_rho = residual.dot(preconditioned);
-        direction = preconditioned + (next_rho / rho) * direction;
+        const double next_rho = residual.squaredNorm();
+        direction = residual + (next_rho / rho) * direction;
         rho = next_rho;
     }
+    Eigen::VectorXd z = std::move(y);
+    cholesky_.solve_upper_in_place(z);
     // The recurrence drifts from the true residual: the verdict is the recomputed one.
-    multiply(z, product);
-    residual = rhs - product;
-    if (!(residual.lpNorm<Eigen::Infinity>() <= target))
-        return Status::error(Errc::numerical, "the moved RBF solve misses its constraints by " +
-                                                  std::to_string(residual.lpNorm<Eigen::Infinity>()));
+    cholesky_.multiply(z, product);
+    add_change(z, product);
+    const double missed = (rhs - product).lpNorm<Eigen::Infinity>();
+    if (!(missed <= target))
+        return Status::error(Errc::numerical, "the moved RBF solve misses its constraints by " + std::to_string(missed));
 
     // The terms as finish() builds them from z.
     const Eigen::Vector4d anchor_weights = -next.lambda_.transpose() * z;

@@ -130,7 +130,17 @@ void GrowingCholesky::multiply(const Eigen::VectorXd& x, Eigen::VectorXd& out) c
 
 void GrowingCholesky::solve_in_place(Eigen::VectorXd& b) const
 {
+    solve_lower_in_place(b);
+    solve_upper_in_place(b);
+}
+
+void GrowingCholesky::solve_lower_in_place(Eigen::VectorXd& b) const
+{
     factor().triangularView<Eigen::Lower>().solveInPlace(b);
+}
+
+void GrowingCholesky::solve_upper_in_place(Eigen::VectorXd& b) const
+{
     factor().transpose().triangularView<Eigen::Upper>().solveInPlace(b);
 }
 

@@ -36,8 +36,10 @@ public:
     // out := B x.
     void multiply(const Eigen::VectorXd& x, Eigen::VectorXd& out) const;
 
-    // b := B^{-1} b.
+    // b := B^{-1} b, and its halves: b := L^{-1} b, b := L^{-T} b.
     void solve_in_place(Eigen::VectorXd& b) const;
+    void solve_lower_in_place(Eigen::VectorXd& b) const;
+    void solve_upper_in_place(Eigen::VectorXd& b) const;
 
     // Estimate of ||B^{-1}||_1 (Hager-Higham): a few solves instead of an inverse.
     double inverse_norm1_estimate() const;

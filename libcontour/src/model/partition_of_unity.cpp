@@ -58,9 +58,9 @@ struct BorderPlan {
     double work = 0;                 // estimated flops
 };
 
-// Conjugate gradients on moved constraints: an iteration multiplies by the factor and its transpose
-// and solves with both (4 n^2 flops) and applies the change (4 n k); setting up computes 2 n k kernel
-// entries. The iterations planned for (the bench's moves take 3-12) before it counts as not worth it.
+// Conjugate gradients on moved constraints: an iteration solves with the factor and its transpose
+// (2 n^2 flops) and applies the change (4 n k); setting up computes 2 n k kernel entries, the final
+// check multiplies by both (2 n^2). The iterations planned for (the bench's moves take 3-16).
 constexpr double kPlannedIterations = 12;
 constexpr size_t kFewestIterations = 8;
 // Anchor candidates this much thinner than the cell's points (the dense solver refuses candidates
@@ -145,7 +145,7 @@ BorderPlan plan_border(const PartitionOfUnity::KeptFactor& kept, const std::vect
     if (!plan.moved_from.empty()) {
         const auto m = static_cast<double>(plan.moved_from.size());
         const double setup = 2 * kKernelEntryWork * fresh * m + 4 * fresh * fresh;
-        const double iteration = 4 * fresh * fresh + 4 * fresh * m;
+        const double iteration = 2 * fresh * fresh + 4 * fresh * m;
         const double room = fresh_work(members.size()) - plan.work - setup;
         plan.max_iterations = room > 0 ? static_cast<size_t>(room / iteration) : 0;
         // Fewer than the moves usually take: the iterations would most likely be wasted.
