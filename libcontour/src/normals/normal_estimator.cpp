@@ -482,7 +482,7 @@ void refresh_after_pin(EstimatorState& s, int32_t polyline, int32_t input_segmen
 Vec3 normalized_or(const Vec3& v, const Vec3& fallback)
 {
     const double n = v.norm();
-    return n > 1e-12 ? Vec3(v / n) : fallback;
+    return n > 1e-12 ? Vec3(v * (1.0 / n)) : fallback;
 }
 
 void materialise_polyline(EstimatorState& s, int32_t l)
@@ -493,7 +493,8 @@ void materialise_polyline(EstimatorState& s, int32_t l)
     working.resize(static_cast<size_t>(segments));
     // A piece's segments are consecutive, but a closed polyline's last piece
     // wraps to segment 0 (and a single piece may start mid-loop): copy them
-    // run by run, a run ending where the piece does or the polyline does.
+    // run by run, a run ending where the piece does or the polyline does
+    // (then the next run starts at the piece's offset there).
     for (int32_t ws = 0; ws < segments;) {
         const int32_t piece = w.piece_of_segment[static_cast<size_t>(ws)];
         const Piece& p = s.net.pieces[static_cast<size_t>(piece)];
@@ -501,7 +502,7 @@ void materialise_polyline(EstimatorState& s, int32_t l)
         const double flip = s.piece_flip[static_cast<size_t>(piece)];
         auto k = static_cast<size_t>((ws - p.first_segment + segments) % segments);
         const auto count = static_cast<size_t>(p.segment_count);
-        for (; ws < segments && k < count && w.piece_of_segment[static_cast<size_t>(ws)] == piece; ++ws, ++k)
+        for (; ws < segments && k < count; ++ws, ++k)
             working[static_cast<size_t>(ws)] = flip * normals[k];
     }
     const auto input_segments = static_cast<size_t>(w.input_segment_count());

@@ -17,6 +17,19 @@ Vec3 any_perpendicular(const Vec3& v)
 }
 
 
+// The unit normal alpha unit(l x p) + beta p of a section-frame code (alpha, beta).
+// m = l x p is perpendicular to the unit p, so the norm of the sum is
+// |(alpha, beta)|: one scale for both terms, no second norm.
+inline Vec3 decode_in_section(double alpha, double beta, const Vec3& l, const Vec3& p)
+{
+    const Vec3 m = l.cross(p);
+    const double mm = m.squaredNorm();
+    const double cc = alpha * alpha + beta * beta;
+    if (!(mm > 1e-18) || !(cc > 1e-24)) return p;
+    const double inv = 1.0 / std::sqrt(cc);
+    return (alpha * inv / std::sqrt(mm)) * m + (beta * inv) * p;
+}
+
 }  // namespace
 
 PieceFrame frame_of(const WorkingPolyline& w, bool improved) { return {improved && w.planar, w.plane_normal}; }
@@ -38,16 +51,7 @@ Vec3 encode_normal(const Vec3& normal, const Vec3& l, const PieceFrame& frame)
 
 Vec3 decode_normal(const Vec3& code, const Vec3& l, const PieceFrame& frame)
 {
-    if (frame.section_frame) {
-        // m = l x p is perpendicular to the unit p, so |alpha m/|m| + beta p|
-        // is |(alpha, beta)|: one scale for both terms, no second norm.
-        const Vec3 m = l.cross(frame.plane_normal);
-        const double mm = m.squaredNorm();
-        const double cc = code.x() * code.x() + code.y() * code.y();
-        if (!(mm > 1e-18) || !(cc > 1e-24)) return frame.plane_normal;
-        const double inv = 1.0 / std::sqrt(cc);
-        return (code.x() * inv / std::sqrt(mm)) * m + (code.y() * inv) * frame.plane_normal;
-    }
+    if (frame.section_frame) return decode_in_section(code.x(), code.y(), l, frame.plane_normal);
     const Vec3 n = l.cross(code);
     const double nn = n.norm();
     if (nn > 1e-12) return n / nn;
@@ -95,6 +99,50 @@ void piece_controls(const Network& net, int32_t piece_index, const std::vector<N
     }
 }
 
+namespace {
+
+// The common piece, spelt out in the section frame's two code components:
+// two controls, the first at the piece's start, no pin on the polyline. The
+// same blend and sign rule as the general loop below, without its search
+// for the controls around each segment.
+void interpolate_between_two(const Piece& piece, const WorkingPolyline& w, const Control& first, const Control& second,
+                             const Vec3& p, std::span<Vec3> out)
+{
+    const int32_t segments = w.segment_count();
+    double ax = first.code.x(), ay = first.code.y();
+    double bx = second.code.x(), by = second.code.y();
+    if (ax * bx + ay * by < 0.0) {  // the sign rule: the less reliable control gives way
+        if (first.reliability >= second.reliability) bx = -bx, by = -by;
+        else ax = -ax, ay = -ay;
+    }
+    const double ra = std::max(first.reliability, kReliabilityFloor);
+    const double rb = std::max(second.reliability, kReliabilityFloor);
+    const double from = first.arc;
+    const double to = second.arc;
+    double arc = 0.0;
+    int32_t s = piece.first_segment;
+    for (int32_t k = 0; k < piece.segment_count; ++k, s = s + 1 < segments ? s + 1 : 0) {
+        const double length = w.segment_length(s);
+        const double at = arc + 0.5 * length;
+        arc += length;
+        double cx = second.code.x(), cy = second.code.y();  // at or past the second control: it alone
+        if (at < to) {
+            const double weight = to > from ? (at - from) / (to - from) : 0.5;
+            const double wa = (1.0 - weight) * ra;
+            const double wb = weight * rb;
+            cx = wa * ax + wb * bx;
+            cy = wa * ay + wb * by;
+            if (cx * cx + cy * cy < 1e-18 * (wa + wb) * (wa + wb)) {
+                cx = weight < 0.5 ? ax : bx;
+                cy = weight < 0.5 ? ay : by;
+            }
+        }
+        out[static_cast<size_t>(k)] = decode_in_section(cx, cy, w.segment_direction(s), p);
+    }
+}
+
+}  // namespace
+
 void interpolate_piece(const Network& net, int32_t piece_index, const std::vector<Control>& oriented,
                        const PieceFrame& frame, const PinLookup& pins, std::span<Vec3> out)
 {
@@ -103,6 +151,10 @@ void interpolate_piece(const Network& net, int32_t piece_index, const std::vecto
     const int32_t segments = w.segment_count();
     const bool wraps = w.closed && piece.node_begin < 0 && oriented.size() > 1;
     const bool any_pin = pins.any_on(piece.polyline);
+    if (frame.section_frame && !any_pin && !wraps && oriented.size() == 2 && oriented[0].arc <= 0.0) {
+        interpolate_between_two(piece, w, oriented[0], oriented[1], frame.plane_normal, out);
+        return;
+    }
     double arc = 0.0;
     size_t next = 0;  // first control with arc > the current position
     int32_t s = piece.first_segment;
