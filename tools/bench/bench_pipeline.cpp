@@ -19,6 +19,8 @@
 
 #include <sys/resource.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <memory>
 #include <optional>
@@ -278,6 +280,25 @@ void BM_model_update_new_normals(benchmark::State& state)
     state.counters["cells_moved"] = static_cast<double>(u.cells_moved);
     state.counters["moved_iterations"] = static_cast<double>(u.moved_iterations);
     state.counters["incremental"] = u.incremental ? 1 : 0;
+    // Untimed: the update against a rebuild in its frame, at every 5th constraint and 1 m off it,
+    // relative to the largest |value| there (issue 4 asks for 1e-6).
+    contour::ModelOptions in_frame = stable_frame_options();
+    in_frame.frame = model->frame();
+    auto rebuilt = contour::RbfModel::build(c.after, in_frame);
+    if (!rebuilt.ok()) {
+        state.SkipWithError(rebuilt.status().message().c_str());
+        return;
+    }
+    double worst = 0, largest = 0;
+    const std::span<const contour::Constraint> constraints = model->constraints();
+    for (size_t i = 0; i < constraints.size(); i += 5)
+        for (const contour::Vec3& off : {contour::Vec3(0, 0, 0), contour::Vec3(0.6, -0.5, 0.6)}) {
+            const contour::Vec3 p = model->frame().to_world(constraints[i].position) + off;
+            const double rebuilt_value = rebuilt->value(p);
+            worst = std::max(worst, std::abs(model->value(p) - rebuilt_value));
+            largest = std::max(largest, std::abs(rebuilt_value));
+        }
+    state.counters["rebuild_difference"] = worst / largest;
     state.SetLabel("<= 20 % of BM_model_rebuild_new_normals");
 }
 BENCHMARK(BM_model_update_new_normals)->Unit(benchmark::kMillisecond)->UseRealTime();
