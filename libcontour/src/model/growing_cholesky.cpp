@@ -150,10 +150,17 @@ double GrowingCholesky::inverse_norm1_estimate() const
     if (n == 0) return 0;
     Eigen::VectorXd x = Eigen::VectorXd::Constant(n, 1.0 / static_cast<double>(n));
     double estimate = 0;
-    Index last = -1;
+    Index last = -1;  // x = e_last after the first iteration
     for (int iteration = 0; iteration < 5; ++iteration) {
         Eigen::VectorXd y = x;
-        solve_in_place(y);
+        if (last < 0) {
+            solve_in_place(y);
+        } else {
+            // L^{-1} e_j is zero above row j: the forward solve starts there.
+            auto below = y.tail(n - last);
+            factor().bottomRightCorner(n - last, n - last).triangularView<Eigen::Lower>().solveInPlace(below);
+            solve_upper_in_place(y);
+        }
         const double norm = y.lpNorm<1>();
         if (iteration > 0 && norm <= estimate) break;
         estimate = norm;

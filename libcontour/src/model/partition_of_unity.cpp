@@ -377,7 +377,7 @@ Result<PartitionOfUnity> PartitionOfUnity::fit(std::span<const Vec3> points, std
             const std::vector<uint32_t> by_distance = nearest_first(points, cell);
             // Where the nearer half's surface points are flat (one level's loop) the solver would take
             // its anchors among all points, off-surface ones included, and the next re-estimated
-            // normals would move them: offer it every surface point of the cell instead.
+            // normals would move them: offer it the surface points of the nearer three quarters.
             std::vector<uint32_t> near_surface;
             for (size_t i = 0; 2 * i < by_distance.size(); ++i)
                 if (values[by_distance[i]] == 0) near_surface.push_back(by_distance[i]);
@@ -396,7 +396,7 @@ Result<PartitionOfUnity> PartitionOfUnity::fit(std::span<const Vec3> points, std
                 local_values.push_back(values[m]);
                 order.push_back(ids[m]);
                 if (!pair_keys.empty()) order_keys.push_back(pair_keys[m]);
-                near_on_surface[i] = (widen || 2 * i < by_distance.size()) && values[m] == 0;
+                near_on_surface[i] = (widen ? 4 * i < 3 * by_distance.size() : 2 * i < by_distance.size()) && values[m] == 0;
             }
             auto fitted = DenseRbf::fit(local_points, local_values, near_on_surface, dense);
             if (!fitted.ok()) {
