@@ -233,6 +233,24 @@ TEST(DenseRbf, PrefersAnchorCandidatesThatSpanTheData)
     for (size_t i = 0; i < 40; ++i) EXPECT_FALSE(rbf->is_anchor(i));
 }
 
+// Two points equally far from the line of the first two anchors, up to a rounding-sized 1e-12:
+// whichever is the farther, the first of them is the anchor, so that machines that round differently
+// (arm64 fuses multiply-adds) choose the same anchors and border the same factors on an update.
+TEST(DenseRbf, AnchorsDoNotHingeOnRoundingSizedDifferences)
+{
+    std::vector<Vec3> base = {Vec3(5, 0, 0), Vec3(-5, 0, 0), Vec3(0, 3, 0), Vec3(0, -3, 0), Vec3(0, 0, 2)};
+    for (const Vec3& p : random_points(40, 11, Vec3::Constant(0.5))) base.push_back(p);
+    for (size_t farther : {2, 3}) {
+        std::vector<Vec3> points = base;
+        points[farther] *= 1 + 1e-12;
+        auto rbf = DenseRbf::fit(points, smooth_values(points), {}, {});
+        ASSERT_TRUE(rbf.ok()) << rbf.status().to_string();
+        EXPECT_TRUE(rbf->is_anchor(2)) << "point " << farther << " farther";
+        EXPECT_FALSE(rbf->is_anchor(3)) << "point " << farther << " farther";
+        for (size_t i : {0, 1, 4}) EXPECT_TRUE(rbf->is_anchor(i)) << i;
+    }
+}
+
 TEST(DenseRbf, CoplanarOrCollinearPointsAreRefused)
 {
     auto flat = random_points(100, 11, Vec3(1, 1, 0));

@@ -22,6 +22,10 @@ Index idx(size_t i)
 // Relative tolerances for a degenerate polynomial part (all points on a line / in a plane).
 constexpr double kCollinear = 1e-9;
 constexpr double kCoplanar = 1e-6;
+// Distances to within this fraction of the largest tie, and the first tied candidate is the anchor:
+// the choice must not hinge on the last bits, which differ between machines (Eigen fuses
+// multiply-adds on arm64), or an update there refits where x86-64 borders the factor.
+constexpr double kAnchorTie = 1e-9;
 // The interpolation conditions must hold to this fraction of the largest |value| after the solve.
 constexpr double kMaxRelativeResidual = 1e-6;
 
@@ -38,21 +42,24 @@ struct AnchorChoice {
 };
 
 // Far-apart points keep every barycentric coordinate bounded: a3 is the farthest from the plane of
-// the first three, so no point has |lambda_3| > 1, and similarly down the chain.
+// the first three, so no point has |lambda_3| > 1 (by kAnchorTie at most, with ties), and similarly
+// down the chain.
 AnchorChoice choose_anchors(std::span<const Vec3> points, const std::vector<size_t>& candidates)
 {
     AnchorChoice choice;
     Vec3 centroid = Vec3::Zero();
     for (size_t i : candidates) centroid += points[i];
     centroid /= static_cast<double>(candidates.size());
+    std::vector<double> distances(candidates.size());
     auto farthest = [&](auto&& distance) {
-        size_t best = candidates.front();
-        double best_distance = -1;
-        for (size_t i : candidates) {
-            const double d = distance(points[i]);
-            if (d > best_distance) best = i, best_distance = d;
+        double largest = -1;
+        for (size_t k = 0; k < candidates.size(); ++k) {
+            distances[k] = distance(points[candidates[k]]);
+            largest = std::max(largest, distances[k]);
         }
-        return std::pair{best, best_distance};
+        for (size_t k = 0; k < candidates.size(); ++k)
+            if (distances[k] >= (1 - kAnchorTie) * largest) return std::pair{candidates[k], distances[k]};
+        return std::pair{candidates.front(), -1.0};  // every distance NaN
     };
     choice.index[0] = farthest([&](const Vec3& p) { return (p - centroid).norm(); }).first;
     const Vec3 a0 = points[choice.index[0]];
@@ -371,7 +378,8 @@ Result<DenseRbf> DenseRbf::updated(std::span<const size_t> removed, std::span<co
                                                       std::to_string(options.max_points));
     DenseRbf next = copy_without_factor();
     // Rows are deleted in place before the new ones border the factor: room for the larger of the two.
-    next.cholesky_ = cholesky_.copy_with_capacity(fx_.size() + (points.size() > removed.size() ? points.size() - removed.size() : 0));
+    next.cholesky_ = cholesky_.copy_with_capacity(
+        fx_.size() + (points.size() > removed.size() ? points.size() - removed.size() : 0));
     next.erase_points(removed);
     const size_t old_rows = next.fx_.size();
     next.points_.insert(next.points_.end(), points.begin(), points.end());
