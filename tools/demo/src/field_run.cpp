@@ -77,7 +77,7 @@ Status answer_suggestions(const FieldRunOptions& options, FieldRunResult& run)
 {
     if (!options.geologist || options.max_pins <= 0) return Status::success();
     const auto start = Clock::now();
-    CT_ASSIGN_OR_RETURN(NormalEstimator estimator, NormalEstimator::create(run.contacts, options.model.normals));
+    CT_ASSIGN_OR_RETURN(NormalEstimator estimator, NormalEstimator::create(run.contacts, pipeline_normal_options(run.contacts, options.model)));
     std::map<int64_t, size_t> index_of;
     for (size_t k = 0; k < run.contacts.size(); ++k) index_of[run.contacts[k].id] = k;
     for (int32_t asked = 0; asked < options.max_pins; ++asked) {
