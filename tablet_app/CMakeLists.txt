@@ -17,6 +17,7 @@ find_package(Threads REQUIRED)
 add_library(contour_tablet_logic STATIC
     src/camera_feed.cpp
     src/demo_sketches.cpp
+    src/elide_text.cpp
     src/frame_times.cpp
     src/model_worker.cpp
     src/orbit_view.cpp

@@ -1,8 +1,10 @@
 #include "screens.hpp"
+#include "elide_text.hpp"
 #include "theme.hpp"
 
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -101,10 +103,15 @@ void draw_ui(Ui& ui)
     else draw_export(ui);
     ImGui::EndChild();
     ImGui::Separator();
-    const std::string project = "Project " + session.store().path() + "  |  sketch " + std::to_string(session.sketch_id());
+    // The file's name, not its path: the whole line must fit 1280 px with the message after it.
+    const std::string project = "Project " + std::filesystem::path(session.store().path()).filename().string() +
+                                "  |  sketch " + std::to_string(session.sketch_id());
     ImGui::TextUnformatted(project.c_str());
     ImGui::SameLine();
-    ImGui::TextUnformatted(("|  " + session.message).c_str());
+    // One line at the bottom: a long message (a path) loses its middle, not its end.
+    const auto measure = [](std::string_view s) { return ImGui::CalcTextSize(s.data(), s.data() + s.size()).x; };
+    const std::string message = elide_middle("|  " + session.message, ImGui::GetContentRegionAvail().x, measure);
+    ImGui::TextUnformatted(message.c_str());
     ImGui::End();
 }
 

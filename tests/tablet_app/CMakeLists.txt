@@ -5,6 +5,7 @@ endif()
 contour_add_gtest(tablet_app_tests PREFIX tablet_app.
   SOURCES
     camera_feed_test.cpp
+    elide_text_test.cpp
     frame_times_test.cpp
     input_and_script_test.cpp
     kept_model_test.cpp
