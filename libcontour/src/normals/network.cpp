@@ -136,9 +136,12 @@ std::vector<Crossing> find_crossings(const std::vector<WorkingPolyline>& lines, 
     };
     int32_t last_a = 0;
     int32_t last_b = 0;
+    const std::vector<std::pair<int32_t, int32_t>> candidates = candidate_segment_pairs(lines, tolerance);
     std::vector<Crossing> crossings;
     std::vector<std::pair<uint64_t, int32_t>> order;  // (i * count + j, crossing)
-    for (const auto& [i, j] : candidate_segment_pairs(lines, tolerance)) {
+    crossings.reserve(candidates.size());  // most candidates of crossing sections cross
+    order.reserve(candidates.size());
+    for (const auto& [i, j] : candidates) {
         const SegmentRef a = ref_of(i, last_a);
         const SegmentRef b = ref_of(j, last_b);
         const WorkingPolyline& la = lines[static_cast<size_t>(a.polyline)];

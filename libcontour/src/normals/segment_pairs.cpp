@@ -41,17 +41,38 @@ bool meets(const Eigen::AlignedBox3d& box, const Slab& slab)
     return std::abs(slab.normal.dot(centre) - slab.offset) <= half.dot(slab.normal_abs) + slab.half_width;
 }
 
-Slab slab_of(const WorkingPolyline& w, double tolerance)
-{
+// What the pair search keeps of a polyline: its box, its slab, and its
+// longest segment a hair longer (no two consecutive heights above any plane
+// differ by more, rounding included). One pass over the points for all
+// three, and one more for the slab's width.
+struct PolylineBounds {
+    Eigen::AlignedBox3d box;
     Slab slab;
+    double step = 0.0;
+};
+
+PolylineBounds bounds_of(const WorkingPolyline& w, double tolerance)
+{
+    PolylineBounds b;
+    Slab& slab = b.slab;
     slab.normal = w.plane_normal;
     slab.normal_abs = w.plane_normal.cwiseAbs();
     double sum = 0.0;
     double largest = 0.0;
+    double longest = 0.0;
+    const Vec3* previous = &w.points.back();
     for (const Vec3& p : w.points) {
+        b.box.extend(p);
         const double h = slab.normal.dot(p);
         sum += h;
         largest = std::max(largest, std::abs(h));
+        longest = std::max(longest, (p - *previous).squaredNorm());
+        previous = &p;
+    }
+    if (!w.closed) {  // the wrap from the last point to the first is no segment
+        longest = 0.0;
+        for (size_t v = 1; v < w.points.size(); ++v)
+            longest = std::max(longest, (w.points[v] - w.points[v - 1]).squaredNorm());
     }
     slab.offset = sum / static_cast<double>(w.points.size());
     double spread = 0.0;
@@ -60,7 +81,9 @@ Slab slab_of(const WorkingPolyline& w, double tolerance)
     // within the tolerance of it lies within spread + tolerance; the slack
     // covers the rounding of the projections (points are near the origin).
     slab.half_width = spread + tolerance + 1e-9 * (largest + tolerance);
-    return slab;
+    const double scale = std::max(b.box.min().cwiseAbs().maxCoeff(), b.box.max().cwiseAbs().maxCoeff());
+    b.step = std::sqrt(longest) * (1.0 + 1e-9) + 1e-9 * scale;
+    return b;
 }
 
 class SegmentForest {
@@ -68,14 +91,16 @@ public:
     SegmentForest(const std::vector<WorkingPolyline>& lines, double tolerance)
         : lines_(lines), first_(first_segments(lines)), pad_(0.5 * tolerance), roots_(lines.size(), -1)
     {
-        polyline_boxes_.resize(lines.size());
+        polyline_boxes_.reserve(lines.size());
         slabs_.reserve(lines.size());
-        for (size_t l = 0; l < lines.size(); ++l) {
-            Eigen::AlignedBox3d& box = polyline_boxes_[l];
-            for (const Vec3& p : lines[l].points) box.extend(p);
-            box.min().array() -= pad_;
-            box.max().array() += pad_;
-            slabs_.push_back(slab_of(lines[l], tolerance));
+        steps_.reserve(lines.size());
+        for (const WorkingPolyline& w : lines) {
+            PolylineBounds b = bounds_of(w, tolerance);
+            b.box.min().array() -= pad_;
+            b.box.max().array() += pad_;
+            polyline_boxes_.push_back(b.box);
+            slabs_.push_back(b.slab);
+            steps_.push_back(b.step);
         }
     }
 
@@ -125,18 +150,30 @@ private:
         auto height = [&](const Vec3& p) { return nx * p.x() + ny * p.y() + nz * p.z() - offset; };
         const Vec3* points = w.points.data();
         const size_t n = w.points.size();
+        const size_t segments = w.closed ? n : n - 1;
         const int32_t first = first_[line];
+        // Heights change by at most one step a segment, so from a point
+        // well outside the slab the next segments that could reach it are
+        // skipped unread: sections cross a plane in a few places.
+        const double steps_per_metre = 1.0 / steps_[line];
+        size_t s = 0;
         double previous = height(points[0]);
-        for (size_t v = 1; v < n; ++v) {
-            const double next = height(points[v]);
+        while (s < segments) {
+            const double outside = std::abs(previous) - half;
+            if (outside > 0.0) {
+                const auto skip = static_cast<size_t>(outside * steps_per_metre);
+                if (skip > 1) {  // segments s .. s + skip - 1 end outside too
+                    s += skip;
+                    if (s >= segments) break;
+                    previous = height(points[s]);
+                    continue;
+                }
+            }
+            const double next = height(points[s + 1 < n ? s + 1 : 0]);
             if (std::min(previous, next) <= half && std::max(previous, next) >= -half)
-                near.push_back(first + static_cast<int32_t>(v) - 1);
+                near.push_back(first + static_cast<int32_t>(s));
             previous = next;
-        }
-        if (w.closed) {  // the closing segment, back to the first point
-            const double next = height(points[0]);
-            if (std::min(previous, next) <= half && std::max(previous, next) >= -half)
-                near.push_back(first + static_cast<int32_t>(n) - 1);
+            ++s;
         }
     }
 
@@ -250,6 +287,7 @@ private:
     std::vector<Eigen::AlignedBox3d> boxes_b_;
     std::vector<Eigen::AlignedBox3d> polyline_boxes_;
     std::vector<Slab> slabs_;
+    std::vector<double> steps_;  // per polyline: PolylineBounds::step
     std::vector<int32_t> roots_;  // -1 until built
     std::vector<TreeNode> nodes_;
     std::vector<std::pair<int32_t, int32_t>> stack_;
