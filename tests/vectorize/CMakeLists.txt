@@ -4,6 +4,7 @@ contour_add_gtest(vectorize_tests PREFIX vectorize.
   SOURCES
     bad_input_test.cpp
     crop_test.cpp
+    options_test.cpp
     polyline_steps_test.cpp
     sketch_quality_test.cpp
     sketchsim_write_test.cpp

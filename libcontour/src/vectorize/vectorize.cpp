@@ -48,6 +48,8 @@ Status check_options(const VectorizeOptions& o)
     const bool ok =
         o.background_cell >= 1 && o.bilateral_diameter >= 1 && o.bilateral_diameter <= 31 &&
         o.bilateral_sigma_color > 0 && o.bilateral_sigma_space > 0 && o.max_threshold > 0 && o.max_threshold <= 255 &&
+        o.morphology_size >= 1 && o.morphology_size <= 31 && o.morphology_size % 2 == 1 &&
+        (o.thinning_rule == ThinningRule::zhang_suen || o.thinning_rule == ThinningRule::guo_hall) &&
         o.text_max_size >= 0 && o.min_line_length >= 0 && o.smudge_width_ratio > 0 && o.spur_width_ratio >= 0 &&
         o.simplify_tolerance >= 0 && o.split_angle_degrees > 0 && o.split_angle_degrees <= 180 &&
         o.border_margin >= 0 &&
@@ -115,11 +117,11 @@ Result<VectorizeResult> vectorize_image(const ImageView& image, const CropRegion
     CT_ASSIGN_OR_RETURN(const Image smooth, detail::bilateral_filter(drawing.gray, o.bilateral_diameter,
                                                                      o.bilateral_sigma_color, o.bilateral_sigma_space));
     CT_ASSIGN_OR_RETURN(detail::Binarized binary, detail::otsu_threshold(smooth, o.max_threshold));
-    CT_RETURN_IF_ERROR(detail::erode_and_dilate_page(binary.ink));
+    CT_RETURN_IF_ERROR(detail::erode_and_dilate_page(binary.ink, o.morphology_size));
     CT_ASSIGN_OR_RETURN(const detail::InkComponents components, detail::label_ink_components(binary.ink));
 
     Image skeleton = std::move(binary.ink);
-    CT_RETURN_IF_ERROR(thin(skeleton, ThinningRule::guo_hall));
+    CT_RETURN_IF_ERROR(thin(skeleton, o.thinning_rule));
     clear_border_band(skeleton, static_cast<int32_t>(std::ceil(o.border_margin)));
     CT_RETURN_IF_ERROR(remove_staircase_pixels(skeleton));
 
@@ -145,7 +147,7 @@ Result<VectorizeResult> vectorize_image(const ImageView& image, const CropRegion
     for (const detail::Chain& chain : chains) {
         const detail::Chain simple{detail::douglas_peucker(chain.points, chain.closed, o.simplify_tolerance),
                                    chain.closed};
-        for (const detail::Chain& piece : detail::split_at_sharp_turns(simple, o.split_angle_degrees)) {
+        for (const detail::Chain& piece : detail::split_at_sharp_turns(simple, o.split_angle_degrees, spur_length)) {
             if (!piece.closed && detail::chain_length(piece.points, false) < spur_length) continue;
             Polyline2 line;
             line.id = static_cast<int64_t>(result.polylines.size());

@@ -1,6 +1,12 @@
 // Parameters of every vectorization step in one place, with defaults derived
-// from the size of the (cropped) drawing.
+// from the size of the (cropped) drawing. Three kinds of parameter: sizes of
+// things drawn on the sheet (cells, lettering, shortest line) scale with the
+// drawing; sizes of the camera's pixel (noise filter, simplification, border
+// band) do not; the rest are angles, grey levels or multiples of the stroke
+// width measured on the page. The crop is the call's own argument.
 #pragma once
+
+#include "contour/vectorize/thinning.hpp"
 
 #include <cstdint>
 
@@ -19,6 +25,11 @@ struct VectorizeOptions {
     // Otsu's threshold is capped here (flattened paper is near 255): a nearly
     // blank page is not bimodal, and its noise must not become ink.
     double max_threshold = 215.0;
+    // One erosion and one dilation of the page with a square of this odd side:
+    // fills pinholes and gaps narrower than it inside a stroke.
+    int32_t morphology_size = 3;
+    // Guo-Hall keeps diagonal strokes two pixels thick that Zhang-Suen erases.
+    ThinningRule thinning_rule = ThinningRule::guo_hall;
     // Lettering: components whose bounding box is at most this tall and wide.
     double text_max_size = 40.0;
     // Lines shorter than this (skeleton pixels) are specks, not lines.
