@@ -328,16 +328,25 @@ void split_into_pieces(Network& net)
             add_piece(from, segments - from);
         }
     }
-    std::vector<int32_t> degree(net.nodes.size(), 0);
+    // Each node's ends by counting: pieces come in ascending order, so every
+    // node's run is sorted by (piece, at_begin) as filled, once a piece that
+    // leaves and returns to one node files its end (false) first.
+    std::vector<int32_t> filled(net.nodes.size() + 1, 0);
     for (const Piece& piece : net.pieces) {
-        if (piece.node_begin >= 0) ++degree[static_cast<size_t>(piece.node_begin)];
-        if (piece.node_end >= 0) ++degree[static_cast<size_t>(piece.node_end)];
+        if (piece.node_begin >= 0) ++filled[static_cast<size_t>(piece.node_begin) + 1];
+        if (piece.node_end >= 0) ++filled[static_cast<size_t>(piece.node_end) + 1];
     }
-    for (size_t n = 0; n < net.nodes.size(); ++n) net.nodes[n].ends.reserve(static_cast<size_t>(degree[n]));
+    for (size_t n = 1; n < filled.size(); ++n) filled[n] += filled[n - 1];
+    net.node_ends.resize(static_cast<size_t>(filled.back()));
+    for (size_t n = 0; n < net.nodes.size(); ++n)
+        net.nodes[n].ends = {net.node_ends.data() + filled[n], static_cast<size_t>(filled[n + 1] - filled[n])};
+    auto file = [&net, &filled](int32_t node, PieceEnd end) {
+        net.node_ends[static_cast<size_t>(filled[static_cast<size_t>(node)]++)] = end;
+    };
     for (int32_t p = 0; p < static_cast<int32_t>(net.pieces.size()); ++p) {
         const Piece& piece = net.pieces[static_cast<size_t>(p)];
-        if (piece.node_begin >= 0) net.nodes[static_cast<size_t>(piece.node_begin)].ends.push_back({p, true});
-        if (piece.node_end >= 0) net.nodes[static_cast<size_t>(piece.node_end)].ends.push_back({p, false});
+        if (piece.node_end >= 0) file(piece.node_end, {p, false});
+        if (piece.node_begin >= 0) file(piece.node_begin, {p, true});
     }
 }
 
@@ -536,9 +545,6 @@ Result<Network> build_network(const std::vector<Polyline3>& polylines, const Net
     }
     for (WorkingPolyline& w : net.polylines) measure_segments(w);
     split_into_pieces(net);
-    for (Node& node : net.nodes)
-        std::sort(node.ends.begin(), node.ends.end(),
-                  [](const PieceEnd& x, const PieceEnd& y) { return std::tie(x.piece, x.at_begin) < std::tie(y.piece, y.at_begin); });
     label_components(net);
     return net;
 }

@@ -7,6 +7,7 @@
 #include "contour/status.hpp"
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 namespace contour::normals {
@@ -62,12 +63,23 @@ struct PieceEnd {
 
 struct Node {
     Vec3 position = Vec3::Zero();
-    std::vector<PieceEnd> ends;  // sorted by (piece, at_begin) for determinism
+    // Into Network::node_ends, sorted by (piece, at_begin) for determinism.
+    std::span<const PieceEnd> ends;
 };
 
 struct Network {
+    Network() = default;
+    Network(Network&&) = default;
+    Network& operator=(Network&&) = default;
+    // Nodes' ends point into node_ends, so a copy would point into the original.
+    Network(const Network&) = delete;
+    Network& operator=(const Network&) = delete;
+
     std::vector<WorkingPolyline> polylines;
     std::vector<Node> nodes;
+    // Every node's piece ends, node after node, in one array: a vector a node
+    // cost an allocation and a free each.
+    std::vector<PieceEnd> node_ends;
     std::vector<Piece> pieces;
     std::vector<int32_t> component_of_piece;
     int32_t component_count = 0;
