@@ -480,7 +480,8 @@ void PartitionOfUnity::values(std::span<const Vec3> local, std::span<double> out
         uint32_t point;
         double weight;
     };
-    std::vector<Pair> pairs;
+    std::vector<Pair> pairs, by_leaf;
+    std::vector<uint32_t> leaf_start(leaves_.size() + 1), leaf_fill(leaves_.size());
     std::vector<double> sum(kChunk), weight_sum(kChunk);
     std::vector<double> x, y, z, f;
     for (size_t start = 0; start < local.size(); start += kChunk) {
@@ -492,27 +493,32 @@ void PartitionOfUnity::values(std::span<const Vec3> local, std::span<double> out
                 if (w > 0) pairs.push_back({i, static_cast<uint32_t>(p), w});
             });
         }
-        std::sort(pairs.begin(), pairs.end(),
-                  [](const Pair& a, const Pair& b) { return a.leaf != b.leaf ? a.leaf < b.leaf : a.point < b.point; });
+        // Grouped by leaf with a counting sort: pairs arrive in point order and the sort is stable,
+        // so each leaf's points stay ascending (the order, and so the rounding, a full sort gives).
+        std::fill(leaf_start.begin(), leaf_start.end(), 0u);
+        for (const Pair& pair : pairs) ++leaf_start[pair.leaf + 1];
+        for (size_t l = 0; l < leaves_.size(); ++l) leaf_start[l + 1] += leaf_start[l];
+        std::copy_n(leaf_start.begin(), leaves_.size(), leaf_fill.begin());
+        by_leaf.resize(pairs.size());
+        for (const Pair& pair : pairs) by_leaf[leaf_fill[pair.leaf]++] = pair;
+
         std::fill_n(sum.begin(), count, 0.0);
         std::fill_n(weight_sum.begin(), count, 0.0);
-        for (size_t run = 0; run < pairs.size();) {
-            size_t end = run;
-            while (end < pairs.size() && pairs[end].leaf == pairs[run].leaf) ++end;
-            const Leaf& leaf = leaves_[pairs[run].leaf];
-            const size_t m = end - run;
+        for (size_t l = 0; l < leaves_.size(); ++l) {
+            const size_t run = leaf_start[l], m = leaf_start[l + 1] - run;
+            if (m == 0) continue;
+            const Leaf& leaf = leaves_[l];
             x.resize(m), y.resize(m), z.resize(m), f.resize(m);
             for (size_t q = 0; q < m; ++q) {
-                const Vec3 v = to_leaf(leaf, local[start + pairs[run + q].point]);
+                const Vec3 v = to_leaf(leaf, local[start + by_leaf[run + q].point]);
                 x[q] = v.x(), y[q] = v.y(), z[q] = v.z();
             }
             evaluate_terms(*leaf.fit, x.data(), y.data(), z.data(), m, f.data());
             for (size_t q = 0; q < m; ++q) {
-                const Pair& pair = pairs[run + q];
+                const Pair& pair = by_leaf[run + q];
                 sum[pair.point] += pair.weight * f[q];
                 weight_sum[pair.point] += pair.weight;
             }
-            run = end;
         }
         for (size_t p = 0; p < count; ++p)
             out[start + p] = weight_sum[p] > 0 ? sum[p] / weight_sum[p] : fallback_value(local[start + p]);
