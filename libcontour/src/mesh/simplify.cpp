@@ -2,6 +2,7 @@
 
 #include "back_to_back_triangles.hpp"
 #include "simplify_runs.hpp"
+#include "triangle_grid.hpp"
 
 #include "contour/polyline.hpp"
 
@@ -27,7 +28,7 @@ namespace {
 constexpr int max_attempts = 8;
 
 // How much lower the next run aims after a refused one. A run that strays beyond max_error
-// (found: the first distance measured beyond it) aims lower by its overshoot; one that breaks
+// (found: the distance measured, beyond it) aims lower by its overshoot; one that breaks
 // the topology breaks it at a spot or two, and a slightly tighter run collapses differently
 // there. At least 10 % lower, so that the runs always move, and at most half.
 float next_error_factor(bool topology_kept, double max_error, double found)
@@ -60,18 +61,19 @@ Mesh compact(const Mesh& mesh, const std::vector<unsigned int>& indices)
 
 // The symmetric distance between the input and a simplification of it. The input is dense, so
 // its vertices and edge midpoints sample it; the simplified triangles are large, so they are
-// sampled as densely as the input's edges. Beyond `limit` (0: none) the first distance found
-// above it is returned: that run is rejected whatever its maximum. The two directions are
-// independent and measured side by side.
-Result<double> measured_distance(const Mesh& original, const Mesh& simplified, double original_edge, double limit,
-                                 unsigned threads)
+// sampled as densely as the input's edges. The whole maximum, also when it is beyond the limit:
+// a refused run's overshoot sets the next run's error, and the first distance found beyond the
+// limit is only a lower bound of it (one run more on the paper-size vein). `original_grid`
+// indexes the input's triangles, built once for every run. The two directions are independent
+// and measured side by side.
+Result<double> measured_distance(const detail::TriangleGrid& original_grid, const Mesh& simplified,
+                                 double original_edge, unsigned threads)
 {
-    const double stop = limit > 0 ? limit : std::numeric_limits<double>::infinity();
     std::array<Result<double>, 2> directions{0.0, 0.0};
     detail::run_parallel_jobs(2, threads, [&](size_t direction) {
         directions[direction] =
-            direction == 0 ? max_surface_distance(original, simplified, DistanceOptions{2, 0}, stop)
-                           : max_surface_distance(simplified, original, DistanceOptions{2, original_edge}, stop);
+            direction == 0 ? max_surface_distance(original_grid.mesh(), simplified, DistanceOptions{2, 0})
+                           : detail::max_surface_distance_to(simplified, original_grid, DistanceOptions{2, original_edge});
         return true;
     });
     CT_ASSIGN_OR_RETURN(const double forward, std::move(directions[0]));
@@ -146,6 +148,7 @@ Result<Mesh> simplify_mesh_with(const Mesh& mesh, const SimplifyOptions& options
 
     // Every run is checked, not only trusted: meshoptimizer's collapses differ between platforms
     // (its float arithmetic is compiled with fused multiply-add on arm64); what is returned must not.
+    const detail::TriangleGrid original_grid(mesh);
     std::vector<unsigned int> simplified(indices.size());
     std::vector<unsigned int> run;
     for (int attempt = 1; attempt <= max_attempts; ++attempt) {
@@ -170,7 +173,7 @@ Result<Mesh> simplify_mesh_with(const Mesh& mesh, const SimplifyOptions& options
         local.measured_error = 0;
         if (acceptable) {
             CT_ASSIGN_OR_RETURN(local.measured_error,
-                                measured_distance(mesh, out, edge, options.max_error, options.threads));
+                                measured_distance(original_grid, out, edge, options.threads));
             acceptable = options.max_error == 0 || local.measured_error <= options.max_error;
         }
         if (acceptable) return finish(std::move(out));

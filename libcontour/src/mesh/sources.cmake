@@ -18,6 +18,7 @@ target_sources(contour_core PRIVATE
     src/mesh/stl.cpp
     src/mesh/surpac.cpp
     src/mesh/text_scan.cpp
+    src/mesh/triangle_grid.cpp
     src/mesh/vertex_normals.cpp
     src/mesh/weld.cpp
 )
