@@ -186,6 +186,7 @@ std::vector<int32_t> cluster_crossings(const std::vector<Crossing>& crossings, d
 {
     PointGrid grid(tolerance, crossings.size());
     std::vector<int32_t> node_of(crossings.size(), -1);
+    seeds.reserve(crossings.size());  // at most a node a crossing
     for (size_t c = 0; c < crossings.size(); ++c) {
         const int32_t near = grid.nearest_within(crossings[c].point, tolerance, seeds);
         if (near >= 0) {
@@ -199,16 +200,23 @@ std::vector<int32_t> cluster_crossings(const std::vector<Crossing>& crossings, d
     return node_of;
 }
 
+// Buffers of insert_splits, reused from polyline to polyline.
+struct SplitScratch {
+    std::vector<SplitRequest> interior;
+    std::vector<std::pair<int32_t, int32_t>> on_vertex;  // (vertex, node)
+};
+
 // Inserts the split vertices and records which vertex carries which node. A
 // split within `snap` of a vertex is put on that vertex instead (the first
 // request for a vertex wins).
-void insert_splits(WorkingPolyline& w, const std::vector<SplitRequest>& requests, double snap)
+void insert_splits(WorkingPolyline& w, const std::vector<SplitRequest>& requests, double snap, SplitScratch& scratch)
 {
     const int32_t segments = w.segment_count();
     const auto n = static_cast<int32_t>(w.points.size());
-    std::vector<SplitRequest> interior;
-    std::vector<std::pair<int32_t, int32_t>> on_vertex;  // (vertex, node)
-    interior.reserve(requests.size());
+    std::vector<SplitRequest>& interior = scratch.interior;
+    std::vector<std::pair<int32_t, int32_t>>& on_vertex = scratch.on_vertex;
+    interior.clear();
+    on_vertex.clear();
     for (const SplitRequest& r : requests) {
         const double length = (w.segment_end(r.segment) - w.segment_start(r.segment)).norm();
         int32_t vertex = -1;
@@ -535,13 +543,14 @@ Result<Network> build_network(const std::vector<Polyline3>& polylines, const Net
     net.nodes.resize(seeds.size());
     for (size_t n = 0; n < seeds.size(); ++n) net.nodes[n].position = seeds[n];
     const double snap = 0.1 * net.tolerance;
+    SplitScratch scratch;
     for (size_t l = 0; l < net.polylines.size(); ++l) {
         WorkingPolyline& w = net.polylines[l];
         if (splits[l].empty()) {
             w.node_of_vertex.assign(w.points.size(), -1);
             continue;
         }
-        insert_splits(w, splits[l], snap);
+        insert_splits(w, splits[l], snap, scratch);
     }
     for (WorkingPolyline& w : net.polylines) measure_segments(w);
     split_into_pieces(net);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 namespace contour::normals {
@@ -43,8 +44,7 @@ bool meets(const Eigen::AlignedBox3d& box, const Slab& slab)
 
 // What the pair search keeps of a polyline: its box, its slab, and its
 // longest segment a hair longer (no two consecutive heights above any plane
-// differ by more, rounding included). One pass over the points for all
-// three, and one more for the slab's width.
+// differ by more, rounding included). One pass over the points for all three.
 struct PolylineBounds {
     Eigen::AlignedBox3d box;
     Slab slab;
@@ -58,25 +58,29 @@ PolylineBounds bounds_of(const WorkingPolyline& w, double tolerance)
     slab.normal = w.plane_normal;
     slab.normal_abs = w.plane_normal.cwiseAbs();
     double sum = 0.0;
-    double largest = 0.0;
+    double lowest = std::numeric_limits<double>::infinity();
+    double highest = -lowest;
     double longest = 0.0;
     const Vec3* previous = &w.points.back();
     for (const Vec3& p : w.points) {
         b.box.extend(p);
         const double h = slab.normal.dot(p);
         sum += h;
-        largest = std::max(largest, std::abs(h));
+        lowest = std::min(lowest, h);
+        highest = std::max(highest, h);
         longest = std::max(longest, (p - *previous).squaredNorm());
         previous = &p;
     }
+    const double largest = std::max(std::abs(lowest), std::abs(highest));
     if (!w.closed) {  // the wrap from the last point to the first is no segment
         longest = 0.0;
         for (size_t v = 1; v < w.points.size(); ++v)
             longest = std::max(longest, (w.points[v] - w.points[v - 1]).squaredNorm());
     }
     slab.offset = sum / static_cast<double>(w.points.size());
-    double spread = 0.0;
-    for (const Vec3& p : w.points) spread = std::max(spread, std::abs(slab.normal.dot(p) - slab.offset));
+    // Rounded subtraction is monotonic: the extreme heights give the largest
+    // |h - offset| that a second pass over the points would find.
+    const double spread = std::max(highest - slab.offset, slab.offset - lowest);
     // A point of the polyline lies within `spread` of the plane, so a segment
     // within the tolerance of it lies within spread + tolerance; the slack
     // covers the rounding of the projections (points are near the origin).

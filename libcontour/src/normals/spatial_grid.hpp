@@ -74,7 +74,8 @@ public:
     PointGrid(double radius, size_t expected) : radius_(radius), inverse_cell_(1.0 / (4.0 * radius))
     {
         size_t capacity = 16;
-        while (capacity < 4 * expected) capacity *= 2;
+        shift_ = 60;
+        while (capacity < 4 * expected) capacity *= 2, --shift_;
         keys_.assign(capacity, 0);
         heads_.assign(capacity, -1);
         entries_.reserve(4 * expected);
@@ -122,11 +123,13 @@ private:
         return (static_cast<uint64_t>(static_cast<uint32_t>(c.x)) << 42) ^
                (static_cast<uint64_t>(static_cast<uint32_t>(c.y)) << 21) ^ static_cast<uint64_t>(static_cast<uint32_t>(c.z));
     }
-    // The slot holding `k`, or the empty one where it would go (linear probing).
+    // The slot holding `k`, or the empty one where it would go (linear
+    // probing). The product's top bits depend on every bit of the key (its
+    // low ones would ignore x, filed at bit 42, and chain cells along x).
     size_t slot_of(uint64_t k) const
     {
         const size_t mask = keys_.size() - 1;
-        size_t slot = static_cast<size_t>((k * 0x9E3779B97F4A7C15ULL) >> 20) & mask;
+        size_t slot = static_cast<size_t>((k * 0x9E3779B97F4A7C15ULL) >> shift_);
         while (heads_[slot] >= 0 && keys_[slot] != k) slot = (slot + 1) & mask;
         return slot;
     }
@@ -141,6 +144,7 @@ private:
     {
         std::vector<uint64_t> keys(keys_.size() * 2, 0);
         std::vector<int32_t> heads(keys_.size() * 2, -1);
+        --shift_;
         keys.swap(keys_);
         heads.swap(heads_);
         for (size_t s = 0; s < keys.size(); ++s) {
@@ -156,6 +160,7 @@ private:
     };
     double radius_;
     double inverse_cell_;
+    int shift_ = 60;  // 64 - log2(slots)
     std::vector<uint64_t> keys_;
     std::vector<int32_t> heads_;  // per slot: the newest entry of its cell, -1 for an empty slot
     std::vector<Entry> entries_;
