@@ -105,6 +105,9 @@ int ct_vectorize(const uint8_t* pixels, int32_t width, int32_t height, size_t st
                                   static_cast<contour::PixelFormat>(format)};
     const Status valid = contour::validate_image(view);  // NULL, sizes, format, stride, pixel limit
     if (!valid.ok()) return report(valid);
+    // The rows must fit in the address space, or stepping from row to row wraps around.
+    if (view.stride > std::numeric_limits<ptrdiff_t>::max() / height)
+        return report(invalid("stride x height overflows"));
     return vectorize_view(view, options, out);
 }
 

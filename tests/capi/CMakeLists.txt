@@ -8,6 +8,12 @@ add_test(NAME capi.exports_only_ct_symbols
          COMMAND ${CMAKE_COMMAND} -DLIBRARY=$<TARGET_FILE:contour_capi> -DNM=${CMAKE_NM}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_exports.cmake)
 
+# Its soname is libcontour.so.CT_ABI_VERSION.
+add_test(NAME capi.soname_is_the_abi_version
+         COMMAND ${CMAKE_COMMAND} -DLIBRARY=$<TARGET_FILE:contour_capi> -DREADELF=${CMAKE_READELF}
+                 -DHEADER=${PROJECT_SOURCE_DIR}/capi/include/contour.h
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_soname.cmake)
+
 add_executable(capi_smoke smoke.c)
 target_link_libraries(capi_smoke PRIVATE contour_capi)
 contour_enable_warnings(capi_smoke)
@@ -17,6 +23,8 @@ add_test(NAME capi.smoke_from_c COMMAND capi_smoke)
 # shared library (the core is linked too, only for test data and file helpers).
 contour_add_gtest(capi_model_tests PREFIX capi.
   SOURCES
+    argument_validation_test.cpp
+    error_state_test.cpp
     georef_residuals_test.cpp
     model_api_test.cpp
     model_update_test.cpp
@@ -54,4 +62,14 @@ if(CMAKE_C_COMPILER_ID STREQUAL "GNU" AND NOT CONTOUR_SANITIZE)
                    -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/tmp/current.abi
                    -DBASELINE=${PROJECT_SOURCE_DIR}/capi/abi/libcontour.so.${CONTOUR_ABI_VERSION}.abi
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_abi.cmake)
+  # The check itself fails on incompatible changes (a baseline altered as if
+  # the library had swapped struct members, dropped a function, renamed its soname).
+  # The baseline is x86-64's: elsewhere every library would differ from it anyway.
+  if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64)$")
+    add_test(NAME capi.abi_check_refuses_incompatible_changes
+             COMMAND ${CMAKE_COMMAND} -DLIBRARY=$<TARGET_FILE:contour_capi> -DHEADERS=${PROJECT_SOURCE_DIR}/capi/include
+                     -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/tmp/abi_can_fail
+                     -DBASELINE=${PROJECT_SOURCE_DIR}/capi/abi/libcontour.so.${CONTOUR_ABI_VERSION}.abi
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/check_abi_can_fail.cmake)
+  endif()
 endif()
