@@ -14,7 +14,6 @@
 #include "piece_interpolation.hpp"
 
 #include <memory>
-#include <unordered_map>
 #include <vector>
 
 namespace contour::normals {
@@ -44,9 +43,8 @@ struct PieceSignature {
 
 struct EstimatorState {
     NormalOptions options;
-    std::vector<Polyline3> input;
+    std::vector<Polyline3> input;  // empty for estimate_normals, which never reads it back
     Network net;
-    std::unordered_map<int64_t, int32_t> index_of_id;
     bool improved = true;
     double radius = 0.0;
 

@@ -12,7 +12,6 @@
 #include <cmath>
 #include <numeric>
 #include <string>
-#include <unordered_set>
 
 namespace contour::normals {
 namespace {
@@ -415,6 +414,12 @@ NormalOptions with_default_scales(NormalOptions options, double diagonal)
 
 namespace contour::normals {
 
+int32_t polyline_of_id(const Network& net, int64_t id)
+{
+    const auto it = std::lower_bound(net.polyline_by_id.begin(), net.polyline_by_id.end(), std::pair<int64_t, int32_t>(id, -1));
+    return it != net.polyline_by_id.end() && it->first == id ? it->second : -1;
+}
+
 double data_diagonal(const std::vector<Polyline3>& polylines)
 {
     Eigen::AlignedBox3d box;
@@ -427,13 +432,21 @@ double data_diagonal(const std::vector<Polyline3>& polylines)
 Result<Network> build_network(const std::vector<Polyline3>& polylines, const NetworkSettings& settings)
 {
     if (polylines.empty()) return Status::error(Errc::invalid_argument, "no polylines");
-    {
-        std::unordered_set<int64_t> ids;
-        for (const Polyline3& line : polylines)
-            if (!ids.insert(line.id).second)
-                return Status::error(Errc::invalid_argument, "polyline id " + std::to_string(line.id) + " is used twice");
-    }
     Network net;
+    net.polyline_by_id.reserve(polylines.size());
+    for (size_t l = 0; l < polylines.size(); ++l) net.polyline_by_id.emplace_back(polylines[l].id, static_cast<int32_t>(l));
+    std::sort(net.polyline_by_id.begin(), net.polyline_by_id.end());
+    {
+        // Named as a scan in input order would: the first polyline whose id came before.
+        int32_t repeat = -1;
+        for (size_t k = 1; k < net.polyline_by_id.size(); ++k)
+            if (net.polyline_by_id[k].first == net.polyline_by_id[k - 1].first &&
+                (repeat < 0 || net.polyline_by_id[k].second < repeat))
+                repeat = net.polyline_by_id[k].second;
+        if (repeat >= 0)
+            return Status::error(Errc::invalid_argument,
+                                 "polyline id " + std::to_string(polylines[static_cast<size_t>(repeat)].id) + " is used twice");
+    }
     // One pass checks every vertex and finds the data's box.
     Eigen::AlignedBox3d box;
     for (const Polyline3& line : polylines)

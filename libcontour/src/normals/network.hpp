@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <span>
+#include <utility>
 #include <vector>
 
 namespace contour::normals {
@@ -80,6 +81,8 @@ struct Network {
     // Every node's piece ends, node after node, in one array: a vector a node
     // cost an allocation and a free each.
     std::vector<PieceEnd> node_ends;
+    // (input id, polyline index), ascending: finds a polyline by its id.
+    std::vector<std::pair<int64_t, int32_t>> polyline_by_id;
     std::vector<Piece> pieces;
     std::vector<int32_t> component_of_piece;
     int32_t component_count = 0;
@@ -100,6 +103,9 @@ struct NetworkSettings {
 // Validates (finite coordinates, at least two distinct vertices, unique ids)
 // and builds the network. Errors name the polyline and vertex.
 Result<Network> build_network(const std::vector<Polyline3>& polylines, const NetworkSettings& settings);
+
+// The index of the polyline with this id, or -1.
+int32_t polyline_of_id(const Network& net, int64_t id);
 
 // Bounding-box diagonal of all vertices (0 for no vertices).
 double data_diagonal(const std::vector<Polyline3>& polylines);

@@ -556,9 +556,8 @@ void materialise(EstimatorState& s)
 
 Status check_segment(const EstimatorState& s, int64_t polyline_id, int32_t segment, int32_t& index)
 {
-    const auto it = s.index_of_id.find(polyline_id);
-    if (it == s.index_of_id.end()) return Status::error(Errc::not_found, "no polyline with id " + std::to_string(polyline_id));
-    index = it->second;
+    index = polyline_of_id(s.net, polyline_id);
+    if (index < 0) return Status::error(Errc::not_found, "no polyline with id " + std::to_string(polyline_id));
     const WorkingPolyline& w = s.net.polylines[static_cast<size_t>(index)];
     if (segment < 0 || segment >= w.input_segment_count())
         return Status::error(Errc::invalid_argument, "polyline " + std::to_string(polyline_id) + " has " +
@@ -581,6 +580,13 @@ NormalEstimator::~NormalEstimator() = default;
 
 Result<NormalEstimator> NormalEstimator::create(std::vector<Polyline3> polylines, const NormalOptions& options)
 {
+    CT_ASSIGN_OR_RETURN(NormalEstimator estimator, build(polylines, options));
+    estimator.impl_->input = std::move(polylines);
+    return estimator;
+}
+
+Result<NormalEstimator> NormalEstimator::build(const std::vector<Polyline3>& polylines, const NormalOptions& options)
+{
     using namespace normals;
     if (options.neighbourhood_radius < 0.0 || !std::isfinite(options.neighbourhood_radius))
         return Status::error(Errc::invalid_argument, "neighbourhood radius must be finite and not negative");
@@ -593,11 +599,9 @@ Result<NormalEstimator> NormalEstimator::create(std::vector<Polyline3> polylines
     auto impl = std::make_unique<Impl>();
     EstimatorState& s = *impl;
     s.options = options;
-    s.input = std::move(polylines);
     s.net = std::move(net);
     s.improved = options.method == NormalMethod::improved;
     s.radius = options.neighbourhood_radius > 0.0 ? options.neighbourhood_radius : 2.0 * s.net.tolerance;
-    for (size_t l = 0; l < s.input.size(); ++l) s.index_of_id[s.input[l].id] = static_cast<int32_t>(l);
 
     const size_t lines = s.net.polylines.size();
     s.pinned.assign(lines, {});
@@ -615,6 +619,12 @@ Result<NormalEstimator> NormalEstimator::create(std::vector<Polyline3> polylines
     s.piece_flip.assign(s.net.pieces.size(), 1);
     s.piece_signature.assign(s.net.pieces.size(), {});
     s.components.assign(static_cast<size_t>(s.net.component_count), {});
+    {
+        // Sized first: a component's lists would otherwise grow by doubling.
+        std::vector<int32_t> pieces_of(s.components.size(), 0);
+        for (int32_t c : s.net.component_of_piece) ++pieces_of[static_cast<size_t>(c)];
+        for (size_t c = 0; c < s.components.size(); ++c) s.components[c].pieces.reserve(static_cast<size_t>(pieces_of[c]));
+    }
     for (int32_t p = 0; p < static_cast<int32_t>(s.net.pieces.size()); ++p) {
         ComponentState& c = s.components[static_cast<size_t>(s.net.component_of_piece[static_cast<size_t>(p)])];
         c.pieces.push_back(p);
@@ -711,10 +721,10 @@ Status NormalEstimator::unpin(int64_t polyline_id, int32_t segment)
 Status NormalEstimator::freeze(int64_t polyline_id)
 {
     using namespace normals;
-    const auto it = impl_->index_of_id.find(polyline_id);
-    if (it == impl_->index_of_id.end()) return Status::error(Errc::not_found, "no polyline with id " + std::to_string(polyline_id));
-    const std::vector<Vec3> current = result().segment_normals[static_cast<size_t>(it->second)];
-    const WorkingPolyline& w = impl_->net.polylines[static_cast<size_t>(it->second)];
+    const int32_t index = polyline_of_id(impl_->net, polyline_id);
+    if (index < 0) return Status::error(Errc::not_found, "no polyline with id " + std::to_string(polyline_id));
+    const std::vector<Vec3> current = result().segment_normals[static_cast<size_t>(index)];
+    const WorkingPolyline& w = impl_->net.polylines[static_cast<size_t>(index)];
     for (int32_t j = 0; j < static_cast<int32_t>(current.size()); ++j) {
         if (std::find(w.segment_original.begin(), w.segment_original.end(), j) == w.segment_original.end()) continue;
         CT_RETURN_IF_ERROR(pin({polyline_id, j, current[static_cast<size_t>(j)]}));
@@ -724,9 +734,9 @@ Status NormalEstimator::freeze(int64_t polyline_id)
 
 Status NormalEstimator::unfreeze(int64_t polyline_id)
 {
-    const auto it = impl_->index_of_id.find(polyline_id);
-    if (it == impl_->index_of_id.end()) return Status::error(Errc::not_found, "no polyline with id " + std::to_string(polyline_id));
-    const std::vector<char> flags = impl_->pinned[static_cast<size_t>(it->second)];
+    const int32_t index = normals::polyline_of_id(impl_->net, polyline_id);
+    if (index < 0) return Status::error(Errc::not_found, "no polyline with id " + std::to_string(polyline_id));
+    const std::vector<char> flags = impl_->pinned[static_cast<size_t>(index)];
     for (int32_t j = 0; j < static_cast<int32_t>(flags.size()); ++j)
         if (flags[static_cast<size_t>(j)]) CT_RETURN_IF_ERROR(unpin(polyline_id, j));
     return Status::success();
@@ -737,7 +747,7 @@ std::vector<SegmentPin> NormalEstimator::pins() const
     std::vector<SegmentPin> out;
     for (size_t l = 0; l < impl_->pinned.size(); ++l)
         for (size_t j = 0; j < impl_->pinned[l].size(); ++j)
-            if (impl_->pinned[l][j]) out.push_back({impl_->input[l].id, static_cast<int32_t>(j), impl_->pin_normal[l][j]});
+            if (impl_->pinned[l][j]) out.push_back({impl_->net.polylines[l].id, static_cast<int32_t>(j), impl_->pin_normal[l][j]});
     return out;
 }
 
@@ -761,7 +771,7 @@ const NormalOptions& NormalEstimator::options() const { return impl_->options; }
 Result<NormalResult> estimate_normals(const std::vector<Polyline3>& polylines, const std::vector<SegmentPin>& pins,
                                       const NormalOptions& options)
 {
-    CT_ASSIGN_OR_RETURN(NormalEstimator estimator, NormalEstimator::create(polylines, options));
+    CT_ASSIGN_OR_RETURN(NormalEstimator estimator, NormalEstimator::build(polylines, options));
     for (const SegmentPin& pin : pins) CT_RETURN_IF_ERROR(estimator.pin(pin));
     return std::move(estimator).take_result();
 }

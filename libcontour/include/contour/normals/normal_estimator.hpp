@@ -48,6 +48,11 @@ public:
 private:
     struct Impl;
     explicit NormalEstimator(std::unique_ptr<Impl> impl);
+    // create() without keeping a copy of the polylines (polylines() is then
+    // empty): what estimate_normals needs, since its estimator never escapes.
+    static Result<NormalEstimator> build(const std::vector<Polyline3>& polylines, const NormalOptions& options);
+    friend Result<NormalResult> estimate_normals(const std::vector<Polyline3>& polylines,
+                                                 const std::vector<SegmentPin>& pins, const NormalOptions& options);
     std::unique_ptr<Impl> impl_;
 };
 
