@@ -17,3 +17,9 @@ contour_add_gtest(vectorize_tests PREFIX vectorize.
 target_include_directories(vectorize_tests PRIVATE ${PROJECT_SOURCE_DIR}/libcontour/src)
 target_compile_definitions(vectorize_tests PRIVATE SKETCHSIM_WRITE="$<TARGET_FILE:sketchsim_write>")
 add_dependencies(vectorize_tests sketchsim_write)
+# `contour vectorize` run as a user would, beside tests/cli/vectorize_command_test.cpp.
+contour_add_gtest(vectorize_command_input_tests PREFIX vectorize.
+  SOURCES vectorize_command_input_test.cpp
+  LIBS contour_core ${CONTOUR_OPENCV_TARGETS})
+target_compile_definitions(vectorize_command_input_tests PRIVATE CONTOUR_CLI="$<TARGET_FILE:contour>")
+add_dependencies(vectorize_command_input_tests contour)
