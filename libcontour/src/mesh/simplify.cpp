@@ -27,6 +27,12 @@ namespace {
 // Runs before giving up and returning the input.
 constexpr int max_attempts = 8;
 
+// meshoptimizer's quadric error runs below the Hausdorff distance, 2 to 2.75 times on the
+// pipeline's marching-cubes meshes, so the first run aims that much below the error allowed.
+// Aiming at half (the low end) had most first runs refused: over the paper-size vein and the five
+// pipeline bodies 2.4 takes 7 runs where 2 took 10 (docs/REMESHING.md).
+constexpr double quadric_to_hausdorff = 2.4;
+
 // How much lower the next run aims after a refused one. A run that strays beyond max_error
 // (found: the distance measured, beyond it) aims lower by its overshoot; one that breaks
 // the topology breaks it at a spot or two, and a slightly tighter run collapses differently
@@ -140,9 +146,8 @@ Result<Mesh> simplify_mesh_with(const Mesh& mesh, const SimplifyOptions& options
 
     const float scale = meshopt_simplifyScale(positions.data(), mesh.vertices.size(), 3 * sizeof(float));
     const size_t target_indices = options.target_triangles * 3;
-    // meshoptimizer's quadric error runs below the Hausdorff distance (about half of it on
-    // marching-cubes surfaces), so the first run aims at half the error allowed.
-    float relative_error = options.max_error > 0 ? static_cast<float>(options.max_error / 2 / scale) : FLT_MAX;
+    float relative_error =
+        options.max_error > 0 ? static_cast<float>(options.max_error / quadric_to_hausdorff / scale) : FLT_MAX;
     const double edge = std::max(mean_edge_length(mesh), 1e-9);
     const unsigned int flags = options.lock_border ? static_cast<unsigned int>(meshopt_SimplifyLockBorder) : 0u;
 
