@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 namespace contour::normals {
@@ -49,6 +50,26 @@ TEST(PointGrid, EmptyFindsNothing)
 {
     const PointGrid grid(1.0, 0);
     EXPECT_EQ(grid.nearest_within(Vec3::Zero(), 1.0, {}), -1);
+}
+
+// Every size and key range picks its own digits (or a comparison sort): each
+// must give std::sort's order, ties kept in index order.
+TEST(RadixSortByKey, SortsAsStdSortDoesForEverySizeAndKeyRange)
+{
+    std::mt19937_64 random(11);
+    for (const uint64_t key_count : {uint64_t{1}, uint64_t{2}, uint64_t{37}, uint64_t{1} << 10, uint64_t{562500},
+                                     uint64_t{1} << 24, uint64_t{1} << 40}) {
+        for (const size_t size : {size_t{0}, size_t{1}, size_t{2}, size_t{17}, size_t{120}, size_t{240}, size_t{511},
+                                  size_t{513}, size_t{3000}}) {
+            std::uniform_int_distribution<uint64_t> key(0, key_count - 1);
+            std::vector<std::pair<uint64_t, int32_t>> entries(size);
+            for (size_t i = 0; i < size; ++i) entries[i] = {key(random), static_cast<int32_t>(i)};
+            std::vector<std::pair<uint64_t, int32_t>> expected = entries;
+            std::sort(expected.begin(), expected.end());
+            radix_sort_by_key(entries, key_count);
+            ASSERT_EQ(entries, expected) << "keys below " << key_count << ", " << size << " entries";
+        }
+    }
 }
 
 }  // namespace

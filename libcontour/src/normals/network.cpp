@@ -3,6 +3,7 @@
 #include "contour/normals/network_bounds.hpp"
 
 #include "segment_distance.hpp"
+#include "scatter.hpp"
 #include "segment_pairs.hpp"
 #include "spatial_grid.hpp"
 
@@ -70,8 +71,7 @@ void fit_plane(WorkingPolyline& w)
     Vec3 mean = Vec3::Zero();
     for (const Vec3& p : w.points) mean += p;
     mean /= static_cast<double>(w.points.size());
-    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-    for (const Vec3& p : w.points) cov += (p - mean) * (p - mean).transpose();
+    const Eigen::Matrix3d cov = scatter_about(w.points, mean);
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
     solver.computeDirect(cov);
     const Eigen::Vector3d values = solver.eigenvalues().cwiseMax(0.0);

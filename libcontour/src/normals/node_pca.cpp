@@ -1,5 +1,7 @@
 #include "node_pca.hpp"
 
+#include "scatter.hpp"
+
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
@@ -63,12 +65,12 @@ bool all_in_one_plane(const Network& net, const Node& node)
 NodeEstimate estimate_node(const Network& net, int32_t node_index, const NodePcaSettings& settings, const PinLookup& pins)
 {
     const Node& node = net.nodes[static_cast<size_t>(node_index)];
-    Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+    Scatter scatter;
     NodeEstimate estimate;
     const Vec3* a_pin = nullptr;
     for (const PieceEnd& end : node.ends) {
         const Vec3 l = direction_from_node(net, end, settings.radius);
-        scatter += l * l.transpose();  // y_i = x_i - x0 = l_i
+        scatter.add(l);  // y_i = x_i - x0 = l_i
         if (!settings.honour_pins) continue;
         const Piece& piece = net.pieces[static_cast<size_t>(end.piece)];
         const Vec3* pinned = pins(piece.polyline, segment_at_end(net, end));
@@ -79,7 +81,7 @@ NodeEstimate estimate_node(const Network& net, int32_t node_index, const NodePca
         Vec3 v = n.cross(l);
         if (v.norm() > 1e-12) v.normalize();
         const Vec3 u = v.cross(n);
-        scatter += u * u.transpose() + v * v.transpose();
+        scatter.add_pair(u, v);
         estimate.has_pin = true;
         a_pin = pinned;
     }
@@ -92,7 +94,7 @@ NodeEstimate estimate_node(const Network& net, int32_t node_index, const NodePca
     // The closed-form 3 x 3 solver: plenty accurate for a normal, and several
     // times faster than the iterative one.
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
-    solver.computeDirect(scatter);
+    solver.computeDirect(scatter.matrix());
     const Eigen::Vector3d lambda = solver.eigenvalues().cwiseMax(0.0);
     estimate.normal = solver.eigenvectors().col(0);
     if (lambda(2) <= 0.0 || lambda(1) <= 1e-12 * lambda(2)) {
