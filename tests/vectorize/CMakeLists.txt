@@ -3,10 +3,12 @@
 contour_add_gtest(vectorize_tests PREFIX vectorize.
   SOURCES
     bad_input_test.cpp
+    attributes_test.cpp
     crop_test.cpp
     options_test.cpp
     polyline_steps_test.cpp
     sketch_quality_test.cpp
+    sketchsim_test.cpp
     sketchsim_write_test.cpp
     spur_join_test.cpp
     text_and_dirt_test.cpp
