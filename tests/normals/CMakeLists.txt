@@ -6,6 +6,7 @@ contour_add_gtest(normals_tests PREFIX normals.
     estimator_test.cpp
     flat_lists_test.cpp
     network_test.cpp
+    piece_interpolation_test.cpp
     segment_distance_test.cpp
     segment_pairs_test.cpp
     spatial_grid_test.cpp
