@@ -206,8 +206,10 @@ int ct_model_add_sketch(ct_model* model, const ct_sketch* sketch, const char* de
 {
     if (model == nullptr || sketch == nullptr || description == nullptr)
         return report(invalid("model, sketch and description must not be NULL"));
-    if (out != nullptr && out->struct_size < sizeof(uint32_t))
-        return report(invalid("report.struct_size is not set; use CT_GEOREF_REPORT_INIT"));
+    // Checked before anything changes: nothing is added on failure.
+    if (out != nullptr && out->struct_size < contour::capi::kFirstSize<ct_georef_report>)
+        return report(invalid("report.struct_size is " + std::to_string(out->struct_size) +
+                              "; set it with CT_GEOREF_REPORT_INIT"));
     auto parsed = parse_description(description);
     if (!parsed.ok()) return report(parsed.status());
     auto placed = contour::georef::georeference(*parsed, sketch->lines);

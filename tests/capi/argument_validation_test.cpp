@@ -338,8 +338,10 @@ TEST(ArgumentValidation, EveryEntryPointRefusesBadArgumentsAndChangesNothing)
     REFUSED(CT_EINVAL, ct_model_add_sketch, model, sketch.get(), nullptr, &report);
     REFUSED(CT_EPARSE, ct_model_add_sketch, model, sketch.get(), "{\"sketch_id\": NaN}", &report);
     ct_georef_report unsized_report = CT_GEOREF_REPORT_INIT;
-    unsized_report.struct_size = 0;
-    REFUSED(CT_EINVAL, ct_model_add_sketch, model, sketch.get(), kFace, &unsized_report);
+    for (uint32_t size : {0u, 4u, static_cast<uint32_t>(sizeof(ct_georef_report) - 1)}) {
+        unsized_report.struct_size = size;  // too small for the report: refused before the sketch is added
+        REFUSED(CT_EINVAL, ct_model_add_sketch, model, sketch.get(), kFace, &unsized_report);
+    }
     EXPECT_EQ(polyline_count(model), lines);
     ct_georef_residual residual{};
     REFUSED(CT_EINVAL, ct_georef_residuals, nullptr, &residual, 1, &count);

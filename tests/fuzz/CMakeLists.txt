@@ -1,4 +1,4 @@
-# fuzz.*: libFuzzer harnesses, one per file parser and one over the C API.
+# fuzz.*: libFuzzer harnesses, one per file parser and two over the C API (models; sketches).
 #
 # With CONTOUR_BUILD_FUZZERS (the clang sanitizer build) each harness links
 # libFuzzer and gets two tests: fuzz.<name>.run fuzzes for a few seconds from a
@@ -63,3 +63,4 @@ contour_add_fuzzer(image_decode SOURCE image_decode_fuzzer.cpp MAX_LEN 1048576 L
 contour_add_fuzzer(sketch_json SOURCE sketch_json_fuzzer.cpp MAX_LEN 65536 LIBS contour_core)
 # A C API program of a few hundred calls needs far less than 4 KiB.
 contour_add_fuzzer(capi SOURCE capi_fuzzer.cpp MAX_LEN 4096 LIBS contour_capi)
+contour_add_fuzzer(capi_sketch SOURCE capi_sketch_fuzzer.cpp MAX_LEN 4096 LIBS contour_capi)
