@@ -85,8 +85,10 @@ void subdivide_long_segments(WorkingPolyline& w, double max_length)
 {
     bool any_long = false;
     const double max_squared = max_length * max_length;
-    for (int32_t s = 0; s < w.segment_count() && !any_long; ++s)
-        any_long = (w.segment_end(s) - w.segment_start(s)).squaredNorm() > max_squared;
+    const size_t count = w.points.size();
+    const auto checked = static_cast<size_t>(w.segment_count());
+    for (size_t s = 0; s < checked && !any_long; ++s)
+        any_long = (w.points[s + 1 < count ? s + 1 : 0] - w.points[s]).squaredNorm() > max_squared;
     if (!any_long) return;  // the usual case for digitised sections: nothing to copy
     std::vector<Vec3> points;
     std::vector<int32_t> origin;
@@ -171,9 +173,11 @@ struct SplitRequest {
 // Arc-length position of (segment, t) along a working polyline.
 std::vector<double> cumulative_lengths(const WorkingPolyline& w)
 {
-    std::vector<double> at(static_cast<size_t>(w.segment_count()) + 1, 0.0);
-    for (int32_t s = 0; s < w.segment_count(); ++s)
-        at[static_cast<size_t>(s) + 1] = at[static_cast<size_t>(s)] + (w.segment_end(s) - w.segment_start(s)).norm();
+    const auto segments = static_cast<size_t>(w.segment_count());
+    const size_t n = w.points.size();
+    std::vector<double> at(segments + 1);
+    at[0] = 0.0;
+    for (size_t s = 0; s < segments; ++s) at[s + 1] = at[s] + (w.points[s + 1 < n ? s + 1 : 0] - w.points[s]).norm();
     return at;
 }
 
@@ -273,24 +277,23 @@ void insert_splits(WorkingPolyline& w, const std::vector<SplitRequest>& requests
 
 void measure_segments(WorkingPolyline& w)
 {
-    const int32_t segments = w.segment_count();
-    w.lengths.resize(static_cast<size_t>(segments));
-    w.directions.resize(static_cast<size_t>(segments));
-    for (int32_t s = 0; s < segments; ++s) {
-        const Vec3 d = w.segment_end(s) - w.segment_start(s);
+    const auto segments = static_cast<size_t>(w.segment_count());
+    const size_t count = w.points.size();
+    w.lengths.resize(segments);
+    w.directions.resize(segments);
+    for (size_t s = 0; s < segments; ++s) {
+        const Vec3 d = w.points[s + 1 < count ? s + 1 : 0] - w.points[s];
         const double n = d.norm();
-        w.lengths[static_cast<size_t>(s)] = n;
-        w.directions[static_cast<size_t>(s)] = n > 0.0 ? Vec3(d * (1.0 / n)) : Vec3::UnitX();
+        w.lengths[s] = n;
+        w.directions[s] = n > 0.0 ? Vec3(d * (1.0 / n)) : Vec3::UnitX();
     }
 }
 
-void split_into_pieces(Network& net)
+// `splits`: at least the number of vertices that carry a node.
+void split_into_pieces(Network& net, size_t splits)
 {
     std::vector<int32_t> cuts;  // of one polyline: vertices carrying a node
-    size_t pieces = 0;
-    for (const WorkingPolyline& w : net.polylines)
-        for (int32_t node : w.node_of_vertex) pieces += node >= 0 ? 1 : 0;
-    net.pieces.reserve(pieces + net.polylines.size());
+    net.pieces.reserve(splits + net.polylines.size());
     for (int32_t l = 0; l < static_cast<int32_t>(net.polylines.size()); ++l) {
         WorkingPolyline& w = net.polylines[static_cast<size_t>(l)];
         const int32_t segments = w.segment_count();
@@ -566,7 +569,7 @@ Result<Network> build_network(const std::vector<Polyline3>& polylines, const Net
         insert_splits(w, splits[l], snap, scratch);
     }
     for (WorkingPolyline& w : net.polylines) measure_segments(w);
-    split_into_pieces(net);
+    split_into_pieces(net, incidences.size());
     label_components(net);
     return net;
 }
