@@ -40,9 +40,20 @@ inline CellCoord cell_of(const Vec3& p, const Vec3& origin, double inverse_cell)
 // The indices must ascend as given: then the result is the pairs' sorted order.
 inline void radix_sort_by_key(std::vector<std::pair<uint64_t, int32_t>>& entries, uint64_t key_count)
 {
+    if (key_count <= 1 || entries.size() < 2) return;  // already in order
+    // Few keys against the entries (a node's polylines): one counting pass,
+    // a bucket a key, beats both comparing and several digits.
+    if (key_count <= 4 * entries.size() + 1024) {
+        std::vector<uint32_t> start(static_cast<size_t>(key_count) + 1, 0u);
+        for (const auto& e : entries) ++start[static_cast<size_t>(e.first) + 1];
+        for (size_t k = 1; k < start.size(); ++k) start[k] += start[k - 1];
+        std::vector<std::pair<uint64_t, int32_t>> sorted(entries.size());
+        for (const auto& e : entries) sorted[start[static_cast<size_t>(e.first)]++] = e;
+        entries.swap(sorted);
+        return;
+    }
     int bits = 0;
     while (bits < 64 && (key_count - 1) >> bits) ++bits;
-    if (bits == 0) return;  // one key: already in order
     // Few entries: clearing the buckets would cost more than comparing.
     if (entries.size() < 512 && entries.size() < (size_t{1} << std::min(bits, 20))) {
         std::sort(entries.begin(), entries.end());
