@@ -4,9 +4,11 @@
 #include "contour/atomic_file.hpp"
 
 #include "../core/test_support.hpp"
+#include "../normals/ellipsoid_sections.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <string>
@@ -105,9 +107,11 @@ TEST(SketchApi, BadImagesAreRefused)
     EXPECT_EQ(ct_vectorize(nullptr, 10, 10, 30, CT_PIXELS_BGR8, nullptr, &raw), CT_EINVAL);
     EXPECT_EQ(ct_vectorize(data, page.width, page.height, page.stride, CT_PIXELS_BGR8, nullptr, nullptr), CT_EINVAL);
     EXPECT_EQ(ct_vectorize(data, 0, page.height, page.stride, CT_PIXELS_BGR8, nullptr, &raw), CT_EINVAL);
-    EXPECT_EQ(ct_vectorize(data, page.width, page.height, 10, CT_PIXELS_BGR8, nullptr, &raw), CT_EINVAL);  // stride too small
+    EXPECT_EQ(ct_vectorize(data, page.width, page.height, 10, CT_PIXELS_BGR8, nullptr, &raw),
+              CT_EINVAL);  // stride too small
     EXPECT_EQ(ct_vectorize(data, page.width, page.height, page.stride, 99, nullptr, &raw), CT_EINVAL);
-    EXPECT_NE(ct_vectorize(data, 100000, 100000, 300000, CT_PIXELS_BGR8, nullptr, &raw), CT_OK);  // past the pixel limit
+    EXPECT_NE(ct_vectorize(data, 100000, 100000, 300000, CT_PIXELS_BGR8, nullptr, &raw),
+              CT_OK);  // past the pixel limit
     EXPECT_EQ(raw, nullptr);
     ct_vectorize_options options = CT_VECTORIZE_OPTIONS_INIT;
     options.crop = 7;
@@ -227,6 +231,104 @@ TEST(SketchApi, GeoreferencedPointsLieOnTheFacePlane)
     EXPECT_NEAR(xyz[2], 1000.0 + 1.0, 1e-9);
     EXPECT_NEAR(std::hypot(xyz[0] - face[0], xyz[1] - face[1]), 2.0, 1e-9);
     EXPECT_EQ(ct_model_polyline(model.get(), 1, &id, &closed, xyz, 3, &n), CT_EINVAL);
+}
+
+// A lens (the ellipsoid of the model tests) and a face 30 m east of its centre,
+// whose floor is 5 m above the centre's RL: the lens's top contact crosses the face.
+const contour::testing::Ellipsoid kLens{contour::Vec3(520000.0, 6700000.0, 1000.0), contour::Vec3(40.0, 20.0, 12.0)};
+const char kEastFace[] = R"({"sketch_id": 21, "station": "L1005-E", "kind": "face",
+ "drift": {"station_point": [520020.0, 6700000.0, 1005.0], "azimuth_deg": 90, "face_distance": 10},
+ "scale": {"metres_per_pixel": 0.01, "reference": {"pixel": [500, 600], "sketch": [0, 0]}},
+ "polyline_id_offset": 21000})";
+
+// The contact where the lens meets that face (x = 30 m), `raise` metres above the truth,
+// as mine-grid points and as the face sketch's pixels (the geologist's right is south).
+struct FaceContact {
+    std::vector<double> xyz, pixels;
+};
+FaceContact east_face_contact(double raise)
+{
+    FaceContact c;
+    for (int i = 0; i <= 10; ++i) {
+        const double y = -2.5 + 0.5 * i;
+        const double z = 12.0 * std::sqrt(1.0 - 0.75 * 0.75 - (y / 20.0) * (y / 20.0)) + raise;
+        c.xyz.insert(c.xyz.end(), {520030.0, 6700000.0 + y, 1000.0 + z});
+        c.pixels.insert(c.pixels.end(), {500.0 - y / 0.01, 600.0 - (z - 5.0) / 0.01});
+    }
+    return c;
+}
+
+ModelPtr lens_model()
+{
+    ct_model_options options = CT_MODEL_OPTIONS_INIT;
+    options.cell_fraction = 1.0 / 50.0;
+    ct_model* raw = nullptr;
+    EXPECT_EQ(ct_model_create(&options, &raw), CT_OK) << ct_last_error();
+    for (const contour::Polyline3& line :
+         contour::testing::ellipsoid_sections(kLens, {-20.0, 0.0, 20.0}, {-8.0, 8.0}, {-5.0, 0.0, 5.0}, 48)) {
+        std::vector<double> xyz;
+        for (const contour::Vec3& p : line.points) xyz.insert(xyz.end(), {p.x(), p.y(), p.z()});
+        EXPECT_EQ(ct_model_add_polyline(raw, line.id, xyz.data(), line.points.size(), 0, line.closed ? 1 : 0), CT_OK)
+            << ct_last_error();
+    }
+    return ModelPtr(raw);
+}
+
+void add_face_sketch(ct_model* model, const FaceContact& contact, ct_georef_report* report)
+{
+    ct_sketch* raw = nullptr;
+    ASSERT_EQ(ct_sketch_create(&raw), CT_OK);
+    SketchPtr sketch(raw);
+    ASSERT_EQ(ct_sketch_add_line(sketch.get(), 1, contact.pixels.data(), contact.pixels.size() / 2, 0), CT_OK);
+    ASSERT_EQ(ct_model_add_sketch(model, sketch.get(), kEastFace, report), CT_OK) << ct_last_error();
+}
+
+double largest_magnitude(const ct_model* model, const std::vector<double>& xyz)
+{
+    std::vector<double> values(xyz.size() / 3);
+    EXPECT_EQ(ct_model_values(model, xyz.data(), values.size(), 0, values.data()), CT_OK) << ct_last_error();
+    double largest = 0.0;
+    for (double v : values) largest = std::max(largest, std::fabs(v));
+    return largest;
+}
+
+TEST(SketchApi, ACorrectedSketchMovesTheModelToItsNewLines)
+{
+    const FaceContact truth = east_face_contact(0.0);
+    ModelPtr model = lens_model();
+    ct_georef_report report = CT_GEOREF_REPORT_INIT;
+    // First drawn a metre too high: the model follows the drawing, not the truth.
+    add_face_sketch(model.get(), east_face_contact(1.0), &report);
+    ASSERT_EQ(ct_model_update(model.get(), nullptr, nullptr), CT_OK) << ct_last_error();
+    EXPECT_GT(largest_magnitude(model.get(), truth.xyz), 0.5);
+
+    // The corrected sketch (same sketch id) replaces its line; the update follows it.
+    add_face_sketch(model.get(), truth, &report);
+    EXPECT_EQ(report.polylines_replaced, 1);
+    size_t count = 0;
+    ASSERT_EQ(ct_model_polyline_count(model.get(), &count), CT_OK);
+    int64_t id = 0;
+    std::vector<double> xyz(truth.xyz.size());
+    size_t vertices = 0;
+    ASSERT_EQ(ct_model_polyline(model.get(), count - 1, &id, nullptr, xyz.data(), xyz.size() / 3, &vertices), CT_OK);
+    EXPECT_EQ(id, 21001);
+    ASSERT_EQ(vertices, truth.xyz.size() / 3);
+    for (size_t i = 0; i < xyz.size(); ++i) EXPECT_NEAR(xyz[i], truth.xyz[i], 1e-9) << i;
+    ASSERT_EQ(ct_model_update(model.get(), nullptr, nullptr), CT_OK) << ct_last_error();
+    EXPECT_LT(largest_magnitude(model.get(), truth.xyz), 0.05);
+
+    // ... and equals a model built afresh from the corrected data.
+    ModelPtr fresh = lens_model();
+    add_face_sketch(fresh.get(), truth, nullptr);
+    ASSERT_EQ(ct_model_update(fresh.get(), nullptr, nullptr), CT_OK) << ct_last_error();
+    std::vector<double> probes;
+    for (int i = -4; i <= 4; ++i)
+        for (int k = -3; k <= 3; ++k)
+            probes.insert(probes.end(), {520000.0 + 9.0 * i, 6700000.0 + 2.0 * k, 1000.0 + 2.5 * k});
+    std::vector<double> updated(probes.size() / 3), rebuilt(probes.size() / 3);
+    ASSERT_EQ(ct_model_values(model.get(), probes.data(), updated.size(), 0, updated.data()), CT_OK);
+    ASSERT_EQ(ct_model_values(fresh.get(), probes.data(), rebuilt.size(), 0, rebuilt.data()), CT_OK);
+    for (size_t i = 0; i < updated.size(); ++i) EXPECT_NEAR(updated[i], rebuilt[i], 1e-6) << i;
 }
 
 }  // namespace
