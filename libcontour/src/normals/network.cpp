@@ -207,6 +207,9 @@ std::vector<int32_t> cluster_crossings(const std::vector<Crossing>& crossings, d
 struct SplitScratch {
     std::vector<SplitRequest> interior;
     std::vector<std::pair<int32_t, int32_t>> on_vertex;  // (vertex, node)
+    std::vector<int32_t> moved;
+    std::vector<Vec3> points;
+    std::vector<int32_t> original;
 };
 
 // Inserts the split vertices and records which vertex carries which node. A
@@ -230,47 +233,45 @@ void insert_splits(WorkingPolyline& w, const std::vector<SplitRequest>& requests
     }
     std::sort(interior.begin(), interior.end(),
               [](const SplitRequest& x, const SplitRequest& y) { return std::tie(x.segment, x.t) < std::tie(y.segment, y.t); });
-    // Vertex v moves up by the number of splits on the segments before it.
-    // Asked in ascending order but for a closed loop's return to vertex 0, so
-    // a cursor that restarts when asked for an earlier vertex is linear.
-    size_t cursor = 0;
-    auto shifted = [&interior, &cursor](int32_t v) {
-        if (cursor > 0 && interior[cursor - 1].segment >= v) cursor = 0;
-        while (cursor < interior.size() && interior[cursor].segment < v) ++cursor;
-        return v + static_cast<int32_t>(cursor);
-    };
-    const auto extra = static_cast<int32_t>(interior.size());
-    w.node_of_vertex.assign(static_cast<size_t>(n + extra), -1);
-    if (extra > 0) {
-        // In place, from the back: every vertex moves up before the slots
-        // below it are written, and a segment's end is read before it moves.
-        w.points.resize(static_cast<size_t>(n + extra));
-        w.segment_original.resize(static_cast<size_t>(segments + extra));
-        int32_t pending = extra;       // splits not yet placed: interior[0, pending)
-        Vec3 end = w.points.front();   // the closing segment's end; then each vertex's successor
-        for (int32_t v = n - 1; v >= 0; --v) {
-            const Vec3 start = w.points[static_cast<size_t>(v)];
-            int32_t on_segment = 0;
-            while (on_segment < pending && interior[static_cast<size_t>(pending - on_segment - 1)].segment == v) ++on_segment;
-            pending -= on_segment;
-            const auto at = static_cast<size_t>(v + pending);
-            if (v < segments) {
-                const int32_t original = w.segment_original[static_cast<size_t>(v)];
-                for (int32_t i = 0; i <= on_segment; ++i) w.segment_original[at + static_cast<size_t>(i)] = original;
-                for (int32_t i = 0; i < on_segment; ++i) {
-                    const SplitRequest& r = interior[static_cast<size_t>(pending + i)];
-                    w.points[at + 1 + static_cast<size_t>(i)] = start + r.t * (end - start);
-                    w.node_of_vertex[at + 1 + static_cast<size_t>(i)] = r.node;
-                }
-            }
-            w.points[at] = start;
-            end = start;
+    const auto extra = interior.size();
+    w.node_of_vertex.assign(static_cast<size_t>(n) + extra, -1);
+    if (extra == 0) {
+        for (const auto& [vertex, node] : on_vertex) {
+            int32_t& slot = w.node_of_vertex[static_cast<size_t>(vertex)];
+            if (slot < 0) slot = node;
         }
-        for (int32_t& v : w.vertex_of_input) v = shifted(v);
+        return;
     }
-    cursor = 0;
+    // Forward into the scratch arrays, which then trade places with the
+    // polyline's (the old buffers serve the next polyline).
+    std::vector<int32_t>& moved = scratch.moved;  // per old vertex: its new index
+    std::vector<Vec3>& points = scratch.points;
+    std::vector<int32_t>& original = scratch.original;
+    moved.resize(static_cast<size_t>(n));
+    points.clear();
+    points.reserve(static_cast<size_t>(n) + extra);
+    original.clear();
+    original.reserve(static_cast<size_t>(segments) + extra);
+    size_t next = 0;
+    for (int32_t v = 0; v < n; ++v) {
+        moved[static_cast<size_t>(v)] = static_cast<int32_t>(points.size());
+        const Vec3 start = w.points[static_cast<size_t>(v)];
+        points.push_back(start);
+        if (v >= segments) continue;
+        const int32_t from = w.segment_original[static_cast<size_t>(v)];
+        original.push_back(from);
+        const Vec3 end = w.points[v + 1 < n ? static_cast<size_t>(v) + 1 : 0];
+        for (; next < extra && interior[next].segment == v; ++next) {
+            w.node_of_vertex[points.size()] = interior[next].node;
+            points.push_back(start + interior[next].t * (end - start));
+            original.push_back(from);
+        }
+    }
+    w.points.swap(points);
+    w.segment_original.swap(original);
+    for (int32_t& v : w.vertex_of_input) v = moved[static_cast<size_t>(v)];
     for (const auto& [vertex, node] : on_vertex) {
-        int32_t& slot = w.node_of_vertex[static_cast<size_t>(shifted(vertex))];
+        int32_t& slot = w.node_of_vertex[static_cast<size_t>(moved[static_cast<size_t>(vertex)])];
         if (slot < 0) slot = node;
     }
 }
