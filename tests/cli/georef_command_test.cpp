@@ -285,9 +285,21 @@ TEST(GeorefCommand, UsageErrorsExitTwoAndHelpDocumentsTheContract)
     const CliRun help = run_contour("georef --help", dir);
     EXPECT_EQ(help.exit_code, 0);
     for (const char* text : {"contour georef --lines LINES.csv --sketch SKETCH.json --out P.csv", "polyline_id,x,y,z",
-                             "left_rib", "right_rib", "from_below", "control_points", "projective", "metres_per_pixel",
-                             "polyline_id_offset", "max_off_plane"})
+                             "polyline_id,x,y"})
         EXPECT_NE(help.out.find(text), std::string::npos) << text;
+    // Every key of SKETCH.json (docs/GEOREF.md's table) is in the help, as a key ...
+    const auto shows = [&](const std::string& form) { return help.out.find(form) != std::string::npos; };
+    const char* const keys[] = {"sketch_id", "station", "kind", "drift", "station_point", "azimuth_deg", "plunge_deg",
+                                "face_distance", "width", "height", "plane", "view", "scale", "metres_per_pixel", "bar",
+                                "from", "to", "metres", "reference", "pixel", "point", "sketch", "control_points",
+                                "name", "fit", "max_off_plane", "polyline_id_offset"};
+    for (const std::string key : keys)
+        EXPECT_TRUE(shows("\n  " + key + " ") || shows(key + ":") || shows(key + " (")) << key;
+    // ... and every value a key takes, as a choice.
+    const char* const values[] = {"face", "left_rib", "right_rib", "back", "floor", "plane", "plan", "from_below",
+                                  "similarity", "affine", "projective"};
+    for (const std::string value : values)
+        EXPECT_TRUE(shows("| " + value) || shows(value + " |") || shows(value + " (default")) << value;
     EXPECT_NE(run_contour("--help", dir).out.find("georef"), std::string::npos);
     EXPECT_EQ(files_in(dir), 0u);
 }
