@@ -49,7 +49,18 @@ public:
 
     void assign(size_t list, std::span<const T> values)
     {
-        std::copy(values.begin(), values.end(), resize(list, values.size()).begin());
+        Slot& slot = slots_[list];
+        if (values.size() > slot.capacity) {
+            // Moves to the end, copied in directly (resize would first
+            // default-construct the new elements).
+            garbage_ += slot.capacity;
+            slot.offset = static_cast<uint32_t>(data_.size());
+            slot.capacity = static_cast<uint32_t>(values.size());
+            data_.insert(data_.end(), values.begin(), values.end());
+        } else {
+            std::copy(values.begin(), values.end(), data_.begin() + slot.offset);
+        }
+        slot.size = static_cast<uint32_t>(values.size());
     }
 
     void clear(size_t list) { slots_[list].size = 0; }
