@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <memory>
 #include <regex>
@@ -355,6 +356,42 @@ TEST(ArgumentValidation, EveryEntryPointRefusesBadArgumentsAndChangesNothing)
         EXPECT_TRUE(checks.checked().count(function) == 1) << function << " has no argument checks here";
     for (const std::string& function : checks.checked())
         EXPECT_TRUE(declared.count(function) == 1) << function << " is not declared in contour.h";
+}
+
+TEST(ArgumentValidation, InitFunctionsGiveTheInitMacrosDefaults)
+{
+    // Filled with garbage first: _init() sets every field, as the macro does.
+    ct_model_options macro = CT_MODEL_OPTIONS_INIT;
+    ct_model_options filled;
+    std::memset(&filled, 0x5a, sizeof filled);
+    ASSERT_EQ(ct_model_options_init(&filled), CT_OK);
+    EXPECT_EQ(filled.struct_size, sizeof(ct_model_options));
+    EXPECT_EQ(filled.struct_size, macro.struct_size);
+    EXPECT_EQ(filled.normal_method, macro.normal_method);
+    EXPECT_EQ(filled.surface, macro.surface);
+    EXPECT_EQ(filled.crossing_tolerance, macro.crossing_tolerance);
+    EXPECT_EQ(filled.cell_size, macro.cell_size);
+    EXPECT_EQ(filled.cell_fraction, macro.cell_fraction);
+    EXPECT_EQ(filled.simplify_error_fraction, macro.simplify_error_fraction);
+    EXPECT_EQ(filled.threads, macro.threads);
+
+    ct_vectorize_options vectorize_macro = CT_VECTORIZE_OPTIONS_INIT;
+    ct_vectorize_options vectorize_filled;
+    std::memset(&vectorize_filled, 0x5a, sizeof vectorize_filled);
+    ASSERT_EQ(ct_vectorize_options_init(&vectorize_filled), CT_OK);
+    EXPECT_EQ(vectorize_filled.struct_size, sizeof(ct_vectorize_options));
+    EXPECT_EQ(vectorize_filled.crop, vectorize_macro.crop);
+    EXPECT_EQ(vectorize_filled.crop_x, vectorize_macro.crop_x);
+    EXPECT_EQ(vectorize_filled.crop_y, vectorize_macro.crop_y);
+    EXPECT_EQ(vectorize_filled.crop_width, vectorize_macro.crop_width);
+    EXPECT_EQ(vectorize_filled.crop_height, vectorize_macro.crop_height);
+    for (int k = 0; k < 8; ++k) EXPECT_EQ(vectorize_filled.corners[k], vectorize_macro.corners[k]) << k;
+
+    // The output structs' macros carry their size too.
+    const ct_model_stats stats = CT_MODEL_STATS_INIT;
+    EXPECT_EQ(stats.struct_size, sizeof(ct_model_stats));
+    const ct_georef_report report = CT_GEOREF_REPORT_INIT;
+    EXPECT_EQ(report.struct_size, sizeof(ct_georef_report));
 }
 
 }  // namespace
