@@ -22,16 +22,22 @@ Vec3 direction_from_node(const Network& net, const PieceEnd& end, double radius)
     const Piece& piece = net.pieces[static_cast<size_t>(end.piece)];
     const WorkingPolyline& w = net.polylines[static_cast<size_t>(piece.polyline)];
     const int32_t segments = w.segment_count();
-    const int32_t first = piece.segment(end.at_begin ? 0 : piece.segment_count - 1, segments);
-    const Vec3 origin = end.at_begin ? w.segment_start(first) : w.segment_end(first);
+    const auto n = static_cast<int32_t>(w.points.size());
+    const bool forward = end.at_begin;
+    // Segments walked from the node: forwards from the piece's first, or
+    // backwards from its last; `near` and `away` are a segment's vertices
+    // on the node's side and away from it.
+    int32_t s = forward ? piece.first_segment : piece.segment(piece.segment_count - 1, segments);
+    auto near = [&](int32_t seg) -> const Vec3& { return w.points[static_cast<size_t>(forward ? seg : (seg + 1 < n ? seg + 1 : 0))]; };
+    auto away = [&](int32_t seg) -> const Vec3& { return w.points[static_cast<size_t>(forward ? (seg + 1 < n ? seg + 1 : 0) : seg)]; };
+    const Vec3 origin = near(s);
     // The point at arc length `radius` from the node (or the piece's far end):
     // continuous in the data, so nearby inputs give nearby directions.
-    Vec3 far = end.at_begin ? w.segment_end(first) : w.segment_start(first);
+    Vec3 far = away(s);
     double walked = 0.0;
     for (int32_t k = 0; k < piece.segment_count; ++k) {
-        const int32_t s = piece.segment(end.at_begin ? k : piece.segment_count - 1 - k, segments);
-        const Vec3 from = end.at_begin ? w.segment_start(s) : w.segment_end(s);
-        const Vec3 to = end.at_begin ? w.segment_end(s) : w.segment_start(s);
+        const Vec3& from = near(s);
+        const Vec3& to = away(s);
         const double length = w.segment_length(s);
         far = to;
         if (walked + length >= radius) {
@@ -39,6 +45,7 @@ Vec3 direction_from_node(const Network& net, const PieceEnd& end, double radius)
             break;
         }
         walked += length;
+        s = forward ? (s + 1 < segments ? s + 1 : 0) : (s > 0 ? s - 1 : segments - 1);
     }
     const Vec3 chord = far - origin;
     const double length = chord.norm();
