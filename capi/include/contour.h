@@ -169,9 +169,12 @@ typedef struct ct_model_stats {
     int32_t cells_solved;        /* of those, solved by this update: afresh ... */
     int32_t cells_bordered;      /* ... or (counted in cells_solved too) by bordering a kept factor */
     int32_t cells_reused;        /* kept from the previous solution unchanged */
+    /* Added later still (not written for a caller whose struct_size ends before them). */
+    int32_t cells_moved;         /* of cells_bordered: moved constraints solved iteratively on the kept factor */
+    int32_t moved_iterations;    /* the conjugate-gradient iterations of those, in all */
 } ct_model_stats;
 
-#define CT_MODEL_STATS_INIT { sizeof(ct_model_stats), 0, 0, 0, 0, 0, 0, 0.0, 0.0, 0.0, 0.0, 0.0, 0, 0, 0, 0, 0, 0, 0 }
+#define CT_MODEL_STATS_INIT { sizeof(ct_model_stats), 0, 0, 0, 0, 0, 0, 0.0, 0.0, 0.0, 0.0, 0.0, 0, 0, 0, 0, 0, 0, 0, 0, 0 }
 
 /* CT_EINVAL if the model was never updated. Set stats->struct_size first. */
 CT_API int ct_model_stats_get(const ct_model *model, ct_model_stats *stats);

@@ -344,6 +344,8 @@ int ct_model_stats_get(const ct_model* model, ct_model_stats* stats)
     s.cells_solved = clamp_count(u.cells_solved);
     s.cells_bordered = clamp_count(u.cells_bordered);
     s.cells_reused = clamp_count(u.cells_reused);
+    s.cells_moved = clamp_count(u.cells_moved);
+    s.moved_iterations = clamp_count(u.moved_iterations);
     return report(contour::capi::write_versioned(s, stats, "stats"));
 }
 

@@ -135,6 +135,8 @@ TEST(ModelUpdate, AddingACrossCutUpdatesInPlaceAndEqualsANewModel)
     ASSERT_EQ(ct_model_update(model.get(), nullptr, nullptr), CT_OK) << ct_last_error();
     const ct_model_stats built = stats_of(model.get());
     EXPECT_EQ(built.update_incremental, 0);
+    EXPECT_EQ(built.cells_moved, 0);  // solved afresh: nothing kept to iterate on
+    EXPECT_EQ(built.moved_iterations, 0);
     ASSERT_GT(built.cells, 1) << "the lens should need the partition of unity";
 
     const Polyline3& added = all[4];
@@ -202,6 +204,10 @@ TEST(ModelUpdate, APinReestimatesNormalsAndUpdatesInPlace)
     EXPECT_EQ(pinned.update_incremental, 1);
     EXPECT_EQ(pinned.pinned_segments, 1);
     EXPECT_GT(pinned.constraints_removed, 0);  // the changed normals' off-surface constraints
+    // Moved constraints are solved iteratively on kept factors: counted among the bordered cells.
+    EXPECT_GT(pinned.cells_moved, 0);
+    EXPECT_LE(pinned.cells_moved, pinned.cells_bordered);
+    EXPECT_GE(pinned.moved_iterations, pinned.cells_moved);
 
     ModelPtr fresh = model_of(lines);
     ASSERT_EQ(ct_model_pin(fresh.get(), line.id, 3, pin.x(), pin.y(), pin.z()), CT_OK);
@@ -294,6 +300,17 @@ TEST(ModelUpdate, AnOlderCallersStatsStructGetsOnlyWhatItKnows)
 {
     ModelPtr model = model_of(lens_sections({-30.0, -10.0, 10.0, 30.0}));
     ASSERT_EQ(ct_model_update(model.get(), nullptr, nullptr), CT_OK) << ct_last_error();
+    // A caller of the release before cells_moved: its struct ends there.
+    ct_model_stats between = CT_MODEL_STATS_INIT;
+    between.struct_size = static_cast<uint32_t>(offsetof(ct_model_stats, cells_moved));
+    between.cells_moved = -3;
+    between.moved_iterations = -4;
+    ASSERT_EQ(ct_model_stats_get(model.get(), &between), CT_OK) << ct_last_error();
+    EXPECT_GT(between.cells, 0);
+    EXPECT_EQ(between.cells_moved, -3);
+    EXPECT_EQ(between.moved_iterations, -4);
+    EXPECT_EQ(between.struct_size, offsetof(ct_model_stats, cells_moved));
+
     ct_model_stats stats = CT_MODEL_STATS_INIT;
     stats.struct_size = static_cast<uint32_t>(offsetof(ct_model_stats, update_incremental));
     stats.cells = -5;  // beyond the caller's struct: never written

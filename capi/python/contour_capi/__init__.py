@@ -47,7 +47,8 @@ class _ModelStats(ctypes.Structure):
                 ("seconds_solve", ctypes.c_double), ("seconds_mesh", ctypes.c_double), ("seconds_remesh", ctypes.c_double),
                 ("update_incremental", ctypes.c_int32), ("constraints_added", ctypes.c_int32),
                 ("constraints_removed", ctypes.c_int32), ("cells", ctypes.c_int32), ("cells_solved", ctypes.c_int32),
-                ("cells_bordered", ctypes.c_int32), ("cells_reused", ctypes.c_int32)]
+                ("cells_bordered", ctypes.c_int32), ("cells_reused", ctypes.c_int32),
+                ("cells_moved", ctypes.c_int32), ("moved_iterations", ctypes.c_int32)]
 
 
 class _Node(ctypes.Structure):

@@ -152,6 +152,22 @@ class ModelTest(unittest.TestCase):
         self.assertGreater(scale, 1.0)
         self.assertLess(max(abs(a - b) for a, b in zip(updated, rebuilt)) / scale, 1e-6)
 
+    def test_a_pin_moves_constraints_solved_on_the_kept_factors(self):
+        model, sections = lens_model()
+        with model:
+            model.update()
+            self.assertEqual(model.stats()["cells_moved"], 0)  # solved afresh
+            n = outward(sections[1][3])
+            tilted = (n[0] + 0.4, n[1], n[2] + 0.2)
+            length = math.sqrt(sum(c * c for c in tilted))
+            model.pin(1, 3, tuple(c / length for c in tilted))
+            model.update()
+            stats = model.stats()
+            self.assertEqual(stats["update_incremental"], 1)
+            self.assertGreater(stats["cells_moved"], 0)
+            self.assertLessEqual(stats["cells_moved"], stats["cells_bordered"])
+            self.assertGreaterEqual(stats["moved_iterations"], stats["cells_moved"])
+
 
 if __name__ == "__main__":
     unittest.main()
