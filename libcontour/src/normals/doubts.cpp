@@ -73,7 +73,9 @@ void analyse_component(const EstimatorState& s, int32_t component, std::vector<i
     }
 
     // Confident clusters.
-    std::vector<int32_t> variables = c.nodes;
+    std::vector<int32_t> variables;
+    variables.reserve(c.nodes.size() + 1 + c.pieces.size());
+    variables.assign(c.nodes.begin(), c.nodes.end());
     variables.push_back(anchor);
     for (int32_t piece : c.pieces) variables.push_back(s.piece_variable(piece));
     for (int32_t v : variables) {

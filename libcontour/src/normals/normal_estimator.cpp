@@ -642,7 +642,10 @@ Result<NormalEstimator> NormalEstimator::build(const std::vector<Polyline3>& pol
     }
     for (int32_t c = 0; c < static_cast<int32_t>(s.components.size()); ++c) {
         ComponentState& comp = s.components[static_cast<size_t>(c)];
-        comp.variables = comp.nodes;  // ascending: nodes, then the anchor, then free pieces
+        // Ascending: nodes, then the anchor, then free pieces (a piece that
+        // meets no node is a component of its own).
+        comp.variables.reserve(comp.nodes.size() + 1 + (comp.nodes.empty() ? comp.pieces.size() : 0));
+        comp.variables.assign(comp.nodes.begin(), comp.nodes.end());
         comp.variables.push_back(s.anchor_of(c));
         for (int32_t piece : comp.pieces) {
             const Piece& p = s.net.pieces[static_cast<size_t>(piece)];
