@@ -402,7 +402,7 @@ void resort_component(EstimatorState& s, int32_t component, const std::vector<in
     for (int32_t piece : changed)
         fresh.insert(fresh.end(), s.piece_relations[static_cast<size_t>(piece)].begin(),
                      s.piece_relations[static_cast<size_t>(piece)].end());
-    std::sort(fresh.begin(), fresh.end(), stronger);
+    std::sort(fresh.begin(), fresh.end(), [](const Relation& x, const Relation& y) { return stronger(x, y); });
     std::vector<char>& is_changed = s.piece_changed;
     for (int32_t piece : changed) is_changed[static_cast<size_t>(piece)] = 1;
     std::vector<Relation> kept;
@@ -411,7 +411,8 @@ void resort_component(EstimatorState& s, int32_t component, const std::vector<in
         if (!is_changed[static_cast<size_t>(r.piece)]) kept.push_back(r);
     for (int32_t piece : changed) is_changed[static_cast<size_t>(piece)] = 0;
     c.sorted.resize(kept.size() + fresh.size());
-    std::merge(kept.begin(), kept.end(), fresh.begin(), fresh.end(), c.sorted.begin(), stronger);
+    std::merge(kept.begin(), kept.end(), fresh.begin(), fresh.end(), c.sorted.begin(),
+               [](const Relation& x, const Relation& y) { return stronger(x, y); });
 }
 
 // Lists that outgrew their slots during re-estimation left garbage behind.
@@ -441,7 +442,7 @@ void build_everything(EstimatorState& s)
         for (int32_t piece : comp.pieces)
             comp.sorted.insert(comp.sorted.end(), s.piece_relations[static_cast<size_t>(piece)].begin(),
                                s.piece_relations[static_cast<size_t>(piece)].end());
-        std::sort(comp.sorted.begin(), comp.sorted.end(), stronger);
+        std::sort(comp.sorted.begin(), comp.sorted.end(), [](const Relation& x, const Relation& y) { return stronger(x, y); });
         orient_component(s, c);
         mark_component_dirty(s, c);
     }

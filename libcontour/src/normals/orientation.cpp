@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <deque>
-#include <tuple>
 
 namespace contour::normals {
 namespace {
@@ -30,11 +29,6 @@ int32_t find(std::vector<int32_t>& parent, std::vector<int8_t>& parity, int32_t 
 }
 
 }  // namespace
-
-bool stronger(const Relation& x, const Relation& y)
-{
-    return std::make_tuple(-x.confidence, x.piece, x.order) < std::make_tuple(-y.confidence, y.piece, y.order);
-}
 
 void orient_by_confidence(const std::vector<int32_t>& variables, const std::vector<Relation>& sorted,
                           std::vector<int32_t>& parent, std::vector<int8_t>& parity, OrientationOutcome& out)

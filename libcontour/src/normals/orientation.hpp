@@ -29,8 +29,15 @@ struct Relation {
     int32_t order = 0;      // index of the control pair within the piece
 };
 
-// Orders relations for the improved traversal: confidence, then piece, then order.
-bool stronger(const Relation& x, const Relation& y);
+// Orders relations for the improved traversal: confidence, then piece, then
+// order. Inline: the sorts of every estimate call it a thousand times.
+inline bool stronger(const Relation& x, const Relation& y)
+{
+    if (-x.confidence < -y.confidence) return true;
+    if (-y.confidence < -x.confidence) return false;
+    if (x.piece != y.piece) return x.piece < y.piece;
+    return x.order < y.order;
+}
 
 struct OrientationOutcome {
     std::vector<int8_t> sign;           // per variable (only those of the component are written)
