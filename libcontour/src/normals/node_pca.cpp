@@ -80,6 +80,7 @@ NodeEstimate estimate_node(const Network& net, int32_t node_index, const NodePca
         scatter.add(l);  // y_i = x_i - x0 = l_i
         if (!settings.honour_pins) continue;
         const Piece& piece = net.pieces[static_cast<size_t>(end.piece)];
+        if (!pins.any_on(piece.polyline)) continue;  // the usual case: no need to find the segment
         const Vec3* pinned = pins(piece.polyline, segment_at_end(net, end));
         if (pinned == nullptr) continue;
         // Oriented neighbourhood point: vectors orthogonal to the pinned normal,

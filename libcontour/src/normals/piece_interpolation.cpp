@@ -32,8 +32,6 @@ inline Vec3 decode_in_section(double alpha, double beta, const Vec3& l, const Ve
 
 }  // namespace
 
-PieceFrame frame_of(const WorkingPolyline& w, bool improved) { return {improved && w.planar, w.plane_normal}; }
-
 Vec3 encode_normal(const Vec3& normal, const Vec3& l, const PieceFrame& frame)
 {
     if (frame.section_frame) {

@@ -34,7 +34,7 @@ struct PieceFrame {
     Vec3 plane_normal = Vec3::UnitZ();
 };
 
-PieceFrame frame_of(const WorkingPolyline& w, bool improved);
+inline PieceFrame frame_of(const WorkingPolyline& w, bool improved) { return {improved && w.planar, w.plane_normal}; }
 
 Vec3 encode_normal(const Vec3& normal, const Vec3& direction, const PieceFrame& frame);
 Vec3 decode_normal(const Vec3& code, const Vec3& direction, const PieceFrame& frame);
