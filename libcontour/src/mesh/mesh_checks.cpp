@@ -119,8 +119,21 @@ Result<MeshReport> check_mesh(const Mesh& mesh)
         }
     }
 
-    std::sort(edges.begin(), edges.end(),
-              [](const DirectedEdge& x, const DirectedEdge& y) { return x.low != y.low ? x.low < y.low : x.high < y.high; });
+    // Grouped by their lower vertex with a counting sort, then by the upper one within each group
+    // (a few edges each): the groups a sort of all edges gives, without its n log n on large meshes.
+    {
+        std::vector<size_t> low_start(vertex_count + 1, 0);
+        for (const DirectedEdge& e : edges) ++low_start[e.low + 1];
+        for (size_t v = 0; v < vertex_count; ++v) low_start[v + 1] += low_start[v];
+        std::vector<size_t> fill(low_start.begin(), low_start.end() - 1);
+        std::vector<DirectedEdge> grouped(edges.size());
+        for (const DirectedEdge& e : edges) grouped[fill[e.low]++] = e;
+        for (size_t v = 0; v < vertex_count; ++v)
+            std::sort(grouped.begin() + static_cast<std::ptrdiff_t>(low_start[v]),
+                      grouped.begin() + static_cast<std::ptrdiff_t>(low_start[v + 1]),
+                      [](const DirectedEdge& x, const DirectedEdge& y) { return x.high < y.high; });
+        edges.swap(grouped);
+    }
     for (size_t first = 0; first < edges.size();) {
         size_t last = first;
         int forward = 0;
