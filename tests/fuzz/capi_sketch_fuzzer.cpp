@@ -114,8 +114,8 @@ void read_back(Bytes& in, size_t width, Call call) {
     std::vector<double> buffer(capacity * width);
     const int status = call(capacity == 0 ? nullptr : buffer.data(), capacity, &count);
     check_status(status);
-    FUZZ_CHECK((status == CT_OK) == (capacity >= count));
-    if (status == CT_OK) {
+    if (capacity > 0) FUZZ_CHECK((status == CT_OK) == (capacity >= count));  // NULL and 0 ask for the count
+    if (status == CT_OK && capacity > 0) {
         for (size_t i = 0; i < count * width; ++i) FUZZ_CHECK(std::isfinite(buffer[i]));
     }
 }
