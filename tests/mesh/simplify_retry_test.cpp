@@ -32,11 +32,12 @@ Mesh sphere_mesh()
 // meshoptimizer, then `spoil` applied to the indices of the runs it names (1-based); every
 // target error asked for, and the error each run reports, is kept.
 struct SpoiledSimplifier {
-    enum class Spoil { open_the_mesh, keep_negative_x_only, aim_far_too_coarse, add_a_fin };
+    enum class Spoil { open_the_mesh, keep_negative_x_only, aim_far_too_coarse, aim_too_coarse, add_a_fin };
     Spoil spoil;
     std::vector<int> spoiled_runs;  // empty: every run
     std::vector<float> target_errors;
     std::vector<float> result_errors;
+    std::vector<std::vector<unsigned int>> runs;  // each run's indices, as returned
 
     detail::IndexSimplifier simplifier()
     {
@@ -48,11 +49,15 @@ struct SpoiledSimplifier {
             const bool spoiled =
                 spoiled_runs.empty() || std::find(spoiled_runs.begin(), spoiled_runs.end(), run) != spoiled_runs.end();
             const detail::IndexSimplifier real = detail::meshoptimizer_simplifier();
-            const float aim = spoiled && spoil == Spoil::aim_far_too_coarse ? 100 * target_error : target_error;
-            size_t count = real(destination, indices, index_count, positions, vertex_count, target_index_count, aim,
-                                options, result_error);
+            const float coarser = !spoiled                            ? 1.0f
+                                  : spoil == Spoil::aim_far_too_coarse ? 100.0f
+                                  : spoil == Spoil::aim_too_coarse     ? 2.0f
+                                                                       : 1.0f;
+            size_t count = real(destination, indices, index_count, positions, vertex_count, target_index_count,
+                                coarser * target_error, options, result_error);
             result_errors.push_back(*result_error);
-            if (!spoiled || spoil == Spoil::aim_far_too_coarse) return count;
+            runs.emplace_back(destination, destination + count);
+            if (!spoiled || spoil == Spoil::aim_far_too_coarse || spoil == Spoil::aim_too_coarse) return count;
             if (spoil == Spoil::open_the_mesh) return count - 3;  // one triangle less: a hole
             if (spoil == Spoil::add_a_fin) {
                 // What meshoptimizer 0.18 leaves on some runs: on the edge of the first triangle,
@@ -81,7 +86,7 @@ TEST(SimplifyRuns, ARunThatOpensTheMeshIsRedoneTighter)
     const Mesh full = sphere_mesh();
     SimplifyOptions options;
     options.max_error = 0.2;
-    SpoiledSimplifier spoiled{SpoiledSimplifier::Spoil::open_the_mesh, {1}, {}, {}};
+    SpoiledSimplifier spoiled{SpoiledSimplifier::Spoil::open_the_mesh, {1}, {}, {}, {}};
     SimplifyStats stats;
     const Result<Mesh> simple = detail::simplify_mesh_with(full, options, &stats, spoiled.simplifier());
     ASSERT_TRUE(simple.ok()) << simple.status().to_string();
@@ -110,7 +115,7 @@ TEST(SimplifyRuns, ARunThatDropsAComponentIsRedone)
     ASSERT_EQ(*euler_characteristic(full), 4);
     SimplifyOptions options;
     options.target_triangles = full.triangles.size() / 4;
-    SpoiledSimplifier spoiled{SpoiledSimplifier::Spoil::keep_negative_x_only, {1}, {}, {}};
+    SpoiledSimplifier spoiled{SpoiledSimplifier::Spoil::keep_negative_x_only, {1}, {}, {}, {}};
     SimplifyStats stats;
     const Result<Mesh> simple = detail::simplify_mesh_with(full, options, &stats, spoiled.simplifier());
     ASSERT_TRUE(simple.ok()) << simple.status().to_string();
@@ -129,7 +134,7 @@ TEST(SimplifyRuns, ARunBeyondTheErrorIsRedoneTighter)
     const Mesh full = sphere_mesh();
     SimplifyOptions options;
     options.max_error = 0.1;
-    SpoiledSimplifier spoiled{SpoiledSimplifier::Spoil::aim_far_too_coarse, {1}, {}, {}};
+    SpoiledSimplifier spoiled{SpoiledSimplifier::Spoil::aim_far_too_coarse, {1}, {}, {}, {}};
     SimplifyStats stats;
     const Result<Mesh> simple = detail::simplify_mesh_with(full, options, &stats, spoiled.simplifier());
     ASSERT_TRUE(simple.ok()) << simple.status().to_string();
@@ -148,6 +153,40 @@ TEST(SimplifyRuns, ARunBeyondTheErrorIsRedoneTighter)
     EXPECT_LT(simple->triangles.size(), full.triangles.size());
 }
 
+// The overshoot that sets the next run is the refused run's whole distance, not the first sample
+// found beyond the limit (a lower bound of it, which lowered the paper-size vein's runs too little).
+TEST(SimplifyRuns, ARefusedRunIsRedoneLowerByItsWholeOvershoot)
+{
+    const Mesh full = sphere_mesh();
+    SimplifyOptions options;
+    options.max_error = 0.1;
+    SpoiledSimplifier spoiled{SpoiledSimplifier::Spoil::aim_too_coarse, {1}, {}, {}, {}};
+    SimplifyStats stats;
+    const Result<Mesh> simple = detail::simplify_mesh_with(full, options, &stats, spoiled.simplifier());
+    ASSERT_TRUE(simple.ok()) << simple.status().to_string();
+    ASSERT_GE(stats.attempts, 2);
+    // Run 1 measured as simplify_mesh measures it: the input's vertices and edge midpoints against
+    // the run, the run sampled at the input's mean edge length against the input.
+    Mesh first;
+    first.origin = full.origin;
+    first.vertices = full.vertices;
+    const std::vector<unsigned int>& run = spoiled.runs[0];
+    for (size_t n = 0; n + 2 < run.size(); n += 3) first.triangles.push_back({run[n], run[n + 1], run[n + 2]});
+    double edge_sum = 0;
+    for (const auto& t : full.triangles)
+        for (size_t k = 0; k < 3; ++k) edge_sum += (full.vertices[t[(k + 1) % 3]] - full.vertices[t[k]]).norm();
+    const double edge = edge_sum / static_cast<double>(3 * full.triangles.size());
+    const double overshoot = std::max(*max_surface_distance(full, first, DistanceOptions{2, 0}),
+                                      *max_surface_distance(first, full, DistanceOptions{2, edge}));
+    const double factor = 0.95 * options.max_error / overshoot;
+    // Within the clamp, where the whole distance and a lower bound of it give different runs.
+    ASSERT_GT(factor, 0.5);
+    ASSERT_LT(factor, 0.9);
+    const float reached = std::min(spoiled.target_errors[0], spoiled.result_errors[0]);
+    EXPECT_FLOAT_EQ(spoiled.target_errors[1], reached * static_cast<float>(factor));
+    EXPECT_LE(stats.measured_error, options.max_error);
+}
+
 // The refused runs of the pipeline's meshes were of this shape (docs/MODEL.md, remeshing):
 // meshoptimizer's run plus a fin. Without the fin it is the run meshoptimizer returns alone,
 // closed and within the error, so it is taken at once, not redone tighter.
@@ -162,7 +201,7 @@ TEST(SimplifyRuns, ARunWithAFinIsTakenWithoutTheFin)
     ASSERT_EQ(plain_stats.attempts, 1);
     EXPECT_EQ(plain_stats.fins_removed, 0u);
 
-    SpoiledSimplifier spoiled{SpoiledSimplifier::Spoil::add_a_fin, {1}, {}, {}};
+    SpoiledSimplifier spoiled{SpoiledSimplifier::Spoil::add_a_fin, {1}, {}, {}, {}};
     SimplifyStats stats;
     const Result<Mesh> simple = detail::simplify_mesh_with(full, options, &stats, spoiled.simplifier());
     ASSERT_TRUE(simple.ok()) << simple.status().to_string();
@@ -180,7 +219,7 @@ TEST(SimplifyRuns, WhenNoRunKeepsTheMeshClosedTheInputComesBack)
     const Mesh full = sphere_mesh();
     SimplifyOptions options;
     options.target_triangles = full.triangles.size() / 2;
-    SpoiledSimplifier spoiled{SpoiledSimplifier::Spoil::open_the_mesh, {}, {}, {}};
+    SpoiledSimplifier spoiled{SpoiledSimplifier::Spoil::open_the_mesh, {}, {}, {}, {}};
     SimplifyStats stats;
     const Result<Mesh> simple = detail::simplify_mesh_with(full, options, &stats, spoiled.simplifier());
     ASSERT_TRUE(simple.ok()) << simple.status().to_string();
