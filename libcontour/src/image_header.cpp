@@ -13,6 +13,8 @@ int32_t read_le32(const uint8_t* p)
     return static_cast<int32_t>(uint32_t{p[0]} | (uint32_t{p[1]} << 8) | (uint32_t{p[2]} << 16) | (uint32_t{p[3]} << 24));
 }
 
+uint32_t read_le16(const uint8_t* p) { return uint32_t{p[0]} | (uint32_t{p[1]} << 8); }
+
 Status truncated(const char* what) { return Status::error(Errc::parse, std::string(what) + " header is truncated"); }
 
 Result<ImageHeader> read_png(std::span<const uint8_t> b)
@@ -25,11 +27,18 @@ Result<ImageHeader> read_png(std::span<const uint8_t> b)
     h.type = ImageFileType::png;
     h.width = read_be32(&b[16]);
     h.height = read_be32(&b[20]);
+    // Deflate packs at most 1032 bytes into one, and a row is at least its
+    // filter byte and one bit a pixel; half of that leaves room for rounding.
+    h.min_encoded_bytes = h.height * (1 + (h.width + 7) / 8) / (2 * 1032);
     // Every PNG ends with an IEND chunk: its absence means the file was cut short.
     static const uint8_t iend[8] = {'I', 'E', 'N', 'D', 0xAE, 0x42, 0x60, 0x82};
     h.complete = b.size() >= 12 && std::equal(iend, iend + 8, b.end() - 8);
     return h;
 }
+
+// SOF9..SOF15 (but DAC): arithmetic coding, which can spend far less than a
+// bit on a block, so no size bound holds.
+bool is_arithmetic_sof(uint8_t marker) { return marker >= 0xC9 && marker != 0xCC; }
 
 bool is_jpeg_sof(uint8_t marker)
 {
@@ -59,6 +68,9 @@ Result<ImageHeader> read_jpeg(std::span<const uint8_t> b)
             h.type = ImageFileType::jpeg;
             h.height = read_be16(&b[at + 5]);
             h.width = read_be16(&b[at + 7]);
+            // Huffman coding spends at least one bit on every 8 x 8 block of the
+            // full-resolution component (its DC code); half of that for margin.
+            if (!is_arithmetic_sof(marker)) h.min_encoded_bytes = ((h.width + 7) / 8) * ((h.height + 7) / 8) / 16;
             // A complete JPEG ends with EOI (FF D9); a camera may pad after it.
             h.complete = false;
             const size_t tail_start = b.size() > 4096 ? b.size() - 4096 : 0;
@@ -86,6 +98,15 @@ Result<ImageHeader> read_bmp(std::span<const uint8_t> b)
     h.height = height < 0 ? -int64_t{height} : height;  // negative: rows stored top-down
     const uint32_t declared_size = static_cast<uint32_t>(read_le32(&b[2]));
     h.complete = declared_size == 0 || b.size() >= declared_size;
+    // Uncompressed rows (BI_RGB, BI_BITFIELDS) are stored whole, padded to 4 bytes;
+    // run-length coding may end the bitmap early, so it has no bound.
+    if (b.size() >= 34) {
+        const uint32_t bits = read_le16(&b[28]);
+        const uint32_t compression = static_cast<uint32_t>(read_le32(&b[30]));
+        constexpr int64_t kSide = int64_t{1} << 24;  // beyond it the size gate refuses the image anyway
+        if ((compression == 0 || compression == 3) && h.width > 0 && h.width < kSide && h.height < kSide)
+            h.min_encoded_bytes = h.height * ((h.width * std::clamp<uint32_t>(bits, 1, 64) + 31) / 32 * 4);
+    }
     return h;
 }
 

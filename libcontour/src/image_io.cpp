@@ -33,6 +33,11 @@ Result<Image> decode_image(std::span<const uint8_t> bytes, int64_t max_pixels)
                                                       std::to_string(header.height) +
                                                       " pixels, more than the limit of " + std::to_string(max_pixels));
     if (!header.complete) return Status::error(Errc::parse, "image data is truncated (the file ends before the image does)");
+    if (static_cast<int64_t>(bytes.size()) < header.min_encoded_bytes)
+        return Status::error(Errc::parse, "image data is truncated or its header forged: " + std::to_string(bytes.size()) +
+                                              " bytes cannot hold " + std::to_string(header.width) + " x " +
+                                              std::to_string(header.height) + " pixels (at least " +
+                                              std::to_string(header.min_encoded_bytes) + " bytes)");
 
     cv::Mat decoded;
     CT_RETURN_IF_ERROR(detail::guard_opencv("decoding image", [&] {

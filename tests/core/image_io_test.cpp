@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <iterator>
 
@@ -75,6 +76,76 @@ TEST(ImageIo, ForgedHugeHeaderIsRefusedBeforeDecoding)
     ASSERT_FALSE(result.ok());
     EXPECT_EQ(result.status().code(), Errc::out_of_memory);
     EXPECT_NE(result.status().message().find("100000 x 100000"), std::string::npos) << result.status().message();
+}
+
+// The encoded bytes of `image` saved with `extension`.
+std::string encoded(const Image& image, const std::string& extension, const char* name)
+{
+    const auto dir = testing::scratch_dir(name);
+    const std::string path = (dir / ("image" + extension)).string();
+    EXPECT_TRUE(save_image(path, image.view()).ok());
+    return read_all(path);
+}
+
+void put_be16(std::string& bytes, size_t at, uint32_t v)
+{
+    bytes[at] = static_cast<char>(v >> 8);
+    bytes[at + 1] = static_cast<char>(v);
+}
+
+Image uniform_image(int width, int height)
+{
+    Image image = Image::allocate(width, height, PixelFormat::gray8).value();
+    std::fill(image.data(), image.data() + static_cast<size_t>(width) * height, uint8_t{140});
+    return image;
+}
+
+TEST(ImageIo, AFileTooShortForTheSizeItsHeaderClaimsIsRefusedBeforeDecoding)
+{
+    // Small, whole files (each with its end marker) whose headers are rewritten to
+    // claim 16384 x 16384 pixels: within the size limit, but the decoder would pad
+    // the missing data out to gigabytes.
+    std::string jpeg = encoded(gradient_image(64, 48), ".jpg", "image_io_short_jpeg");
+    const size_t sof = jpeg.find("\xFF\xC0");
+    ASSERT_NE(sof, std::string::npos);
+    put_be16(jpeg, sof + 5, 16384);
+    put_be16(jpeg, sof + 7, 16384);
+
+    std::string png = encoded(gradient_image(8, 8), ".png", "image_io_short_png");
+    for (size_t field : {16u, 20u}) {
+        put_be16(png, field, 0);
+        put_be16(png, field + 2, 16384);
+    }
+
+    std::string bmp = encoded(gradient_image(8, 8), ".bmp", "image_io_short_bmp");
+    bmp[2] = bmp[3] = bmp[4] = bmp[5] = 0;  // no declared file size to give it away
+    for (size_t field : {18u, 22u}) {
+        bmp[field] = 0;
+        bmp[field + 1] = 0x40;  // 16384, little-endian
+        bmp[field + 2] = bmp[field + 3] = 0;
+    }
+
+    for (const std::string* bytes : {&jpeg, &png, &bmp}) {
+        Result<Image> result = decode_image(as_bytes(*bytes));
+        ASSERT_FALSE(result.ok());
+        EXPECT_EQ(result.status().code(), Errc::parse);
+        EXPECT_NE(result.status().message().find("cannot hold 16384 x 16384 pixels"), std::string::npos)
+            << result.status().message();
+    }
+}
+
+TEST(ImageIo, TheMostCompressibleWholeImagesStillDecode)
+{
+    // One grey level over 2048 x 2048 pixels is as small as these encoders make a
+    // file of that size: the bound on the bytes must stay below it.
+    const Image flat = uniform_image(2048, 2048);
+    for (const char* extension : {".jpg", ".png", ".bmp"}) {
+        const std::string bytes = encoded(flat, extension, "image_io_flat");
+        Result<Image> decoded = decode_image(as_bytes(bytes));
+        ASSERT_TRUE(decoded.ok()) << extension << ": " << decoded.status().to_string();
+        EXPECT_EQ(decoded->width(), 2048);
+        EXPECT_EQ(decoded->height(), 2048);
+    }
 }
 
 TEST(ImageIo, NotAnImageAndMissingFile)
