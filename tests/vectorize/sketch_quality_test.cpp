@@ -22,6 +22,7 @@ namespace contour {
 namespace {
 
 constexpr int kPages = 24;
+constexpr int kPlainRouteEvery = 3;
 
 struct SetScore {
     double found_within = 0, found = 0, true_within = 0, truth = 0;
@@ -116,6 +117,9 @@ TEST(SketchQuality, PrecisionAndRecallWithinTwoPixelsOnAVariedSet)
                     options.jpeg_quality, sketchsim::to_string(s).c_str());
         add(total, s);
         hausdorff_medians.push_back(s.hausdorff_median);
+        // Every third page is enough to place the plain route far below the pipeline:
+        // scoring its tens of thousands of contour pieces is most of this test's time.
+        if (k % kPlainRouteEvery != 0) continue;
         for (const bool flatten_light : {false, true}) {
             const sketchsim::SketchScore p =
                 sketchsim::score_sketch(sketch, plain_route(photo->view(), crop, flatten_light), {});
@@ -134,7 +138,7 @@ TEST(SketchQuality, PrecisionAndRecallWithinTwoPixelsOnAVariedSet)
         total.labels);
     for (const SetScore* p : {&plain, &plain_flattened})
         std::printf(
-            "plain route%s on the same pages: precision %.4f recall %.4f (worst page %.4f / %.4f); lines "
+            "plain route%s on every third page: precision %.4f recall %.4f (worst page %.4f / %.4f); lines "
             "matched %d/%d true, %d/%d found\n",
             p == &plain ? "" : ", light flattened", precision_of(*p), recall_of(*p), p->worst_precision,
             p->worst_recall, p->matched_true, p->true_lines, p->matched_found, p->found_lines);
