@@ -23,13 +23,17 @@ export CCACHE_BASEDIR="$root"
 
 # The tests run under qemu: the core's layers and the C ABI (docs/ARM.md).
 ALL_PREFIXES='core|io|normals|model|mesh|georef|vectorize|synth|pipeline|capi|capture'
-# CI: the numerical heart (normals, model, mesh, the georeferencing fits), the parsers and the ABI,
-# and the programs those tests run (docs/ARM.md: which tests are in and out, and the time of each set).
-CI_PREFIXES='core|io|normals|model|mesh|georef|capi'
-CI_TARGETS='contour_capi capi_smoke core_tests io_tests normals_tests model_tests mesh_tests georef_tests capi_model_tests'
-# The model suites that solve whole bodies (and the shared data) take 0.5-3.5 minutes each under
-# qemu: CI leaves them to the full run.
-CI_EXCLUDED='^model\.(RbfModel|RbfUpdates|Solvers/RbfUpdates|Solvers/RbfModelVariants|Files/OrexData)\.'
+# CI: every core and C ABI prefix but pipeline (docs/ARM.md: which tests are in and out, and the
+# time of each set), and the programs those tests run.
+CI_PREFIXES='core|io|normals|model|mesh|georef|vectorize|capi'
+CI_TARGETS='contour_capi capi_smoke core_tests io_tests normals_tests model_tests mesh_tests georef_tests vectorize_tests capi_model_tests'
+# Left to the full run: the eleven whole-body solves that take 35 s to 1.7 min each under qemu
+# (the dense solver on every update, the big bodies, the shared data's largest loop). The same
+# suites run in CI on the partition of unity and on the smaller bodies.
+CI_EXCLUDED='^model\.(Solvers/RbfUpdates\.[A-Za-z]+/dense'
+CI_EXCLUDED+='|RbfModel\.(TheThreadCountChangesNoValue|MineGridCoordinatesGiveTheSameSurfaceAsTheOrigin'
+CI_EXCLUDED+='|RecoversAnEllipsoidSampledLikeAMine|PartitionOfUnityAgreesWithTheDenseSolution)'
+CI_EXCLUDED+='|Files/OrexData\.ThePartitionOfUnityAgreesWithTheDenseSolution/Heart)( |$)'
 # What qemu-user cannot do here, each with its reason in docs/ARM.md: start
 # another arm64 program (no binfmt_misc), or load the arm64 library into the
 # build machine's Python; the ABI baseline describes the x86-64 library.
