@@ -2,6 +2,7 @@
 // sketch re-solves only part of the implicit function, its result is the one a
 // fresh build gives, and the store records how each version was solved.
 #include "contour/atomic_file.hpp"
+#include "contour/mesh/mesh_distance.hpp"
 #include "demo_sketches.hpp"
 #include "script_runner.hpp"
 
@@ -10,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -60,6 +62,17 @@ Probe probe(const Session& session)
     return p;
 }
 
+contour::Mesh mesh_of(const Scene& scene)
+{
+    contour::Mesh mesh;
+    mesh.origin = Eigen::Vector3d(scene.origin[0], scene.origin[1], scene.origin[2]);
+    for (size_t i = 0; i + 2 < scene.vertices.size(); i += 3)
+        mesh.vertices.emplace_back(scene.vertices[i], scene.vertices[i + 1], scene.vertices[i + 2]);
+    for (size_t i = 0; i + 2 < scene.triangles.size(); i += 3)
+        mesh.triangles.push_back({scene.triangles[i], scene.triangles[i + 1], scene.triangles[i + 2]});
+    return mesh;
+}
+
 }  // namespace
 
 TEST(KeptModel, AnUpdateAfterANewSketchIsIncrementalAndEqualsAFreshBuild)
@@ -73,7 +86,7 @@ TEST(KeptModel, AnUpdateAfterANewSketchIsIncrementalAndEqualsAFreshBuild)
     const std::string project = (dir / "P.db").string();
     HeadlessHooks hooks;
     Probe kept;
-    size_t kept_triangles = 0;
+    contour::Mesh kept_mesh;
     {
         auto session = Session::open(project);
         ASSERT_TRUE(session.ok()) << session.status().to_string();
@@ -84,7 +97,7 @@ TEST(KeptModel, AnUpdateAfterANewSketchIsIncrementalAndEqualsAFreshBuild)
         }
         EXPECT_NE((*session)->message.find("re-solved"), std::string::npos) << (*session)->message;
         kept = probe(**session);
-        kept_triangles = (*session)->scene().triangles.size() / 3;
+        kept_mesh = mesh_of((*session)->scene());
     }
     auto store = ProjectStore::open(project);
     ASSERT_TRUE(store.ok());
@@ -111,10 +124,23 @@ TEST(KeptModel, AnUpdateAfterANewSketchIsIncrementalAndEqualsAFreshBuild)
     (*fresh)->worker().set_settings({2, 0});
     ASSERT_TRUE(run_script_command(**fresh, ScriptCommand{"update", {}, {}, 1}, hooks).ok()) << (*fresh)->message;
     EXPECT_FALSE((*fresh)->worker().stats().incremental);
-    // The same surface: the C ABI promises the field to 1e-6, and two builds of the same project
-    // (fresh or not) were seen to differ by two triangles of 14 388 where remeshing decides at that level.
-    const double fresh_triangles = static_cast<double>((*fresh)->scene().triangles.size() / 3);
-    EXPECT_NEAR(fresh_triangles, static_cast<double>(kept_triangles), 1e-3 * static_cast<double>(kept_triangles));
+    // The same surface: the C ABI promises the field to 1e-6, so both full marching-cubes meshes
+    // agree to about that, and each simplified one stays within the remeshing error of its own
+    // (mesh.Simplify.*): at most twice that error apart. (The triangle counts may differ: whether a
+    // simplification run is kept hinges on its measured error, which the last digits can tip.)
+    ct_model_stats stats = CT_MODEL_STATS_INIT;
+    ASSERT_EQ(ct_model_stats_get((*fresh)->worker().model(), &stats), CT_OK);
+    const ct_model_options defaults = CT_MODEL_OPTIONS_INIT;
+    const double remesh_error = defaults.simplify_error_fraction * stats.cell_size;
+    const contour::Mesh fresh_mesh = mesh_of((*fresh)->scene());
+    ASSERT_FALSE(kept_mesh.empty());
+    ASSERT_FALSE(fresh_mesh.empty());
+    auto apart = contour::hausdorff_distance(kept_mesh, fresh_mesh);
+    ASSERT_TRUE(apart.ok()) << apart.status().to_string();
+    std::printf("kept %zu and fresh %zu triangles, %.4f m apart at most (remeshing error %.4f m)\n",
+                kept_mesh.triangles.size(), fresh_mesh.triangles.size(), apart->max, remesh_error);
+    EXPECT_LE(apart->max, 2 * remesh_error) << kept_mesh.triangles.size() << " and " << fresh_mesh.triangles.size()
+                                            << " triangles, remeshing error " << remesh_error << " m";
     // The probes at the kept model's points, read from the fresh one.
     ASSERT_EQ(kept.values.size(), 7u);
     std::vector<double> values(7);
