@@ -4,6 +4,7 @@ target_sources(contour_core PRIVATE
     src/model/dense_rbf.cpp
     src/model/dense_rbf_moved.cpp
     src/model/growing_cholesky.cpp
+    src/model/hermite_rbf.cpp
     src/model/kd_tree.cpp
     src/model/partition_cells.cpp
     src/model/partition_of_unity.cpp
