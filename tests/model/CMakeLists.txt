@@ -14,5 +14,5 @@ contour_add_gtest(model_tests PREFIX model.
 # The solver tests reach the internal headers of libcontour/src/model.
 target_include_directories(model_tests PRIVATE ${PROJECT_SOURCE_DIR}/libcontour/src/model)
 # The Hermite RBF study (docs/HERMITE.md): its own program, as it needs tools/synth's bodies.
-contour_add_gtest(hermite_tests PREFIX model. SOURCES hermite_rbf_test.cpp LIBS contour_core contour_test_support contour_synth)
+contour_add_gtest(hermite_tests PREFIX model. SOURCES hermite_rbf_test.cpp hermite_comparison_test.cpp LIBS contour_core contour_test_support contour_synth)
 target_include_directories(hermite_tests PRIVATE ${PROJECT_SOURCE_DIR}/libcontour/src/model)
