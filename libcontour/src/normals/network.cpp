@@ -11,7 +11,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numeric>
+#include <span>
 #include <string>
 
 namespace contour::normals {
@@ -180,15 +182,92 @@ struct SplitRequest {
     int32_t node;
 };
 
-// Arc-length position of (segment, t) along a working polyline.
-std::vector<double> cumulative_lengths(const WorkingPolyline& w)
+// Arc-length positions of the vertices of a working polyline (segments + 1
+// of them), into `at`.
+void cumulative_lengths(const WorkingPolyline& w, double* at)
 {
     const auto segments = static_cast<size_t>(w.segment_count());
     const size_t n = w.points.size();
-    std::vector<double> at(segments + 1);
     at[0] = 0.0;
     for (size_t s = 0; s < segments; ++s) at[s + 1] = at[s] + (w.points[s + 1 < n ? s + 1 : 0] - w.points[s]).norm();
-    return at;
+}
+
+// Where each polyline is split: per node and polyline, incidences within a
+// short arc length of each other are one pass of the polyline through the
+// node, and the one nearest the node is kept. The requests come polyline after
+// polyline; polyline l's run from split_end[l] to split_end[l + 1].
+std::vector<SplitRequest> split_requests(const Network& net, const std::vector<Crossing>& crossings,
+                                         const std::vector<int32_t>& node_of, const std::vector<Vec3>& seeds,
+                                         std::vector<size_t>& split_end)
+{
+    struct Incidence {
+        int32_t node, polyline, segment;
+        double t, arc, distance;
+    };
+    // Every polyline's vertex arc lengths in one array, polyline l's from arc_first[l].
+    std::vector<size_t> arc_first(net.polylines.size() + 1, 0);
+    for (size_t l = 0; l < net.polylines.size(); ++l)
+        arc_first[l + 1] = arc_first[l] + static_cast<size_t>(net.polylines[l].segment_count()) + 1;
+    // Every entry is written below: no zeroing first.
+    const auto arcs = std::make_unique_for_overwrite<double[]>(arc_first.back());
+    for (size_t l = 0; l < net.polylines.size(); ++l) cumulative_lengths(net.polylines[l], arcs.get() + arc_first[l]);
+    std::vector<Incidence> incidences;
+    incidences.reserve(2 * crossings.size());
+    for (size_t c = 0; c < crossings.size(); ++c) {
+        const Crossing& x = crossings[c];
+        for (int side = 0; side < 2; ++side) {
+            const SegmentRef ref = side == 0 ? x.a : x.b;
+            const double t = side == 0 ? x.sa : x.sb;
+            const WorkingPolyline& w = net.polylines[static_cast<size_t>(ref.polyline)];
+            const double* arc = arcs.get() + arc_first[static_cast<size_t>(ref.polyline)];
+            const double at = arc[static_cast<size_t>(ref.segment)] +
+                              t * (arc[static_cast<size_t>(ref.segment) + 1] - arc[static_cast<size_t>(ref.segment)]);
+            const Vec3 p = w.segment_start(ref.segment) + t * (w.segment_end(ref.segment) - w.segment_start(ref.segment));
+            incidences.push_back({node_of[c], ref.polyline, ref.segment, t, at, (p - seeds[static_cast<size_t>(node_of[c])]).norm()});
+        }
+    }
+    {
+        // By (polyline, node) in linear time, then by arc within each of those
+        // (a polyline passes a node once or twice: tiny runs). A polyline's
+        // split requests then come together, in node order.
+        const auto node_count = static_cast<uint64_t>(seeds.size());
+        std::vector<std::pair<uint64_t, int32_t>> order(incidences.size());
+        for (size_t i = 0; i < incidences.size(); ++i)
+            order[i] = {static_cast<uint64_t>(incidences[i].polyline) * node_count + static_cast<uint64_t>(incidences[i].node),
+                        static_cast<int32_t>(i)};
+        radix_sort_by_key(order, std::max<uint64_t>(1, node_count * net.polylines.size()));
+        std::vector<Incidence> sorted;
+        sorted.reserve(incidences.size());
+        for (const auto& entry : order) sorted.push_back(incidences[static_cast<size_t>(entry.second)]);
+        for (size_t i = 0; i < sorted.size();) {
+            size_t j = i + 1;
+            while (j < sorted.size() && sorted[j].node == sorted[i].node && sorted[j].polyline == sorted[i].polyline) ++j;
+            if (j - i > 1)
+                std::sort(sorted.begin() + static_cast<std::ptrdiff_t>(i), sorted.begin() + static_cast<std::ptrdiff_t>(j),
+                          [](const Incidence& x, const Incidence& y) { return x.arc < y.arc; });
+            i = j;
+        }
+        incidences = std::move(sorted);
+    }
+    std::vector<SplitRequest> splits;
+    splits.reserve(incidences.size());
+    split_end.assign(net.polylines.size() + 1, 0);
+    for (size_t i = 0; i < incidences.size();) {
+        size_t best = i;
+        size_t j = i + 1;
+        while (j < incidences.size() && incidences[j].node == incidences[i].node &&
+               incidences[j].polyline == incidences[i].polyline &&
+               incidences[j].arc - incidences[j - 1].arc <= 2.0 * net.tolerance) {
+            if (incidences[j].distance < incidences[best].distance) best = j;
+            ++j;
+        }
+        const Incidence& keep = incidences[best];
+        splits.push_back({keep.segment, keep.t, keep.node});
+        split_end[static_cast<size_t>(keep.polyline) + 1] = splits.size();
+        i = j;
+    }
+    for (size_t l = 1; l < split_end.size(); ++l) split_end[l] = std::max(split_end[l], split_end[l - 1]);
+    return splits;
 }
 
 // Greedy leader clustering: a crossing joins the nearest node seed within the
@@ -225,7 +304,7 @@ struct SplitScratch {
 // Inserts the split vertices and records which vertex carries which node. A
 // split within `snap` of a vertex is put on that vertex instead (the first
 // request for a vertex wins).
-void insert_splits(WorkingPolyline& w, const std::vector<SplitRequest>& requests, double snap, SplitScratch& scratch)
+void insert_splits(WorkingPolyline& w, std::span<const SplitRequest> requests, double snap, SplitScratch& scratch)
 {
     const int32_t segments = w.segment_count();
     const auto n = static_cast<int32_t>(w.points.size());
@@ -500,70 +579,8 @@ Result<Network> build_network(const std::vector<Polyline3>& polylines, const Net
     std::vector<Vec3> seeds;
     const std::vector<int32_t> node_of = cluster_crossings(crossings, net.tolerance, seeds);
 
-    // Per node and polyline, incidences within a short arc length of each other
-    // are one pass of the polyline through the node: keep the one nearest the node.
-    struct Incidence {
-        int32_t node, polyline, segment;
-        double t, arc, distance;
-    };
-    std::vector<std::vector<double>> arcs(net.polylines.size());
-    for (size_t l = 0; l < net.polylines.size(); ++l) arcs[l] = cumulative_lengths(net.polylines[l]);
-    std::vector<Incidence> incidences;
-    incidences.reserve(2 * crossings.size());
-    for (size_t c = 0; c < crossings.size(); ++c) {
-        const Crossing& x = crossings[c];
-        for (int side = 0; side < 2; ++side) {
-            const SegmentRef ref = side == 0 ? x.a : x.b;
-            const double t = side == 0 ? x.sa : x.sb;
-            const WorkingPolyline& w = net.polylines[static_cast<size_t>(ref.polyline)];
-            const std::vector<double>& arc = arcs[static_cast<size_t>(ref.polyline)];
-            const double at = arc[static_cast<size_t>(ref.segment)] +
-                              t * (arc[static_cast<size_t>(ref.segment) + 1] - arc[static_cast<size_t>(ref.segment)]);
-            const Vec3 p = w.segment_start(ref.segment) + t * (w.segment_end(ref.segment) - w.segment_start(ref.segment));
-            incidences.push_back({node_of[c], ref.polyline, ref.segment, t, at, (p - seeds[static_cast<size_t>(node_of[c])]).norm()});
-        }
-    }
-    {
-        // By (node, polyline) in linear time, then by arc within each of those
-        // (a polyline passes a node once or twice: tiny runs).
-        const auto lines = static_cast<uint64_t>(net.polylines.size());
-        std::vector<std::pair<uint64_t, int32_t>> order(incidences.size());
-        for (size_t i = 0; i < incidences.size(); ++i)
-            order[i] = {static_cast<uint64_t>(incidences[i].node) * lines + static_cast<uint64_t>(incidences[i].polyline),
-                        static_cast<int32_t>(i)};
-        radix_sort_by_key(order, std::max<uint64_t>(1, seeds.size() * lines));
-        std::vector<Incidence> sorted;
-        sorted.reserve(incidences.size());
-        for (const auto& entry : order) sorted.push_back(incidences[static_cast<size_t>(entry.second)]);
-        for (size_t i = 0; i < sorted.size();) {
-            size_t j = i + 1;
-            while (j < sorted.size() && sorted[j].node == sorted[i].node && sorted[j].polyline == sorted[i].polyline) ++j;
-            if (j - i > 1)
-                std::sort(sorted.begin() + static_cast<std::ptrdiff_t>(i), sorted.begin() + static_cast<std::ptrdiff_t>(j),
-                          [](const Incidence& x, const Incidence& y) { return x.arc < y.arc; });
-            i = j;
-        }
-        incidences = std::move(sorted);
-    }
-    std::vector<std::vector<SplitRequest>> splits(net.polylines.size());
-    {
-        std::vector<int32_t> per_polyline(net.polylines.size(), 0);
-        for (const Incidence& x : incidences) ++per_polyline[static_cast<size_t>(x.polyline)];
-        for (size_t l = 0; l < splits.size(); ++l) splits[l].reserve(static_cast<size_t>(per_polyline[l]));
-    }
-    for (size_t i = 0; i < incidences.size();) {
-        size_t best = i;
-        size_t j = i + 1;
-        while (j < incidences.size() && incidences[j].node == incidences[i].node &&
-               incidences[j].polyline == incidences[i].polyline &&
-               incidences[j].arc - incidences[j - 1].arc <= 2.0 * net.tolerance) {
-            if (incidences[j].distance < incidences[best].distance) best = j;
-            ++j;
-        }
-        const Incidence& keep = incidences[best];
-        splits[static_cast<size_t>(keep.polyline)].push_back({keep.segment, keep.t, keep.node});
-        i = j;
-    }
+    std::vector<size_t> split_end;
+    const std::vector<SplitRequest> splits = split_requests(net, crossings, node_of, seeds, split_end);
 
     // Nodes are numbered by seed; a seed whose incidences all collapsed onto
     // one polyline pass would be a node of degree < 2 and is dropped below.
@@ -573,14 +590,14 @@ Result<Network> build_network(const std::vector<Polyline3>& polylines, const Net
     SplitScratch scratch;
     for (size_t l = 0; l < net.polylines.size(); ++l) {
         WorkingPolyline& w = net.polylines[l];
-        if (splits[l].empty()) {
+        if (split_end[l + 1] == split_end[l]) {
             w.node_of_vertex.assign(w.points.size(), -1);
             continue;
         }
-        insert_splits(w, splits[l], snap, scratch);
+        insert_splits(w, {splits.data() + split_end[l], split_end[l + 1] - split_end[l]}, snap, scratch);
     }
     for (WorkingPolyline& w : net.polylines) measure_segments(w);
-    split_into_pieces(net, incidences.size());
+    split_into_pieces(net, 2 * crossings.size());  // two incidences a crossing
     label_components(net);
     return net;
 }
