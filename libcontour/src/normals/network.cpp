@@ -31,10 +31,19 @@ inline bool within_coordinate_limits(const Vec3& p)
     return (x & y & z) != 0;
 }
 
+// What the pass of clean_polyline learns on its way, so that no later step
+// passes over the points again for it.
+struct CleanPass {
+    Vec3 input_sum = Vec3::Zero();  // every input point relative to the origin, added on in order
+    Vec3 kept_sum = Vec3::Zero();   // the working points, in order
+    bool any_long = false;          // a working segment longer than the limit
+};
+
 // Drops repeated vertices (and a repeated closing vertex), keeping the map
 // from input vertices and segments to the working ones. Points are taken
-// relative to `origin`.
-Result<WorkingPolyline> clean_polyline(const Polyline3& line, const Vec3& origin, double duplicate_distance)
+// relative to `origin`. `pass.input_sum` goes on from where it is.
+Result<WorkingPolyline> clean_polyline(const Polyline3& line, const Vec3& origin, double duplicate_distance,
+                                       double max_length, CleanPass& pass)
 {
     WorkingPolyline w;
     w.id = line.id;
@@ -48,16 +57,29 @@ Result<WorkingPolyline> clean_polyline(const Polyline3& line, const Vec3& origin
     w.points.reserve(line.points.size());
     w.segment_original.reserve(line.points.size());
     const double duplicate_squared = duplicate_distance * duplicate_distance;
+    const double max_squared = max_length * max_length;
+    // The last kept segment is told apart: a repeated closing vertex drops it.
+    bool long_before_last = false;
+    bool last_long = false;
+    Vec3 sum_before_last = pass.kept_sum;
     for (size_t i = 0; i < line.points.size(); ++i) {
         const Vec3 p = line.points[i] - origin;
-        if (!w.points.empty() && (p - w.points.back()).squaredNorm() <= duplicate_squared) {
-            w.vertex_of_input[i] = static_cast<int32_t>(w.points.size()) - 1;
-            continue;
+        pass.input_sum += p;
+        if (!w.points.empty()) {
+            const double squared = (p - w.points.back()).squaredNorm();
+            if (squared <= duplicate_squared) {
+                w.vertex_of_input[i] = static_cast<int32_t>(w.points.size()) - 1;
+                continue;
+            }
+            long_before_last = long_before_last || last_long;
+            last_long = squared > max_squared;
+            // The working segment reaching this vertex lies on input segment i - 1.
+            w.segment_original.push_back(static_cast<int32_t>(i) - 1);
         }
-        // The working segment reaching this vertex lies on input segment i - 1.
-        if (!w.points.empty()) w.segment_original.push_back(static_cast<int32_t>(i) - 1);
         w.vertex_of_input[i] = static_cast<int32_t>(w.points.size());
         w.points.push_back(p);
+        sum_before_last = pass.kept_sum;
+        pass.kept_sum += p;
     }
     // The closing segment of a closed polyline is input segment n - 1, unless
     // the input repeated its first vertex at the end: then that repeat is
@@ -70,7 +92,11 @@ Result<WorkingPolyline> clean_polyline(const Polyline3& line, const Vec3& origin
         w.points.pop_back();
         closing_segment = w.segment_original.back();
         w.segment_original.pop_back();
+        pass.kept_sum = sum_before_last;
+        last_long = false;
     }
+    pass.any_long = long_before_last || last_long ||
+                    (w.closed && w.points.size() > 1 && (w.points.front() - w.points.back()).squaredNorm() > max_squared);
     if (w.points.size() < 2 || (w.closed && w.points.size() < 3))
         return Status::error(Errc::degenerate, where(line) + " has fewer distinct vertices than a " +
                                                    (w.closed ? "closed polyline needs (3)" : "polyline needs (2)"));
@@ -78,11 +104,10 @@ Result<WorkingPolyline> clean_polyline(const Polyline3& line, const Vec3& origin
     return w;
 }
 
-void fit_plane(WorkingPolyline& w)
+// `sum`: of the points, in order.
+void fit_plane(WorkingPolyline& w, const Vec3& sum)
 {
-    Vec3 mean = Vec3::Zero();
-    for (const Vec3& p : w.points) mean += p;
-    mean /= static_cast<double>(w.points.size());
+    const Vec3 mean = sum / static_cast<double>(w.points.size());
     const Eigen::Matrix3d cov = scatter_about(w.points, mean);
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
     solver.computeDirect(cov);
@@ -93,14 +118,9 @@ void fit_plane(WorkingPolyline& w)
     w.planar = values(1) > 1e-6 * values(2) && values(0) <= 1e-4 * values(1);
 }
 
-void subdivide_long_segments(WorkingPolyline& w, double max_length)
+// `any_long`: whether a segment is longer than max_length (CleanPass::any_long).
+void subdivide_long_segments(WorkingPolyline& w, double max_length, bool any_long)
 {
-    bool any_long = false;
-    const double max_squared = max_length * max_length;
-    const size_t count = w.points.size();
-    const auto checked = static_cast<size_t>(w.segment_count());
-    for (size_t s = 0; s < checked && !any_long; ++s)
-        any_long = (w.points[s + 1 < count ? s + 1 : 0] - w.points[s]).squaredNorm() > max_squared;
     if (!any_long) return;  // the usual case for digitised sections: nothing to copy
     std::vector<Vec3> points;
     std::vector<int32_t> origin;
@@ -565,15 +585,16 @@ Result<Network> build_network(const std::vector<Polyline3>& polylines, const Net
 
     size_t vertex_count = 0;
     net.polylines.reserve(polylines.size());
+    CleanPass pass;
     for (const Polyline3& line : polylines) {
-        CT_ASSIGN_OR_RETURN(WorkingPolyline w, clean_polyline(line, net.origin, duplicate_distance));
-        fit_plane(w);
-        subdivide_long_segments(w, max_length);
-        for (const Vec3& p : line.points) net.centroid += p - net.origin;
+        pass.kept_sum = Vec3::Zero();
+        CT_ASSIGN_OR_RETURN(WorkingPolyline w, clean_polyline(line, net.origin, duplicate_distance, max_length, pass));
+        fit_plane(w, pass.kept_sum);
+        subdivide_long_segments(w, max_length, pass.any_long);
         vertex_count += line.points.size();
         net.polylines.push_back(std::move(w));
     }
-    net.centroid /= static_cast<double>(vertex_count);
+    net.centroid = pass.input_sum / static_cast<double>(vertex_count);
 
     const std::vector<Crossing> crossings = find_crossings(net.polylines, net.tolerance);
     std::vector<Vec3> seeds;

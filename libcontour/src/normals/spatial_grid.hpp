@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace contour::normals {
@@ -87,7 +88,7 @@ public:
         size_t capacity = 16;
         shift_ = 60;
         while (capacity < 4 * expected) capacity *= 2, --shift_;
-        keys_.assign(capacity, 0);
+        keys_ = std::make_unique_for_overwrite<uint64_t[]>(capacity);  // read only where heads_ >= 0
         heads_.assign(capacity, -1);
         entries_.reserve(4 * expected);
     }
@@ -102,7 +103,7 @@ public:
         for (int32_t x = lo.x; x <= hi.x; ++x)
             for (int32_t y = lo.y; y <= hi.y; ++y)
                 for (int32_t z = lo.z; z <= hi.z; ++z) {
-                    if (2 * (used_ + 1) > keys_.size()) grow();
+                    if (2 * (used_ + 1) > heads_.size()) grow();
                     const size_t slot = slot_of(key({x, y, z}));
                     if (heads_[slot] < 0) ++used_;
                     entries_.push_back({index, heads_[slot]});
@@ -139,7 +140,7 @@ private:
     // low ones would ignore x, filed at bit 42, and chain cells along x).
     size_t slot_of(uint64_t k) const
     {
-        const size_t mask = keys_.size() - 1;
+        const size_t mask = heads_.size() - 1;
         size_t slot = static_cast<size_t>((k * 0x9E3779B97F4A7C15ULL) >> shift_);
         while (heads_[slot] >= 0 && keys_[slot] != k) slot = (slot + 1) & mask;
         return slot;
@@ -153,12 +154,12 @@ private:
     }
     void grow()
     {
-        std::vector<uint64_t> keys(keys_.size() * 2, 0);
-        std::vector<int32_t> heads(keys_.size() * 2, -1);
+        std::unique_ptr<uint64_t[]> keys = std::make_unique_for_overwrite<uint64_t[]>(heads_.size() * 2);
+        std::vector<int32_t> heads(heads_.size() * 2, -1);
         --shift_;
         keys.swap(keys_);
         heads.swap(heads_);
-        for (size_t s = 0; s < keys.size(); ++s) {
+        for (size_t s = 0; s < heads.size(); ++s) {
             if (heads[s] < 0) continue;
             const size_t slot = slot_of(keys[s]);
             heads_[slot] = heads[s];
@@ -172,7 +173,7 @@ private:
     double radius_;
     double inverse_cell_;
     int shift_ = 60;  // 64 - log2(slots)
-    std::vector<uint64_t> keys_;
+    std::unique_ptr<uint64_t[]> keys_;  // per slot: its cell's key, where heads_ is not -1
     std::vector<int32_t> heads_;  // per slot: the newest entry of its cell, -1 for an empty slot
     std::vector<Entry> entries_;
     size_t used_ = 0;
