@@ -345,8 +345,6 @@ void orient_component(EstimatorState& s, int32_t component)
 {
     ComponentState& c = s.components[static_cast<size_t>(component)];
     const std::vector<int32_t>& variables = c.variables;
-    s.outcome.frustrated.clear();
-    s.outcome.tree.clear();
     if (s.improved) {
         orient_by_confidence(variables, c.sorted, s.parent, s.parity, s.outcome);
     } else {
@@ -662,7 +660,6 @@ Result<NormalEstimator> NormalEstimator::build(const std::vector<Polyline3>& pol
     s.piece_changed.assign(s.net.pieces.size(), 0);
     s.parity.assign(variables, 1);
     s.outcome.sign.assign(variables, 1);
-    s.outcome.set_of.assign(variables, 0);
     s.polyline_dirty.assign(lines, 1);
     s.result.vertex_normals.resize(lines);
     s.result.segment_normals.resize(lines);

@@ -43,21 +43,17 @@ void orient_by_confidence(const std::vector<int32_t>& variables, const std::vect
         int8_t sb = 1;
         const int32_t ra = find(parent, parity, rel.a, sa);
         const int32_t rb = find(parent, parity, rel.b, sb);
-        if (ra == rb) {
-            if (sa * sb != rel.sign) out.frustrated.push_back(static_cast<int32_t>(r));
-            continue;
-        }
+        if (ra == rb) continue;  // a cycle: the stronger relations decided
         // Attach the higher root under the lower one: deterministic, and the
         // root of a tree is its lowest variable.
         const int32_t low = std::min(ra, rb);
         const int32_t high = std::max(ra, rb);
         parent[static_cast<size_t>(high)] = low;
         parity[static_cast<size_t>(high)] = static_cast<int8_t>(sa * sb * rel.sign);
-        out.tree.push_back(static_cast<int32_t>(r));
     }
     for (int32_t v : variables) {
         int8_t s = 1;
-        out.set_of[static_cast<size_t>(v)] = find(parent, parity, v, s);
+        find(parent, parity, v, s);
         out.sign[static_cast<size_t>(v)] = s;
     }
 }
@@ -78,7 +74,6 @@ void orient_breadth_first(const std::vector<int32_t>& variables, const std::vect
         if (seen[static_cast<size_t>(start)]) continue;
         seen[static_cast<size_t>(start)] = 1;
         out.sign[static_cast<size_t>(start)] = 1;
-        out.set_of[static_cast<size_t>(start)] = start;
         std::deque<int32_t> queue{start};
         while (!queue.empty()) {
             const int32_t v = queue.front();
@@ -89,14 +84,9 @@ void orient_breadth_first(const std::vector<int32_t>& variables, const std::vect
                 const Relation& rel = relations[static_cast<size_t>(r)];
                 const int32_t other = rel.a == v ? rel.b : rel.a;
                 const auto expected = static_cast<int8_t>(out.sign[static_cast<size_t>(v)] * rel.sign);
-                if (seen[static_cast<size_t>(other)]) {
-                    if (out.sign[static_cast<size_t>(other)] != expected) out.frustrated.push_back(r);
-                    continue;
-                }
+                if (seen[static_cast<size_t>(other)]) continue;  // first reach decides
                 seen[static_cast<size_t>(other)] = 1;
                 out.sign[static_cast<size_t>(other)] = expected;
-                out.set_of[static_cast<size_t>(other)] = start;
-                out.tree.push_back(r);
                 queue.push_back(other);
             }
         }

@@ -39,11 +39,10 @@ inline bool stronger(const Relation& x, const Relation& y)
     return x.order < y.order;
 }
 
+// The relations the final signs contradict are found afterwards, against the
+// signs as the global rule and the weak clusters leave them (find_frustrated).
 struct OrientationOutcome {
-    std::vector<int8_t> sign;           // per variable (only those of the component are written)
-    std::vector<int32_t> set_of;        // per variable: the root of its tree
-    std::vector<int32_t> frustrated;    // indices (into the relation list) that disagree with the tree
-    std::vector<int32_t> tree;          // indices of the relations the tree is made of
+    std::vector<int8_t> sign;  // per variable (only those of the component are written)
 };
 
 // Kruskal with signed union-find over `variables` (indices into the global
