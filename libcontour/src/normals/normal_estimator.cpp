@@ -437,6 +437,9 @@ void build_everything(EstimatorState& s)
     for (int32_t c = 0; c < static_cast<int32_t>(s.components.size()); ++c) {
         ComponentState& comp = s.components[static_cast<size_t>(c)];
         comp.sorted.clear();
+        size_t relations = 0;
+        for (int32_t piece : comp.pieces) relations += s.piece_relations.size(static_cast<size_t>(piece));
+        comp.sorted.reserve(relations);
         for (int32_t piece : comp.pieces)
             comp.sorted.insert(comp.sorted.end(), s.piece_relations[static_cast<size_t>(piece)].begin(),
                                s.piece_relations[static_cast<size_t>(piece)].end());
@@ -621,8 +624,14 @@ Result<NormalEstimator> NormalEstimator::build(const std::vector<Polyline3>& pol
     {
         // Sized first: a component's lists would otherwise grow by doubling.
         std::vector<int32_t> pieces_of(s.components.size(), 0);
+        std::vector<int32_t> nodes_of(s.components.size(), 0);
         for (int32_t c : s.net.component_of_piece) ++pieces_of[static_cast<size_t>(c)];
-        for (size_t c = 0; c < s.components.size(); ++c) s.components[c].pieces.reserve(static_cast<size_t>(pieces_of[c]));
+        for (const Node& node : s.net.nodes)
+            if (!node.ends.empty()) ++nodes_of[static_cast<size_t>(s.net.component_of_piece[static_cast<size_t>(node.ends.front().piece)])];
+        for (size_t c = 0; c < s.components.size(); ++c) {
+            s.components[c].pieces.reserve(static_cast<size_t>(pieces_of[c]));
+            s.components[c].nodes.reserve(static_cast<size_t>(nodes_of[c]));
+        }
     }
     for (int32_t p = 0; p < static_cast<int32_t>(s.net.pieces.size()); ++p) {
         ComponentState& c = s.components[static_cast<size_t>(s.net.component_of_piece[static_cast<size_t>(p)])];
