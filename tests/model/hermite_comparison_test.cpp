@@ -29,7 +29,7 @@ struct Row {
     Quality quality;
 };
 
-class HermiteBodies : public ::testing::TestWithParam<const char*> {
+class SynthBodyComparison : public ::testing::TestWithParam<const char*> {
 protected:
     void SetUp() override
     {
@@ -72,29 +72,51 @@ protected:
 
     // About `points` on-surface points for Hermite; the off-surface method on the same points,
     // then on the spacing that gives it as many unknowns (3 N' = 4 N, to a few points).
-    std::vector<Row> compare(const std::vector<std::vector<Vec3>>& normals, size_t points) const
+    // With the same points unless same_points is false (then only Hermite and the off-surface method
+    // at equal unknowns).
+    std::vector<Row> compare(const std::vector<std::vector<Vec3>>& normals, size_t points, bool same_points = true) const
     {
-        double length = 0;
-        for (const Polyline3& line : lines_)
-            for (size_t i = 1; i < line.points.size(); ++i) length += (line.points[i] - line.points[i - 1]).norm();
-        const OrientedPoints data = closest_count(normals, length / static_cast<double>(points), points);
-        const OrientedPoints denser = closest_count(normals, 0.75 * length / static_cast<double>(points),
-                                                    4 * data.size() / 3);
+        const OrientedPoints data = sample(normals, points);
+        const OrientedPoints denser = sample(normals, 4 * data.size() / 3);
         const double eps = truth_.diagonal / 600.0;  // the model's offset_fraction
         std::vector<Row> rows;
         rows.push_back({"hermite", data.size(), fit_hermite(data), {}});
-        rows.push_back({"off-surface, same points", data.size(), fit_off_surface(data, eps), {}});
+        if (same_points) rows.push_back({"off-surface, same points", data.size(), fit_off_surface(data, eps), {}});
         rows.push_back({"off-surface, same unknowns", denser.size(), fit_off_surface(denser, eps), {}});
         for (Row& row : rows) {
+            EXPECT_TRUE(row.fit.status.ok()) << row.method << ": " << row.fit.status.to_string();
+            if (row.fit.field) row.quality = measure(*row.fit.field, truth_);
+            EXPECT_TRUE(row.quality.ok) << row.method;
+        }
+        return rows;
+    }
+
+    // The off-surface method on the points of compare(normals, points) with other eps: is the
+    // model's eps (1/600 of the diagonal) what holds it back?
+    std::vector<Row> eps_sweep(const std::vector<std::vector<Vec3>>& normals, size_t points) const
+    {
+        const OrientedPoints data = sample(normals, points);
+        std::vector<Row> rows;
+        const std::pair<const char*, double> variants[] = {{"off-surface, eps 1/150", 150},
+                                                            {"off-surface, eps 1/300", 300},
+                                                            {"off-surface, eps 1/1200", 1200},
+                                                            {"off-surface, eps 1/2400", 2400}};
+        for (const auto& [name, divisor] : variants) {
+            rows.push_back({name, data.size(), fit_off_surface(data, truth_.diagonal / divisor), {}});
+            Row& row = rows.back();
             EXPECT_TRUE(row.fit.status.ok()) << row.method << ": " << row.fit.status.to_string();
             if (row.fit.field) row.quality = measure(*row.fit.field, truth_);
         }
         return rows;
     }
 
-    // Resamples at a spacing tuned (from `spacing`) until about `target` points come out.
-    OrientedPoints closest_count(const std::vector<std::vector<Vec3>>& normals, double spacing, size_t target) const
+    // Resamples at a spacing tuned until about `target` points come out.
+    OrientedPoints sample(const std::vector<std::vector<Vec3>>& normals, size_t target) const
     {
+        double length = 0;
+        for (const Polyline3& line : lines_)
+            for (size_t i = 1; i < line.points.size(); ++i) length += (line.points[i] - line.points[i - 1]).norm();
+        double spacing = length / static_cast<double>(target);
         OrientedPoints best = resample(lines_, normals, spacing);
         for (int i = 0; i < 6 && best.size() != target; ++i) {
             spacing *= std::sqrt(static_cast<double>(best.size()) / static_cast<double>(target));
@@ -121,7 +143,7 @@ protected:
 
 // The study: every body, true and estimated normals, two sizes. Run by hand:
 //   hermite_tests --gtest_also_run_disabled_tests --gtest_filter='*HermiteStudy*'
-class HermiteStudy : public HermiteBodies {};
+class HermiteStudy : public SynthBodyComparison {};
 
 TEST_P(HermiteStudy, DISABLED_PrintsTheComparison)
 {
@@ -129,6 +151,37 @@ TEST_P(HermiteStudy, DISABLED_PrintsTheComparison)
         print(compare(true_normals_, points), "true");
         print(compare(estimated_normals(), points), "estimated");
     }
+    print(eps_sweep(true_normals_, 500), "true");
+}
+
+// What the study found, checked on the two lenses (about 500 points, 2 000 unknowns each way):
+// on true normals Hermite comes much closer to the true surface than the off-surface method at
+// equal unknowns (Hausdorff 0.25 against 0.73 % on the ellipsoidal lens, 0.22 against 1.26 % on
+// the bent lens); on estimated normals that advantage is gone (1.30 against 0.97 %, 1.36 against
+// 1.43 %): Hermite imposes the normal's direction, the off-surface points only its side.
+class HermiteVersusOffSurface : public SynthBodyComparison {};
+
+TEST_P(HermiteVersusOffSurface, HermiteIsCloserOnTrueNormalsOnlyAndBothMeetTheBar)
+{
+    const std::vector<Row> exact = compare(true_normals_, 500, false);
+    print(exact, "true");
+    const std::vector<Row> estimated = compare(estimated_normals(), 500, false);
+    print(estimated, "estimated");
+    for (const std::vector<Row>* rows : {&exact, &estimated})
+        for (const Row& row : *rows) {
+            // The bar, and no spurious sheet or hole where the data reach.
+            EXPECT_LE(row.quality.rms_percent, 0.5) << row.method;
+            EXPECT_LE(row.quality.hausdorff_percent, 2.0) << row.method;
+            EXPECT_EQ(row.quality.wrong_sign_inside, 0.0) << row.method;
+            const double unknowns = static_cast<double>(exact[0].fit.unknowns);
+            EXPECT_NEAR(static_cast<double>(row.fit.unknowns), unknowns, 0.02 * unknowns) << row.method;
+        }
+    ASSERT_EQ(exact.size(), 2u);
+    EXPECT_LE(exact[0].quality.hausdorff_percent, 0.6 * exact[1].quality.hausdorff_percent);
+    EXPECT_LE(exact[0].quality.rms_percent, 0.6 * exact[1].quality.rms_percent);
+    EXPECT_GE(estimated[0].quality.hausdorff_percent, 0.8 * estimated[1].quality.hausdorff_percent);
+    // Hermite's system is the better conditioned: no pairs of points 2 eps apart.
+    EXPECT_GT(exact[0].fit.rcond, 10 * exact[1].fit.rcond);
 }
 
 std::string body_name(const ::testing::TestParamInfo<const char*>& param)
@@ -136,10 +189,11 @@ std::string body_name(const ::testing::TestParamInfo<const char*>& param)
     return param.param;
 }
 
-INSTANTIATE_TEST_SUITE_P(Bodies, HermiteStudy,
+INSTANTIATE_TEST_SUITE_P(HermiteBodies, HermiteStudy,
                          ::testing::Values("ellipsoidal_lens", "folded_vein", "merged_lenses", "thin_steep_tabular",
                                            "bent_lens"),
                          body_name);
+INSTANTIATE_TEST_SUITE_P(HermiteLenses, HermiteVersusOffSurface, ::testing::Values("ellipsoidal_lens", "bent_lens"), body_name);
 
 }  // namespace
 }  // namespace contour
