@@ -54,8 +54,11 @@ Result<WorkingPolyline> clean_polyline(const Polyline3& line, const Vec3& origin
                                                          " vertex; at least two are needed");
     // Finiteness is checked once for all polylines by build_network.
     w.vertex_of_input.resize(line.points.size());
-    w.points.reserve(line.points.size());
-    w.segment_original.reserve(line.points.size());
+    // Room for the vertices that splits at crossings insert in place (a
+    // section meets a few others, each once or twice).
+    const size_t room = line.points.size() + line.points.size() / 4 + 8;
+    w.points.reserve(room);
+    w.segment_original.reserve(room);
     const double duplicate_squared = duplicate_distance * duplicate_distance;
     const double max_squared = max_length * max_length;
     // The last kept segment is told apart: a repeated closing vertex drops it.
@@ -317,8 +320,6 @@ struct SplitScratch {
     std::vector<SplitRequest> interior;
     std::vector<std::pair<int32_t, int32_t>> on_vertex;  // (vertex, node)
     std::vector<int32_t> moved;
-    std::vector<Vec3> points;
-    std::vector<int32_t> original;
 };
 
 // Inserts the split vertices and records which vertex carries which node. A
@@ -351,33 +352,32 @@ void insert_splits(WorkingPolyline& w, std::span<const SplitRequest> requests, d
         }
         return;
     }
-    // Forward into the scratch arrays, which then trade places with the
-    // polyline's (the old buffers serve the next polyline).
+    // In place, from the back: a vertex only moves up, so each is read (and
+    // kept for the segment before it) before its old slot is written.
     std::vector<int32_t>& moved = scratch.moved;  // per old vertex: its new index
-    std::vector<Vec3>& points = scratch.points;
-    std::vector<int32_t>& original = scratch.original;
     moved.resize(static_cast<size_t>(n));
-    points.clear();
-    points.reserve(static_cast<size_t>(n) + extra);
-    original.clear();
-    original.reserve(static_cast<size_t>(segments) + extra);
-    size_t next = 0;
-    for (int32_t v = 0; v < n; ++v) {
-        moved[static_cast<size_t>(v)] = static_cast<int32_t>(points.size());
+    w.points.resize(static_cast<size_t>(n) + extra);
+    w.segment_original.resize(static_cast<size_t>(segments) + extra);
+    size_t filled = static_cast<size_t>(n) + extra;  // the last slot filled
+    size_t next = extra;                           // interior[0, next): on the segments before v
+    Vec3 end = w.points[0];                        // of segment v: vertex v + 1, or the first
+    for (int32_t v = n - 1; v >= 0; --v) {
         const Vec3 start = w.points[static_cast<size_t>(v)];
-        points.push_back(start);
-        if (v >= segments) continue;
-        const int32_t from = w.segment_original[static_cast<size_t>(v)];
-        original.push_back(from);
-        const Vec3 end = w.points[v + 1 < n ? static_cast<size_t>(v) + 1 : 0];
-        for (; next < extra && interior[next].segment == v; ++next) {
-            w.node_of_vertex[points.size()] = interior[next].node;
-            points.push_back(start + interior[next].t * (end - start));
-            original.push_back(from);
+        if (v < segments) {
+            const int32_t from = w.segment_original[static_cast<size_t>(v)];
+            for (; next > 0 && interior[next - 1].segment == v; --next) {
+                --filled;
+                w.node_of_vertex[filled] = interior[next - 1].node;
+                w.points[filled] = start + interior[next - 1].t * (end - start);
+                w.segment_original[filled] = from;
+            }
+            w.segment_original[filled - 1] = from;
         }
+        --filled;
+        w.points[filled] = start;
+        moved[static_cast<size_t>(v)] = static_cast<int32_t>(filled);
+        end = start;
     }
-    w.points.swap(points);
-    w.segment_original.swap(original);
     for (int32_t& v : w.vertex_of_input) v = moved[static_cast<size_t>(v)];
     for (const auto& [vertex, node] : on_vertex) {
         int32_t& slot = w.node_of_vertex[static_cast<size_t>(moved[static_cast<size_t>(vertex)])];
