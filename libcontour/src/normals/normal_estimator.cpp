@@ -171,7 +171,6 @@ void interpolate_component(EstimatorState& s, int32_t component)
 {
     const ComponentState& c = s.components[static_cast<size_t>(component)];
     const PinLookup pins = s.pin_lookup();
-    std::vector<Control> oriented;
     for (int32_t piece : c.pieces) {
         PieceSignature& signature = s.piece_signature[static_cast<size_t>(piece)];
         int8_t& flip = s.piece_flip[static_cast<size_t>(piece)];
@@ -205,15 +204,12 @@ void interpolate_component(EstimatorState& s, int32_t component)
         if (negated) {
             flip = static_cast<int8_t>(-flip);
         } else if (!same) {
-            oriented.assign(controls.begin(), controls.end());
             before = s.piece_signs.resize(static_cast<size_t>(piece), controls.size());
-            for (size_t k = 0; k < oriented.size(); ++k) {
+            for (size_t k = 0; k < controls.size(); ++k)
                 before[k] = s.outcome.sign[static_cast<size_t>(s.variable_of(controls[k], component))];
-                oriented[k].code *= before[k];
-            }
             const auto segments = static_cast<size_t>(s.net.pieces[static_cast<size_t>(piece)].segment_count);
-            interpolate_piece(s.net, piece, oriented, s.frames[static_cast<size_t>(piece)], pins,
-                              s.piece_normals.resize(static_cast<size_t>(piece), segments));
+            interpolate_piece(s.net, piece, controls, s.frames[static_cast<size_t>(piece)], pins,
+                              s.piece_normals.resize(static_cast<size_t>(piece), segments), before);
             flip = 1;
         }
         // Pieces with a pin, or more controls than the signature holds, keep the slow path.
@@ -493,10 +489,14 @@ void materialise_polyline(EstimatorState& s, int32_t l)
     const int32_t segments = w.segment_count();
     std::vector<Vec3>& working = s.scratch_normals;
     working.resize(static_cast<size_t>(segments));
+    const auto input_segments = static_cast<size_t>(w.input_segment_count());
+    std::vector<Vec3>& seg_out = s.result.segment_normals[static_cast<size_t>(l)];
+    seg_out.assign(input_segments, Vec3::Zero());
     // A piece's segments are consecutive, but a closed polyline's last piece
     // wraps to segment 0 (and a single piece may start mid-loop): copy them
     // run by run, a run ending where the piece does or the polyline does
-    // (then the next run starts at the piece's offset there).
+    // (then the next run starts at the piece's offset there). Each is added
+    // to its input segment's sum on the way.
     for (int32_t ws = 0; ws < segments;) {
         const int32_t piece = w.piece_of_segment[static_cast<size_t>(ws)];
         const Piece& p = s.net.pieces[static_cast<size_t>(piece)];
@@ -504,14 +504,12 @@ void materialise_polyline(EstimatorState& s, int32_t l)
         const double flip = s.piece_flip[static_cast<size_t>(piece)];
         auto k = static_cast<size_t>((ws - p.first_segment + segments) % segments);
         const auto count = static_cast<size_t>(p.segment_count);
-        for (; ws < segments && k < count; ++ws, ++k)
-            working[static_cast<size_t>(ws)] = flip * normals[k];
+        for (; ws < segments && k < count; ++ws, ++k) {
+            const Vec3 normal = flip * normals[k];
+            working[static_cast<size_t>(ws)] = normal;
+            seg_out[static_cast<size_t>(w.segment_original[static_cast<size_t>(ws)])] += normal;
+        }
     }
-    const auto input_segments = static_cast<size_t>(w.input_segment_count());
-    std::vector<Vec3>& seg_out = s.result.segment_normals[static_cast<size_t>(l)];
-    seg_out.assign(input_segments, Vec3::Zero());
-    for (int32_t ws = 0; ws < segments; ++ws)
-        seg_out[static_cast<size_t>(w.segment_original[static_cast<size_t>(ws)])] += working[static_cast<size_t>(ws)];
 
     auto vertex_normal = [&](int32_t v) {
         Vec3 sum = Vec3::Zero();
@@ -526,8 +524,9 @@ void materialise_polyline(EstimatorState& s, int32_t l)
         vert_out[static_cast<size_t>(i)] = vertex_normal(w.vertex_of_input[static_cast<size_t>(i)]);
 
     const auto& flags = s.pinned[static_cast<size_t>(l)];
+    const bool pins = s.improved && !flags.empty();
     for (size_t j = 0; j < input_segments; ++j) {
-        if (s.improved && !flags.empty() && flags[j]) seg_out[j] = s.pin_normal[static_cast<size_t>(l)][j];  // stored unit
+        if (pins && flags[j]) seg_out[j] = s.pin_normal[static_cast<size_t>(l)][j];  // stored unit
         else seg_out[j] = normalized_or(seg_out[j], vert_out[j]);  // zero-length input segments take the vertex's
     }
 }

@@ -104,11 +104,12 @@ namespace {
 // same blend and sign rule as the general loop below, without its search
 // for the controls around each segment.
 void interpolate_between_two(const Piece& piece, const WorkingPolyline& w, const Control& first, const Control& second,
-                             const Vec3& p, std::span<Vec3> out)
+                             double first_sign, double second_sign, const Vec3& p, std::span<Vec3> out)
 {
     const int32_t segments = w.segment_count();
-    double ax = first.code.x(), ay = first.code.y();
-    double bx = second.code.x(), by = second.code.y();
+    const double second_x = second.code.x() * second_sign, second_y = second.code.y() * second_sign;
+    double ax = first.code.x() * first_sign, ay = first.code.y() * first_sign;
+    double bx = second_x, by = second_y;
     if (ax * bx + ay * by < 0.0) {  // the sign rule: the less reliable control gives way
         if (first.reliability >= second.reliability) bx = -bx, by = -by;
         else ax = -ax, ay = -ay;
@@ -123,7 +124,7 @@ void interpolate_between_two(const Piece& piece, const WorkingPolyline& w, const
         const double length = w.segment_length(s);
         const double at = arc + 0.5 * length;
         arc += length;
-        double cx = second.code.x(), cy = second.code.y();  // at or past the second control: it alone
+        double cx = second_x, cy = second_y;  // at or past the second control: it alone
         if (at < to) {
             const double weight = to > from ? (at - from) / (to - from) : 0.5;
             const double wa = (1.0 - weight) * ra;
@@ -141,16 +142,18 @@ void interpolate_between_two(const Piece& piece, const WorkingPolyline& w, const
 
 }  // namespace
 
-void interpolate_piece(const Network& net, int32_t piece_index, const std::vector<Control>& oriented,
-                       const PieceFrame& frame, const PinLookup& pins, std::span<Vec3> out)
+void interpolate_piece(const Network& net, int32_t piece_index, std::span<const Control> oriented,
+                       const PieceFrame& frame, const PinLookup& pins, std::span<Vec3> out, std::span<const int8_t> signs)
 {
     const Piece& piece = net.pieces[static_cast<size_t>(piece_index)];
     const WorkingPolyline& w = net.polylines[static_cast<size_t>(piece.polyline)];
     const int32_t segments = w.segment_count();
     const bool wraps = w.closed && piece.node_begin < 0 && oriented.size() > 1;
     const bool any_pin = pins.any_on(piece.polyline);
+    // The oriented code of control k (a sign of +1 or -1 changes no bit but the sign).
+    auto sign_of = [&](size_t k) { return signs.empty() ? 1.0 : static_cast<double>(signs[k]); };
     if (frame.section_frame && !any_pin && !wraps && oriented.size() == 2 && oriented[0].arc <= 0.0) {
-        interpolate_between_two(piece, w, oriented[0], oriented[1], frame.plane_normal, out);
+        interpolate_between_two(piece, w, oriented[0], oriented[1], sign_of(0), sign_of(1), frame.plane_normal, out);
         return;
     }
     double arc = 0.0;
@@ -166,21 +169,25 @@ void interpolate_piece(const Network& net, int32_t piece_index, const std::vecto
             continue;
         }
         while (next < oriented.size() && oriented[next].arc <= at) ++next;
-        const Control* before = next > 0 ? &oriented[next - 1] : (wraps ? &oriented.back() : nullptr);
-        const Control* after = next < oriented.size() ? &oriented[next] : (wraps ? &oriented.front() : nullptr);
+        constexpr size_t kNone = ~size_t{0};
+        const size_t before_index = next > 0 ? next - 1 : (wraps ? oriented.size() - 1 : kNone);
+        const size_t after_index = next < oriented.size() ? next : (wraps ? 0 : kNone);
+        const Control* before = before_index != kNone ? &oriented[before_index] : nullptr;
+        const Control* after = after_index != kNone ? &oriented[after_index] : nullptr;
         Vec3 code;
         if (before == nullptr && after == nullptr) {
             code = frame.section_frame ? Vec3(1.0, 0.0, 0.0) : frame.plane_normal;
         } else if (before == nullptr || after == nullptr || before == after) {
-            code = (before != nullptr ? before : after)->code;
+            const size_t only = before != nullptr ? before_index : after_index;
+            code = oriented[only].code * sign_of(only);
         } else {
             double from = before->arc;
             double to = after->arc;
             if (from > at) from -= piece.length;  // wrapped around a closed loop
             if (to < at) to += piece.length;
             const double weight = to > from ? (at - from) / (to - from) : 0.5;
-            Vec3 a = before->code;
-            Vec3 b = after->code;
+            Vec3 a = before->code * sign_of(before_index);
+            Vec3 b = after->code * sign_of(after_index);
             if (a.dot(b) < 0.0) {
                 // The sign rule: align the less reliable control with the other.
                 if (before->reliability >= after->reliability) b = -b;

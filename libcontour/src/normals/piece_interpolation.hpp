@@ -46,12 +46,12 @@ void piece_controls(const Network& net, int32_t piece, const std::vector<NodeEst
                     const PieceFrame& frame, int32_t own_variable, std::vector<Control>& controls);
 
 // Segment normals of the piece (one per segment, in piece order: the span
-// holds the piece's segment count) from
-// controls whose codes are already oriented (multiplied by their signs),
-// weighted by distance and reliability.
+// holds the piece's segment count) from its controls, each code oriented by
+// its sign (signs[k], +1 or -1; all +1 when `signs` is empty: the codes are
+// already oriented), weighted by distance and reliability.
 // Where two neighbouring controls disagree in sign, the less reliable one
 // is flipped for that stretch: the disagreement is reported elsewhere.
-void interpolate_piece(const Network& net, int32_t piece, const std::vector<Control>& oriented, const PieceFrame& frame,
-                       const PinLookup& pins, std::span<Vec3> segment_normals);
+void interpolate_piece(const Network& net, int32_t piece, std::span<const Control> controls, const PieceFrame& frame,
+                       const PinLookup& pins, std::span<Vec3> segment_normals, std::span<const int8_t> signs = {});
 
 }  // namespace contour::normals
