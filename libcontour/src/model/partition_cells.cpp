@@ -102,6 +102,7 @@ struct Builder {
         const size_t wanted = std::max(scratch.size(), std::min(options.min_points, points.size()));
         const size_t extra_wanted = (wanted + 3) / 4;
         double reach = support;
+        bool flat = false;
         std::vector<uint32_t> members;
         for (bool first = true;; first = false) {
             if (!first) {
@@ -116,6 +117,7 @@ struct Builder {
                 const double required = options.min_thickness * std::min(support, shape.extent);
                 members.assign(base.begin(), base.end());
                 if (shape.thickness >= required) break;
+                flat = true;
                 // Off the plane by enough that a quarter as many points give the required spread.
                 const auto off_plane = std::partition(
                     scratch.begin() + static_cast<std::ptrdiff_t>(wanted), scratch.end(),
@@ -138,7 +140,12 @@ struct Builder {
         double farthest = support;
         for (uint32_t i : members) farthest = std::max(farthest, (points[i] - centre).norm());
         std::sort(members.begin(), members.end());
-        return PartitionCell{key, centre, support, farthest, reach, std::move(members)};
+        // What the members depend on: where they are the nearest `wanted` and not flat, only the
+        // constraints out to the farthest of them (one farther cannot displace it, one within the
+        // support would be a member); a flat base's extras depend on everything searched; and
+        // where every constraint was wanted, on how many there are anywhere.
+        const double depends_on = wanted == points.size() ? INFINITY : flat ? reach : farthest;
+        return PartitionCell{key, centre, support, farthest, depends_on, std::move(members)};
     }
 
     // Moves the `count` constraints of [first, last) nearest to centre to its front, nearest first

@@ -32,7 +32,7 @@ struct PartitionCell {
     Vec3 centre = Vec3::Zero();
     double support = 0;             // radius of the sphere where the local interpolant has weight
     double reach = 0;               // >= support: distance of the farthest member from centre
-    double searched = 0;            // the members were chosen among the constraints this close
+    double searched = 0;            // the members depend on the constraints this close, no farther
     std::vector<uint32_t> members;  // constraint indices, ascending: all within support, more if needed
 };
 
