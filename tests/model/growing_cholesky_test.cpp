@@ -110,5 +110,32 @@ TEST(GrowingCholesky, InverseNormEstimateIsCloseToTheTruth)
     }
 }
 
+TEST(GrowingCholesky, InverseNormEstimateFromAnEarlierColumnFindsABorderedWeakness)
+{
+    for (unsigned seed = 4; seed < 8; ++seed) {
+        // The leading 50 rows are badly scaled at row 3, the bordered ones far worse at row 55: a
+        // search that starts where the leading part's estimate ended must move on to the new rows.
+        Eigen::MatrixXd b = random_spd(60, seed);
+        b.row(3) *= 1e-2;
+        b.col(3) *= 1e-2;
+        b.row(55) *= 1e-4;
+        b.col(55) *= 1e-4;
+        GrowingCholesky factor;
+        ASSERT_TRUE(append_columns(factor, b, 0, 50).ok());
+        size_t column = SIZE_MAX;
+        factor.inverse_norm1_estimate(SIZE_MAX, &column);
+        ASSERT_LT(column, 50u);
+        ASSERT_TRUE(append_columns(factor, b, 50, 10).ok());
+        const double truth = b.inverse().cwiseAbs().colwise().sum().maxCoeff();
+        size_t end = SIZE_MAX;
+        const double estimate = factor.inverse_norm1_estimate(column, &end);
+        EXPECT_LE(estimate, truth * (1 + 1e-9));
+        EXPECT_GE(estimate, truth / 3);
+        EXPECT_EQ(end, 55u);
+        // Started at its own end, the search stays there and gives the same estimate.
+        EXPECT_EQ(factor.inverse_norm1_estimate(end), estimate);
+    }
+}
+
 }  // namespace
 }  // namespace contour::model_detail

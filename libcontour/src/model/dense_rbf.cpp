@@ -229,9 +229,10 @@ Status DenseRbf::finish(const Options& options)
         barycentric_.transpose() * (anchor_values_ - to_anchors_.transpose() * z - anchor_kernel_ * anchor_weights);
 
     double rcond = 1;
+    size_t rcond_column = SIZE_MAX;
     if (total > 0) {
         const double norm = *std::max_element(column_sums_.begin(), column_sums_.end());
-        rcond = 1 / (norm * cholesky_.inverse_norm1_estimate());
+        rcond = 1 / (norm * cholesky_.inverse_norm1_estimate(rcond_column_, &rcond_column));
         if (!(rcond >= options.min_rcond))
             return Status::error(Errc::numerical,
                                  "the RBF system is too ill-conditioned to trust (reciprocal "
@@ -253,6 +254,7 @@ Status DenseRbf::finish(const Options& options)
                                                   " (values up to " + std::to_string(scale) + ")");
     terms_ = std::move(terms);
     rcond_ = rcond;
+    rcond_column_ = rcond_column;
     return Status::success();
 }
 
@@ -312,6 +314,12 @@ void DenseRbf::erase_points(std::span<const size_t> indices)
         sums -= column.col(0).cwiseAbs();
     }
     cholesky_.remove(rows);
+    // The condition estimate's row, renumbered, or forgotten with it.
+    if (rcond_column_ < fx_.size()) {
+        const size_t row = rcond_column_;
+        rcond_column_ -= static_cast<size_t>(std::count_if(rows.begin(), rows.end(), [&](size_t r) { return r < row; }));
+        if (std::find(rows.begin(), rows.end(), row) != rows.end()) rcond_column_ = SIZE_MAX;
+    }
 
     std::vector<uint8_t> removed(points_.size(), 0);
     for (size_t i : indices) removed[i] = 1;
@@ -360,6 +368,7 @@ DenseRbf DenseRbf::copy_without_factor() const
     copy.to_anchors_ = to_anchors_;
     copy.column_sums_ = column_sums_;
     copy.rcond_ = rcond_;
+    copy.rcond_column_ = rcond_column_;
     return copy;
 }
 

@@ -112,6 +112,7 @@ private:
     GrowingCholesky cholesky_;
     RbfTerms terms_;
     double rcond_ = 1;
+    size_t rcond_column_ = SIZE_MAX;  // the factor row the condition estimate ended at: the next starts there
 };
 
 }  // namespace contour::model_detail

@@ -144,13 +144,20 @@ void GrowingCholesky::solve_upper_in_place(Eigen::VectorXd& b) const
     factor().transpose().triangularView<Eigen::Upper>().solveInPlace(b);
 }
 
-double GrowingCholesky::inverse_norm1_estimate() const
+double GrowingCholesky::inverse_norm1_estimate(size_t start, size_t* end) const
 {
     const Index n = idx(n_);
     if (n == 0) return 0;
-    Eigen::VectorXd x = Eigen::VectorXd::Constant(n, 1.0 / static_cast<double>(n));
+    Index last = -1;  // x = e_last once the search is at a column
+    Eigen::VectorXd x;
+    if (start < n_) {
+        last = idx(start);
+        x = Eigen::VectorXd::Unit(n, last);
+    } else {
+        x = Eigen::VectorXd::Constant(n, 1.0 / static_cast<double>(n));
+    }
     double estimate = 0;
-    Index last = -1;  // x = e_last after the first iteration
+    Index at = last;  // the column of the estimate (-1: the average)
     for (int iteration = 0; iteration < 5; ++iteration) {
         Eigen::VectorXd y = x;
         if (last < 0) {
@@ -164,15 +171,20 @@ double GrowingCholesky::inverse_norm1_estimate() const
         const double norm = y.lpNorm<1>();
         if (iteration > 0 && norm <= estimate) break;
         estimate = norm;
+        at = last;
         Eigen::VectorXd z = y.unaryExpr([](double v) { return v >= 0 ? 1.0 : -1.0; });
         solve_in_place(z);  // B is symmetric: B^{-T} = B^{-1}
         Index j = 0;
         const double zmax = z.cwiseAbs().maxCoeff(&j);
-        if (zmax <= z.dot(x) || j == last) break;
+        if (zmax <= z.dot(x) || j == last) {
+            if (at < 0) at = j;  // the column the average leaned on most: where a later search starts
+            break;
+        }
         x.setZero();
         x[j] = 1;
         last = j;
     }
+    if (end != nullptr) *end = at >= 0 ? static_cast<size_t>(at) : SIZE_MAX;
     return estimate;
 }
 

@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 
+#include <cstdint>
 #include <span>
 
 namespace contour::model_detail {
@@ -41,8 +42,11 @@ public:
     void solve_lower_in_place(Eigen::VectorXd& b) const;
     void solve_upper_in_place(Eigen::VectorXd& b) const;
 
-    // Estimate of ||B^{-1}||_1 (Hager-Higham): a few solves instead of an inverse.
-    double inverse_norm1_estimate() const;
+    // Estimate of ||B^{-1}||_1 (Hager-Higham): a few solves instead of an inverse. The search starts
+    // at column `start` where that is below size(), else at the average of all columns; `end`, if
+    // set, receives the column it ended at. A factor bordered since its last estimate starts where
+    // that one ended: the new rows seldom move it, and the search then stops after one step.
+    double inverse_norm1_estimate(size_t start = SIZE_MAX, size_t* end = nullptr) const;
 
     // The smallest and largest diagonal entries of L (their squared ratio bounds the condition number).
     double min_pivot() const;
