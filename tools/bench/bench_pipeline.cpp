@@ -2,7 +2,7 @@
 // cubes at a cell of 1/150 of the diagonal + remeshing, on the synthetic folded vein.
 //   - the paper's size (63-123 pieces): the vein's levels and cross-cuts, target <= 0.5 s;
 //   - ten times more data: the vein's drift windows (ribs, backs, faces), as the demo maps it,
-//     target <= 5 s;
+//     and the vein's sections sqrt(10) times denser, target <= 5 s;
 //   - an update after one more section against a full rebuild, target <= 20 % of the rebuild
 //     (of the RBF model: the pipeline itself has no update path, see BM_model_add_section;
 //     BM_model_update_new_normals is what the C ABI's ct_model_update solves).
@@ -46,21 +46,24 @@ std::vector<Polyline3> lines_of(const contour::Result<std::vector<contour::synth
     return lines;
 }
 
-// Levels every 18 m and cross-cuts every 22 m through the vein, 5 cm digitising noise: 49
-// intersection nodes and 98 pieces, the middle of the paper's Table 1 (38-76 and 63-123).
-std::vector<Polyline3> paper_size_sections()
+// Levels every 18/denser m and cross-cuts every 22/denser m through the vein, 5 cm digitising
+// noise.
+std::vector<Polyline3> vein_sections(double denser)
 {
     const auto body = folded_vein();
     if (!body) return {};
     contour::synth::MineSectionOptions sections;
-    sections.level_spacing = 18.0;
-    sections.cross_cut_spacing = 22.0;
+    sections.level_spacing = 18.0 / denser;
+    sections.cross_cut_spacing = 22.0 / denser;
     sections.longitudinal = false;
     sections.raise = false;
     contour::synth::SliceOptions slice;
     slice.spacing = 1.0;
     return lines_of(contour::synth::mine_sections_of(*body, sections, slice));
 }
+
+// 49 intersection nodes and 98 pieces, the middle of the paper's Table 1 (38-76 and 63-123).
+std::vector<Polyline3> paper_size_sections() { return vein_sections(1.0); }
 
 // The demo's data: every mapped round's ribs, back and face.
 std::vector<Polyline3> drift_window_arcs()
@@ -118,6 +121,14 @@ void run_pipeline(benchmark::State& state, const std::vector<Polyline3>& lines, 
 
 void BM_pipeline_ten_times(benchmark::State& state) { run_pipeline(state, drift_window_arcs(), "<= 5 s"); }
 BENCHMARK(BM_pipeline_ten_times)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Ten times the pieces the other way: the paper-size vein cut sqrt(10) times denser (levels 5.7 m
+// and cross-cuts 7 m apart), about 1,000 pieces and three times the constraints.
+void BM_pipeline_ten_times_sections(benchmark::State& state)
+{
+    run_pipeline(state, vein_sections(std::sqrt(10.0)), "<= 5 s");
+}
+BENCHMARK(BM_pipeline_ten_times_sections)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_pipeline_paper_size(benchmark::State& state) { run_pipeline(state, paper_size_sections(), "<= 0.5 s"); }
 BENCHMARK(BM_pipeline_paper_size)->Unit(benchmark::kMillisecond)->UseRealTime();
