@@ -421,9 +421,15 @@ void split_into_pieces(Network& net, size_t splits)
             piece.segment_count = count;
             piece.node_begin = w.node_of_vertex[static_cast<size_t>(first_vertex % n)];
             piece.node_end = w.node_of_vertex[static_cast<size_t>((first_vertex + count) % n)];
-            for (int32_t k = 0; k < count; ++k) {
-                const int32_t s = piece.segment(k, segments);
-                w.piece_of_segment[static_cast<size_t>(s)] = static_cast<int32_t>(net.pieces.size());
+            // In two runs, the second after a closed polyline wraps to segment 0.
+            const auto index = static_cast<int32_t>(net.pieces.size());
+            const int32_t first_run = std::min(count, segments - piece.first_segment);
+            for (int32_t s = piece.first_segment; s < piece.first_segment + first_run; ++s) {
+                w.piece_of_segment[static_cast<size_t>(s)] = index;
+                piece.length += w.segment_length(s);
+            }
+            for (int32_t s = 0; s < count - first_run; ++s) {
+                w.piece_of_segment[static_cast<size_t>(s)] = index;
                 piece.length += w.segment_length(s);
             }
             net.pieces.push_back(piece);

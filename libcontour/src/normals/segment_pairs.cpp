@@ -166,7 +166,7 @@ private:
             const double outside = std::abs(previous) - half;
             if (outside > 0.0) {
                 const auto skip = static_cast<size_t>(outside * steps_per_metre);
-                if (skip > 1) {  // segments s .. s + skip - 1 end outside too
+                if (skip > 0) {  // segments s .. s + skip - 1 end outside too
                     s += skip;
                     if (s >= segments) break;
                     previous = height(points[s]);
