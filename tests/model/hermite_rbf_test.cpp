@@ -100,6 +100,21 @@ TEST(HermiteRbf, OnePointGivesThePlaneThroughItAlongItsNormal)
         EXPECT_NEAR(rbf->value(q), normal.dot(q - point), 1e-12);
 }
 
+// Collinear points are no singular input here, unlike for the off-surface method (their constraints
+// lie in one plane, which DenseRbf refuses): the gradients fix the linear polynomial off the line.
+TEST(HermiteRbf, CollinearPointsWithNormalsGiveTheirPlane)
+{
+    std::vector<Vec3> points, normals;
+    for (int i = 0; i < 12; ++i) {
+        points.emplace_back(520000 + 3.0 * i, 7000000 + 1.5 * i, 1000);
+        normals.emplace_back(0, 0, 1);
+    }
+    Result<HermiteRbf> rbf = HermiteRbf::fit(points, normals);
+    ASSERT_TRUE(rbf.ok()) << rbf.status().to_string();
+    for (const Vec3& q : {Vec3(520010, 7000020, 1003), Vec3(519990, 6999990, 995), Vec3(520040, 7000000, 1000.5)})
+        EXPECT_NEAR(rbf->value(q), q.z() - 1000, 1e-9) << q.transpose();
+}
+
 TEST(HermiteRbf, RecoversASphere)
 {
     const double radius = 10;
