@@ -105,15 +105,21 @@ double flux_score(const EstimatorState& s, std::span<const int32_t> pieces, cons
         const Piece& p = s.net.pieces[static_cast<size_t>(piece)];
         const WorkingPolyline& w = s.net.polylines[static_cast<size_t>(p.polyline)];
         const int32_t segments = w.segment_count();
+        const auto points = static_cast<int32_t>(w.points.size());
         const auto& normals = s.piece_normals[static_cast<size_t>(piece)];
         double piece_flux = 0.0;
-        for (int32_t k = 0; k < p.segment_count; ++k) {
-            const int32_t seg = p.segment(k, segments);
-            const Vec3 arm = 0.5 * (w.segment_start(seg) + w.segment_end(seg)) - centre;
+        // Segment `seg` is the piece's k-th: in two runs, the second after a
+        // closed polyline wraps to segment 0.
+        auto add = [&](int32_t seg, int32_t k) {
+            const Vec3& end = w.points[static_cast<size_t>(seg + 1 < points ? seg + 1 : 0)];
+            const Vec3 arm = 0.5 * (w.points[static_cast<size_t>(seg)] + end) - centre;
             const double length = w.segment_length(seg);
             piece_flux += arm.dot(normals[static_cast<size_t>(k)]) * length;
             flux_norm += arm.norm() * length;
-        }
+        };
+        const int32_t first_run = std::min(p.segment_count, segments - p.first_segment);
+        for (int32_t k = 0; k < first_run; ++k) add(p.first_segment + k, k);
+        for (int32_t k = first_run; k < p.segment_count; ++k) add(k - first_run, k);
         flux += s.piece_flip[static_cast<size_t>(piece)] * piece_flux;
     }
     return flux_norm > 0.0 ? flux / flux_norm : 0.0;

@@ -98,6 +98,12 @@ public:
         polyline_boxes_.reserve(lines.size());
         slabs_.reserve(lines.size());
         steps_.reserve(lines.size());
+        // The scans' lists hold at most one polyline's segments: sized once.
+        size_t most = 0;
+        for (size_t l = 0; l < lines.size(); ++l) most = std::max(most, static_cast<size_t>(first_[l + 1] - first_[l]));
+        near_a_.reserve(most);
+        near_b_.reserve(most);
+        boxes_b_.reserve(most);
         for (const WorkingPolyline& w : lines) {
             PolylineBounds b = bounds_of(w, tolerance);
             b.box.min().array() -= pad_;
