@@ -39,7 +39,12 @@ struct WorkingPolyline {
     }
     int32_t input_segment_count() const { return closed ? input_vertex_count : input_vertex_count - 1; }
     const Vec3& segment_start(int32_t s) const { return points[static_cast<size_t>(s)]; }
-    const Vec3& segment_end(int32_t s) const { return points[(static_cast<size_t>(s) + 1) % points.size()]; }
+    // A comparison, not a modulo: a division costs tens of cycles.
+    const Vec3& segment_end(int32_t s) const
+    {
+        const size_t next = static_cast<size_t>(s) + 1;
+        return points[next < points.size() ? next : 0];
+    }
     double segment_length(int32_t s) const { return lengths[static_cast<size_t>(s)]; }
     const Vec3& segment_direction(int32_t s) const { return directions[static_cast<size_t>(s)]; }
 };
@@ -54,7 +59,12 @@ struct Piece {
     int32_t node_end = -1;
     double length = 0.0;
 
-    int32_t segment(int32_t k, int32_t polyline_segments) const { return (first_segment + k) % polyline_segments; }
+    // k < segment_count: the sum passes the polyline's end at most once.
+    int32_t segment(int32_t k, int32_t polyline_segments) const
+    {
+        const int32_t s = first_segment + k;
+        return s < polyline_segments ? s : s - polyline_segments;
+    }
 };
 
 struct PieceEnd {
