@@ -53,51 +53,65 @@ Result<WorkingPolyline> clean_polyline(const Polyline3& line, const Vec3& origin
         return Status::error(Errc::invalid_argument, where(line) + " has " + std::to_string(line.points.size()) +
                                                          " vertex; at least two are needed");
     // Finiteness is checked once for all polylines by build_network.
-    w.vertex_of_input.resize(line.points.size());
+    const size_t count = line.points.size();
+    w.vertex_of_input.resize(count);
     // Room for the vertices that splits at crossings insert in place (a
     // section meets a few others, each once or twice).
-    const size_t room = line.points.size() + line.points.size() / 4 + 8;
+    const size_t room = count + count / 4 + 8;
     w.points.reserve(room);
     w.segment_original.reserve(room);
+    w.points.resize(count);  // filled by index below, then cut to what is kept
+    w.segment_original.resize(count);
+    Vec3* points = w.points.data();
+    int32_t* original = w.segment_original.data();
+    int32_t* vertex = w.vertex_of_input.data();
     const double duplicate_squared = duplicate_distance * duplicate_distance;
     const double max_squared = max_length * max_length;
-    // The last kept segment is told apart: a repeated closing vertex drops it.
+    // The last kept point and segment are told apart: a repeated closing
+    // vertex drops them. The kept points are summed in order, each once the
+    // next is kept.
     bool long_before_last = false;
     bool last_long = false;
-    Vec3 sum_before_last = pass.kept_sum;
-    for (size_t i = 0; i < line.points.size(); ++i) {
+    Vec3 sum = pass.kept_sum;
+    points[0] = line.points[0] - origin;
+    pass.input_sum += points[0];
+    vertex[0] = 0;
+    size_t kept = 1;
+    for (size_t i = 1; i < count; ++i) {
         const Vec3 p = line.points[i] - origin;
         pass.input_sum += p;
-        if (!w.points.empty()) {
-            const double squared = (p - w.points.back()).squaredNorm();
-            if (squared <= duplicate_squared) {
-                w.vertex_of_input[i] = static_cast<int32_t>(w.points.size()) - 1;
-                continue;
-            }
-            long_before_last = long_before_last || last_long;
-            last_long = squared > max_squared;
-            // The working segment reaching this vertex lies on input segment i - 1.
-            w.segment_original.push_back(static_cast<int32_t>(i) - 1);
+        const double squared = (p - points[kept - 1]).squaredNorm();
+        if (squared <= duplicate_squared) {
+            vertex[i] = static_cast<int32_t>(kept) - 1;
+            continue;
         }
-        w.vertex_of_input[i] = static_cast<int32_t>(w.points.size());
-        w.points.push_back(p);
-        sum_before_last = pass.kept_sum;
-        pass.kept_sum += p;
+        long_before_last = long_before_last || last_long;
+        last_long = squared > max_squared;
+        // The working segment reaching this vertex lies on input segment i - 1.
+        original[kept - 1] = static_cast<int32_t>(i) - 1;
+        vertex[i] = static_cast<int32_t>(kept);
+        sum += points[kept - 1];
+        points[kept] = p;
+        ++kept;
     }
+    w.points.resize(kept);
+    w.segment_original.resize(kept - 1);
     // The closing segment of a closed polyline is input segment n - 1, unless
     // the input repeated its first vertex at the end: then that repeat is
     // dropped and the segment reaching it closes the loop.
     int32_t closing_segment = w.input_vertex_count - 1;
     if (w.closed && w.points.size() > 1 && (w.points.back() - w.points.front()).squaredNorm() <= duplicate_squared) {
         const auto last = static_cast<int32_t>(w.points.size()) - 1;
-        for (int32_t& v : w.vertex_of_input)
-            if (v == last) v = 0;
+        // Input vertices map to working ones in order: those on the last are at the end.
+        for (size_t i = count; i-- > 0 && w.vertex_of_input[i] == last;) w.vertex_of_input[i] = 0;
         w.points.pop_back();
         closing_segment = w.segment_original.back();
         w.segment_original.pop_back();
-        pass.kept_sum = sum_before_last;
         last_long = false;
+    } else {
+        sum += w.points.back();
     }
+    pass.kept_sum = sum;
     pass.any_long = long_before_last || last_long ||
                     (w.closed && w.points.size() > 1 && (w.points.front() - w.points.back()).squaredNorm() > max_squared);
     if (w.points.size() < 2 || (w.closed && w.points.size() < 3))
