@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace contour::model_detail {
 namespace {
@@ -149,15 +151,18 @@ struct Builder {
     }
 
     // Moves the `count` constraints of [first, last) nearest to centre to its front, nearest first
-    // (ties by index, so that the choice does not depend on the tree's order).
+    // (ties by index, so that the choice does not depend on the tree's order); the rest follow in no
+    // particular order. Each distance is computed once, not at every comparison.
     void nearest_first(const Vec3& centre, std::vector<uint32_t>::iterator first, std::vector<uint32_t>::iterator last,
                        size_t count) const
     {
-        auto closer = [&](uint32_t a, uint32_t b) {
-            const double da = (points[a] - centre).squaredNorm(), db = (points[b] - centre).squaredNorm();
-            return da != db ? da < db : a < b;
-        };
-        std::partial_sort(first, first + static_cast<std::ptrdiff_t>(count), last, closer);
+        std::vector<std::pair<double, uint32_t>> keyed;
+        keyed.reserve(static_cast<size_t>(last - first));
+        for (auto it = first; it != last; ++it) keyed.emplace_back((points[*it] - centre).squaredNorm(), *it);
+        const auto middle = keyed.begin() + static_cast<std::ptrdiff_t>(count);
+        if (middle != keyed.end()) std::nth_element(keyed.begin(), middle, keyed.end());
+        std::sort(keyed.begin(), middle);
+        for (const auto& entry : keyed) *first++ = entry.second;
     }
 };
 
