@@ -627,31 +627,36 @@ Result<NormalEstimator> NormalEstimator::build(const std::vector<Polyline3>& pol
     s.piece_signature.assign(s.net.pieces.size(), {});
     s.components.assign(static_cast<size_t>(s.net.component_count), {});
     {
-        // Sized first: a component's lists would otherwise grow by doubling.
+        // Sized first, then filled by index: a component's lists would
+        // otherwise grow by doubling.
         std::vector<int32_t> pieces_of(s.components.size(), 0);
         std::vector<int32_t> nodes_of(s.components.size(), 0);
         for (int32_t c : s.net.component_of_piece) ++pieces_of[static_cast<size_t>(c)];
         for (const Node& node : s.net.nodes)
             if (!node.ends.empty()) ++nodes_of[static_cast<size_t>(s.net.component_of_piece[static_cast<size_t>(node.ends.front().piece)])];
         for (size_t c = 0; c < s.components.size(); ++c) {
-            s.components[c].pieces.reserve(static_cast<size_t>(pieces_of[c]));
-            s.components[c].nodes.reserve(static_cast<size_t>(nodes_of[c]));
+            s.components[c].pieces.resize(static_cast<size_t>(pieces_of[c]));
+            s.components[c].nodes.resize(static_cast<size_t>(nodes_of[c]));
+            pieces_of[c] = 0;  // from here: how many are filled
+            nodes_of[c] = 0;
         }
-    }
-    for (int32_t p = 0; p < static_cast<int32_t>(s.net.pieces.size()); ++p) {
-        ComponentState& c = s.components[static_cast<size_t>(s.net.component_of_piece[static_cast<size_t>(p)])];
-        c.pieces.push_back(p);
-        const int32_t line = s.net.pieces[static_cast<size_t>(p)].polyline;
-        if (c.polylines.empty() || c.polylines.back() != line) c.polylines.push_back(line);
+        for (int32_t p = 0; p < static_cast<int32_t>(s.net.pieces.size()); ++p) {
+            const auto component = static_cast<size_t>(s.net.component_of_piece[static_cast<size_t>(p)]);
+            ComponentState& c = s.components[component];
+            c.pieces[static_cast<size_t>(pieces_of[component]++)] = p;
+            const int32_t line = s.net.pieces[static_cast<size_t>(p)].polyline;
+            if (c.polylines.empty() || c.polylines.back() != line) c.polylines.push_back(line);
+        }
+        for (int32_t n = 0; n < s.node_count(); ++n) {
+            const auto& ends = s.net.nodes[static_cast<size_t>(n)].ends;
+            if (ends.empty()) continue;  // a node all of whose splits were absorbed: no variable needed
+            const auto component = static_cast<size_t>(s.net.component_of_piece[static_cast<size_t>(ends.front().piece)]);
+            s.components[component].nodes[static_cast<size_t>(nodes_of[component]++)] = n;
+        }
     }
     for (ComponentState& c : s.components) {
         std::sort(c.polylines.begin(), c.polylines.end());
         c.polylines.erase(std::unique(c.polylines.begin(), c.polylines.end()), c.polylines.end());
-    }
-    for (int32_t n = 0; n < s.node_count(); ++n) {
-        const auto& ends = s.net.nodes[static_cast<size_t>(n)].ends;
-        if (ends.empty()) continue;  // a node all of whose splits were absorbed: no variable needed
-        s.components[static_cast<size_t>(s.net.component_of_piece[static_cast<size_t>(ends.front().piece)])].nodes.push_back(n);
     }
     for (int32_t c = 0; c < static_cast<int32_t>(s.components.size()); ++c) {
         ComponentState& comp = s.components[static_cast<size_t>(c)];
