@@ -248,43 +248,41 @@ std::vector<SplitRequest> split_requests(const Network& net, const std::vector<C
     // Every entry is written below: no zeroing first.
     const auto arcs = std::make_unique_for_overwrite<double[]>(arc_first.back());
     for (size_t l = 0; l < net.polylines.size(); ++l) cumulative_lengths(net.polylines[l], arcs.get() + arc_first[l]);
-    std::vector<Incidence> incidences;
-    incidences.reserve(2 * crossings.size());
+    // Incidence 2c + side is side `side` of crossing c. Ordered by
+    // (polyline, node) in linear time first, then made in that order, then
+    // sorted by arc within each (polyline, node) (a polyline passes a node once
+    // or twice: tiny runs). A polyline's split requests then come together, in
+    // node order.
+    const auto node_count = static_cast<uint64_t>(seeds.size());
+    std::vector<std::pair<uint64_t, int32_t>> order(2 * crossings.size());
     for (size_t c = 0; c < crossings.size(); ++c) {
-        const Crossing& x = crossings[c];
-        for (int side = 0; side < 2; ++side) {
-            const SegmentRef ref = side == 0 ? x.a : x.b;
-            const double t = side == 0 ? x.sa : x.sb;
-            const WorkingPolyline& w = net.polylines[static_cast<size_t>(ref.polyline)];
-            const double* arc = arcs.get() + arc_first[static_cast<size_t>(ref.polyline)];
-            const double at = arc[static_cast<size_t>(ref.segment)] +
-                              t * (arc[static_cast<size_t>(ref.segment) + 1] - arc[static_cast<size_t>(ref.segment)]);
-            const Vec3 p = w.segment_start(ref.segment) + t * (w.segment_end(ref.segment) - w.segment_start(ref.segment));
-            incidences.push_back({node_of[c], ref.polyline, ref.segment, t, at, (p - seeds[static_cast<size_t>(node_of[c])]).norm()});
-        }
+        const auto node = static_cast<uint64_t>(node_of[c]);
+        order[2 * c] = {static_cast<uint64_t>(crossings[c].a.polyline) * node_count + node, static_cast<int32_t>(2 * c)};
+        order[2 * c + 1] = {static_cast<uint64_t>(crossings[c].b.polyline) * node_count + node, static_cast<int32_t>(2 * c + 1)};
     }
-    {
-        // By (polyline, node) in linear time, then by arc within each of those
-        // (a polyline passes a node once or twice: tiny runs). A polyline's
-        // split requests then come together, in node order.
-        const auto node_count = static_cast<uint64_t>(seeds.size());
-        std::vector<std::pair<uint64_t, int32_t>> order(incidences.size());
-        for (size_t i = 0; i < incidences.size(); ++i)
-            order[i] = {static_cast<uint64_t>(incidences[i].polyline) * node_count + static_cast<uint64_t>(incidences[i].node),
-                        static_cast<int32_t>(i)};
-        radix_sort_by_key(order, std::max<uint64_t>(1, node_count * net.polylines.size()));
-        std::vector<Incidence> sorted;
-        sorted.reserve(incidences.size());
-        for (const auto& entry : order) sorted.push_back(incidences[static_cast<size_t>(entry.second)]);
-        for (size_t i = 0; i < sorted.size();) {
-            size_t j = i + 1;
-            while (j < sorted.size() && sorted[j].node == sorted[i].node && sorted[j].polyline == sorted[i].polyline) ++j;
-            if (j - i > 1)
-                std::sort(sorted.begin() + static_cast<std::ptrdiff_t>(i), sorted.begin() + static_cast<std::ptrdiff_t>(j),
-                          [](const Incidence& x, const Incidence& y) { return x.arc < y.arc; });
-            i = j;
-        }
-        incidences = std::move(sorted);
+    radix_sort_by_key(order, std::max<uint64_t>(1, node_count * net.polylines.size()));
+    std::vector<Incidence> incidences;
+    incidences.reserve(order.size());
+    for (const auto& entry : order) {
+        const auto c = static_cast<size_t>(entry.second) / 2;
+        const bool side_a = entry.second % 2 == 0;
+        const Crossing& x = crossings[c];
+        const SegmentRef ref = side_a ? x.a : x.b;
+        const double t = side_a ? x.sa : x.sb;
+        const WorkingPolyline& w = net.polylines[static_cast<size_t>(ref.polyline)];
+        const double* arc = arcs.get() + arc_first[static_cast<size_t>(ref.polyline)];
+        const double at = arc[static_cast<size_t>(ref.segment)] +
+                          t * (arc[static_cast<size_t>(ref.segment) + 1] - arc[static_cast<size_t>(ref.segment)]);
+        const Vec3 p = w.segment_start(ref.segment) + t * (w.segment_end(ref.segment) - w.segment_start(ref.segment));
+        incidences.push_back({node_of[c], ref.polyline, ref.segment, t, at, (p - seeds[static_cast<size_t>(node_of[c])]).norm()});
+    }
+    for (size_t i = 0; i < incidences.size();) {
+        size_t j = i + 1;
+        while (j < incidences.size() && incidences[j].node == incidences[i].node && incidences[j].polyline == incidences[i].polyline) ++j;
+        if (j - i > 1)
+            std::sort(incidences.begin() + static_cast<std::ptrdiff_t>(i), incidences.begin() + static_cast<std::ptrdiff_t>(j),
+                      [](const Incidence& x, const Incidence& y) { return x.arc < y.arc; });
+        i = j;
     }
     std::vector<SplitRequest> splits;
     splits.reserve(incidences.size());
