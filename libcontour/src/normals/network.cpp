@@ -178,7 +178,8 @@ std::vector<Crossing> find_crossings(const std::vector<WorkingPolyline>& lines, 
 {
     const std::vector<int32_t> first = first_segments(lines);
     const auto count = static_cast<uint64_t>(first.back());
-    // Candidates come polyline pair by polyline pair: the last polyline found usually holds the next.
+    // In (i, j) order the last polyline found usually holds the next: i's
+    // changes rarely, and j's mostly stays from one pair of polylines to the next.
     auto ref_of = [&](int32_t global, int32_t& last) {
         if (global < first[static_cast<size_t>(last)] || global >= first[static_cast<size_t>(last) + 1])
             last = static_cast<int32_t>(std::upper_bound(first.begin(), first.end(), global) - first.begin()) - 1;
@@ -187,11 +188,18 @@ std::vector<Crossing> find_crossings(const std::vector<WorkingPolyline>& lines, 
     int32_t last_a = 0;
     int32_t last_b = 0;
     const std::vector<std::pair<int32_t, int32_t>> candidates = candidate_segment_pairs(lines, tolerance);
+    // Into (polyline, segment) order of both segments, whatever order the
+    // search found them in (each pair comes once, with i < j), before they
+    // are tested: the crossings then come out in that order.
+    std::vector<std::pair<uint64_t, int32_t>> order(candidates.size());  // (i * count + j, candidate)
+    for (size_t k = 0; k < candidates.size(); ++k)
+        order[k] = {static_cast<uint64_t>(candidates[k].first) * count + static_cast<uint64_t>(candidates[k].second),
+                    static_cast<int32_t>(k)};
+    radix_sort_by_key(order, count * count);
     std::vector<Crossing> crossings;
-    std::vector<std::pair<uint64_t, int32_t>> order;  // (i * count + j, crossing)
     crossings.reserve(candidates.size());  // most candidates of crossing sections cross
-    order.reserve(candidates.size());
-    for (const auto& [i, j] : candidates) {
+    for (const auto& entry : order) {
+        const auto [i, j] = candidates[static_cast<size_t>(entry.second)];
         const SegmentRef a = ref_of(i, last_a);
         const SegmentRef b = ref_of(j, last_b);
         const WorkingPolyline& la = lines[static_cast<size_t>(a.polyline)];
@@ -201,16 +209,9 @@ std::vector<Crossing> find_crossings(const std::vector<WorkingPolyline>& lines, 
         if (c.distance > tolerance) continue;
         const Vec3 pa = la.segment_start(a.segment) + c.s * (la.segment_end(a.segment) - la.segment_start(a.segment));
         const Vec3 pb = lb.segment_start(b.segment) + c.t * (lb.segment_end(b.segment) - lb.segment_start(b.segment));
-        order.emplace_back(static_cast<uint64_t>(i) * count + static_cast<uint64_t>(j), static_cast<int32_t>(crossings.size()));
         crossings.push_back({a, b, c.s, c.t, 0.5 * (pa + pb)});
     }
-    // Into (polyline, segment) order of both segments, whatever order the
-    // search found them in: each pair comes once, with i < j.
-    radix_sort_by_key(order, count * count);
-    std::vector<Crossing> sorted;
-    sorted.reserve(crossings.size());
-    for (const auto& entry : order) sorted.push_back(crossings[static_cast<size_t>(entry.second)]);
-    return sorted;
+    return crossings;
 }
 
 struct SplitRequest {
