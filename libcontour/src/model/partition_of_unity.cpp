@@ -151,6 +151,9 @@ BorderPlan plan_border(const PartitionOfUnity::KeptFactor& kept, const std::vect
         // Fewer than the moves usually take: the iterations would most likely be wasted.
         if (plan.max_iterations < kFewestIterations) return plan;
         plan.work += setup + iteration * std::min(kPlannedIterations, static_cast<double>(plan.max_iterations));
+        // Once the leaf is bordered that is spent either way: iterating on stays cheaper than the fresh
+        // solve that giving up falls back on until the iterations alone cost as much.
+        plan.max_iterations = std::max(plan.max_iterations, static_cast<size_t>(fresh_work(members.size()) / iteration));
     }
     plan.worth_it = plan.work < fresh_work(members.size());
     return plan;
