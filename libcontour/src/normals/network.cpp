@@ -280,9 +280,14 @@ std::vector<SplitRequest> split_requests(const Network& net, const std::vector<C
     for (size_t i = 0; i < incidences.size();) {
         size_t j = i + 1;
         while (j < incidences.size() && incidences[j].node == incidences[i].node && incidences[j].polyline == incidences[i].polyline) ++j;
-        if (j - i > 1)
+        if (j - i > 16) {
             std::sort(incidences.begin() + static_cast<std::ptrdiff_t>(i), incidences.begin() + static_cast<std::ptrdiff_t>(j),
                       [](const Incidence& x, const Incidence& y) { return x.arc < y.arc; });
+        } else {
+            // What std::sort does with so few (an insertion sort), without its call.
+            for (size_t k = i + 1; k < j; ++k)
+                for (size_t m = k; m > i && incidences[m].arc < incidences[m - 1].arc; --m) std::swap(incidences[m], incidences[m - 1]);
+        }
         i = j;
     }
     std::vector<SplitRequest> splits;
