@@ -70,6 +70,48 @@ TEST(Network, EndpointsThatMeetFormADegreeTwoNode)
     EXPECT_EQ(net->pieces.size(), 2u);
 }
 
+// A level loop and a longitudinal section that both lie along a steep plate's face: for 20 m
+// they run within the tolerance of each other. That is a contact along a line, which fixes
+// nothing about the surface's dip: no nodes there. The loop's seam lies inside the run, and a
+// cross-cut crossing the level further on still makes its node.
+TEST(Network, TwoPolylinesRunningAlongEachOtherMakeNoNodesAlongTheRun)
+{
+    std::vector<Vec3> level;  // closed, z = 0, starting in the middle of the shared edge
+    for (int x = 0; x <= 20; ++x) level.emplace_back(x, 0.03 * std::sin(x), 0);
+    level.emplace_back(20, 10, 0);
+    level.emplace_back(-20, 10, 0);
+    for (int x = -20; x < 0; ++x) level.emplace_back(x, 0.03 * std::sin(x), 0);
+    std::vector<Vec3> section{{-10, 0, 8}};  // in the plane y = 0: down, along the level's edge, up
+    for (int x = -10; x <= 10; ++x) section.emplace_back(x, 0.0, 0.05 * std::cos(x));
+    section.emplace_back(10, 0, 8);
+    const std::vector<Polyline3> lines = {line(1, level, true), line(2, section),
+                                          line(3, {{15, -5, 0.05}, {15, 5, 0.05}})};
+    Result<Network> net = build_network(lines, {0.2, 0.0});
+    ASSERT_TRUE(net.ok()) << net.status().to_string();
+    ASSERT_EQ(net->nodes.size(), 1u);
+    EXPECT_NEAR((net->nodes[0].position + net->origin).x(), 15.0, 1e-9);
+    EXPECT_EQ(net->nodes[0].ends.size(), 4u);
+    EXPECT_EQ(net->component_count, 2);  // the section meets nothing else
+}
+
+// A shallow crossing (20 degrees) on finely spaced vertices meets over several segment pairs, a
+// run of about 1.2 m: short against a tangential run, so it still makes its node(s), all at the
+// crossing.
+TEST(Network, AShallowCrossingIsNotTakenForARun)
+{
+    std::vector<Vec3> a, b;
+    const double angle = 20.0 * std::acos(-1.0) / 180.0;
+    for (int i = -40; i <= 40; ++i) {
+        a.emplace_back(0.25 * i, 0, 0);
+        b.emplace_back(0.25 * i * std::cos(angle), 0.25 * i * std::sin(angle), 0.05);
+    }
+    Result<Network> net = build_network({line(1, a), line(2, b)}, {0.2, 0.0});
+    ASSERT_TRUE(net.ok()) << net.status().to_string();
+    ASSERT_FALSE(net->nodes.empty());
+    for (const Node& node : net->nodes) EXPECT_LT((node.position + net->origin).norm(), 0.2 / std::sin(angle / 2));
+    EXPECT_EQ(net->component_count, 1);
+}
+
 TEST(Network, DuplicatesAndRepeatedClosingVertexAreCleaned)
 {
     const std::vector<Polyline3> lines = {

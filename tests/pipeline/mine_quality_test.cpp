@@ -199,14 +199,11 @@ INSTANTIATE_TEST_SUITE_P(Bodies, ModelOnTrueNormals,
                                            "bent_lens"),
                          body_name);
 INSTANTIATE_TEST_SUITE_P(Bodies, Pipeline,
-                         ::testing::Values("ellipsoidal_lens", "folded_vein", "merged_lenses", "bent_lens"), body_name);
+                         ::testing::Values("ellipsoidal_lens", "folded_vein", "merged_lenses", "thin_steep_tabular",
+                                           "bent_lens"),
+                         body_name);
 // The smallest body (3 900 constraints) keeps the dense solve within its limit and the test short.
 INSTANTIATE_TEST_SUITE_P(Bodies, SolversAgree, ::testing::Values("bent_lens"), body_name);
-// The thin tabular body misses the Hausdorff bound in the pipeline (2.3 %) but not on its true
-// normals: the estimated normals on the longitudinal section, which grazes the steep plate, are up
-// to 144 degrees off where it crosses a level. Enable when the normals get those right.
-INSTANTIATE_TEST_SUITE_P(DISABLED_NormalsOnGrazingSections, Pipeline, ::testing::Values("thin_steep_tabular"),
-                         body_name);
 
 }  // namespace
 }  // namespace contour

@@ -230,25 +230,39 @@ void cumulative_lengths(const WorkingPolyline& w, double* at)
     for (size_t s = 0; s < segments; ++s) at[s + 1] = at[s] + (w.points[s + 1 < n ? s + 1 : 0] - w.points[s]).norm();
 }
 
+// Every polyline's vertex arc lengths in one array, polyline l's from first[l].
+struct ArcTable {
+    std::vector<size_t> first;
+    std::unique_ptr<double[]> at;
+
+    explicit ArcTable(const std::vector<WorkingPolyline>& lines) : first(lines.size() + 1, 0)
+    {
+        for (size_t l = 0; l < lines.size(); ++l) first[l + 1] = first[l] + static_cast<size_t>(lines[l].segment_count()) + 1;
+        at = std::make_unique_for_overwrite<double[]>(first.back());  // every entry is written next
+        for (size_t l = 0; l < lines.size(); ++l) cumulative_lengths(lines[l], at.get() + first[l]);
+    }
+    const double* of(int32_t polyline) const { return at.get() + first[static_cast<size_t>(polyline)]; }
+    double length(int32_t polyline) const { return at[first[static_cast<size_t>(polyline) + 1] - 1]; }
+    // Position of (segment, t) along the polyline.
+    double position(int32_t polyline, int32_t segment, double t) const
+    {
+        const double* arc = of(polyline) + segment;
+        return arc[0] + t * (arc[1] - arc[0]);
+    }
+};
+
 // Where each polyline is split: per node and polyline, incidences within a
 // short arc length of each other are one pass of the polyline through the
 // node, and the one nearest the node is kept. The requests come polyline after
 // polyline; polyline l's run from split_end[l] to split_end[l + 1].
 std::vector<SplitRequest> split_requests(const Network& net, const std::vector<Crossing>& crossings,
                                          const std::vector<int32_t>& node_of, const std::vector<Vec3>& seeds,
-                                         std::vector<size_t>& split_end)
+                                         const ArcTable& arcs, std::vector<size_t>& split_end)
 {
     struct Incidence {
         int32_t node, polyline, segment;
         double t, arc, distance;
     };
-    // Every polyline's vertex arc lengths in one array, polyline l's from arc_first[l].
-    std::vector<size_t> arc_first(net.polylines.size() + 1, 0);
-    for (size_t l = 0; l < net.polylines.size(); ++l)
-        arc_first[l + 1] = arc_first[l] + static_cast<size_t>(net.polylines[l].segment_count()) + 1;
-    // Every entry is written below: no zeroing first.
-    const auto arcs = std::make_unique_for_overwrite<double[]>(arc_first.back());
-    for (size_t l = 0; l < net.polylines.size(); ++l) cumulative_lengths(net.polylines[l], arcs.get() + arc_first[l]);
     // Incidence 2c + side is side `side` of crossing c. Ordered by
     // (polyline, node) in linear time first, then made in that order, then
     // sorted by arc within each (polyline, node) (a polyline passes a node once
@@ -271,9 +285,7 @@ std::vector<SplitRequest> split_requests(const Network& net, const std::vector<C
         const SegmentRef ref = side_a ? x.a : x.b;
         const double t = side_a ? x.sa : x.sb;
         const WorkingPolyline& w = net.polylines[static_cast<size_t>(ref.polyline)];
-        const double* arc = arcs.get() + arc_first[static_cast<size_t>(ref.polyline)];
-        const double at = arc[static_cast<size_t>(ref.segment)] +
-                          t * (arc[static_cast<size_t>(ref.segment) + 1] - arc[static_cast<size_t>(ref.segment)]);
+        const double at = arcs.position(ref.polyline, ref.segment, t);
         const Vec3 p = w.segment_start(ref.segment) + t * (w.segment_end(ref.segment) - w.segment_start(ref.segment));
         incidences.push_back({node_of[c], ref.polyline, ref.segment, t, at, (p - seeds[static_cast<size_t>(node_of[c])]).norm()});
     }
@@ -309,6 +321,122 @@ std::vector<SplitRequest> split_requests(const Network& net, const std::vector<C
     }
     for (size_t l = 1; l < split_end.size(); ++l) split_end[l] = std::max(split_end[l], split_end[l - 1]);
     return splits;
+}
+
+// Two polylines that run along each other within the tolerance (a level and a
+// longitudinal section both lying along a steep plate's face) meet in a long run
+// of crossings whose directions are nearly parallel: every node there says
+// nothing about the surface's dip, and a polyline cut into short pieces between
+// such nodes takes their arbitrary normals. A run of crossings of the same two
+// polylines over consecutive segments that spans more than `longest_run` of
+// both is such a contact, not a crossing: it is dropped.
+std::vector<Crossing> drop_tangential_runs(std::vector<Crossing> crossings, const std::vector<WorkingPolyline>& lines,
+                                           const ArcTable& arcs, double longest_run)
+{
+    const size_t n = crossings.size();
+    const auto follows = [&](const SegmentRef& later, const SegmentRef& earlier) {
+        const int32_t count = lines[static_cast<size_t>(earlier.polyline)].segment_count();
+        return later.segment == earlier.segment + 1 ||
+               (lines[static_cast<size_t>(earlier.polyline)].closed && earlier.segment == count - 1 && later.segment == 0);
+    };
+    const auto adjacent = [&](const SegmentRef& x, const SegmentRef& y) {
+        return x.polyline == y.polyline && (x.segment == y.segment || follows(x, y) || follows(y, x));
+    };
+    // Union-find over crossings of the same two polylines on neighbouring segments of both.
+    // Crossings come sorted by (polyline a, segment a, polyline b, segment b), so a crossing's
+    // neighbours on the next segment of a follow it closely; only a closed polyline's seam
+    // needs a look back to the start of its run.
+    std::vector<int32_t> parent(n);
+    std::iota(parent.begin(), parent.end(), 0);
+    const auto root = [&parent](int32_t x) {
+        while (parent[static_cast<size_t>(x)] != x)
+            x = parent[static_cast<size_t>(x)] = parent[static_cast<size_t>(parent[static_cast<size_t>(x)])];
+        return x;
+    };
+    const auto join = [&](size_t x, size_t y) {
+        const int32_t rx = root(static_cast<int32_t>(x)), ry = root(static_cast<int32_t>(y));
+        if (rx != ry) parent[static_cast<size_t>(std::max(rx, ry))] = std::min(rx, ry);
+    };
+    size_t polyline_start = 0;
+    for (size_t c = 0; c < n; ++c) {
+        const Crossing& x = crossings[c];
+        if (crossings[polyline_start].a.polyline != x.a.polyline) polyline_start = c;
+        for (size_t d = c + 1; d < n && crossings[d].a.polyline == x.a.polyline &&
+                               crossings[d].a.segment <= x.a.segment + 1; ++d)
+            if (adjacent(crossings[d].b, x.b)) join(c, d);
+        const int32_t last = lines[static_cast<size_t>(x.a.polyline)].segment_count() - 1;
+        if (lines[static_cast<size_t>(x.a.polyline)].closed && x.a.segment == last)
+            for (size_t d = polyline_start; d < c && crossings[d].a.segment == 0; ++d)
+                if (adjacent(crossings[d].b, x.b)) join(c, d);
+    }
+    // Each group's arc positions on a and on b. The run a group covers is the shortest arc holding
+    // them all (around the seam of a closed polyline); their extremes bound it, so only groups
+    // whose extremes are far apart on both polylines are measured exactly.
+    struct Extent {
+        int32_t count = 0;
+        double a_min = 0.0, a_max = 0.0, b_min = 0.0, b_max = 0.0;
+    };
+    const auto far_apart = [longest_run](const Extent& e) {
+        return e.count > 2 && e.a_max - e.a_min > longest_run && e.b_max - e.b_min > longest_run;
+    };
+    const auto position = [&arcs](const SegmentRef& ref, double t) { return arcs.position(ref.polyline, ref.segment, t); };
+    std::vector<Extent> extent(n);
+    bool any = false;
+    for (size_t c = 0; c < n; ++c) {
+        parent[c] = root(static_cast<int32_t>(c));
+        Extent& e = extent[static_cast<size_t>(parent[c])];
+        const double pa = position(crossings[c].a, crossings[c].sa), pb = position(crossings[c].b, crossings[c].sb);
+        if (e.count++ == 0) {
+            e.a_min = e.a_max = pa;
+            e.b_min = e.b_max = pb;
+        } else {
+            e.a_min = std::min(e.a_min, pa), e.a_max = std::max(e.a_max, pa);
+            e.b_min = std::min(e.b_min, pb), e.b_max = std::max(e.b_max, pb);
+        }
+        any |= far_apart(e);
+    }
+    if (!any) return crossings;
+    // The exact runs of those groups, from their positions sorted per group (in one sort, so a
+    // network with many long contacts still costs n log n).
+    const auto covered_run = [&](std::vector<std::pair<int32_t, double>>& at, bool side_b, std::vector<double>& run) {
+        std::sort(at.begin(), at.end());
+        for (size_t i = 0; i < at.size();) {
+            const int32_t group = at[i].first;
+            const Crossing& x = crossings[static_cast<size_t>(group)];
+            const int32_t polyline = side_b ? x.b.polyline : x.a.polyline;
+            size_t j = i + 1;
+            double widest_gap = 0.0;
+            for (; j < at.size() && at[j].first == group; ++j) widest_gap = std::max(widest_gap, at[j].second - at[j - 1].second);
+            const double first = at[i].second, last = at[j - 1].second;
+            const double perimeter = arcs.length(polyline);
+            run[static_cast<size_t>(group)] = lines[static_cast<size_t>(polyline)].closed
+                                                  ? perimeter - std::max(widest_gap, perimeter - last + first)
+                                                  : last - first;
+            i = j;
+        }
+    };
+    std::vector<std::pair<int32_t, double>> on_a, on_b;
+    for (size_t c = 0; c < n; ++c)
+        if (far_apart(extent[static_cast<size_t>(parent[c])])) {
+            on_a.emplace_back(parent[c], position(crossings[c].a, crossings[c].sa));
+            on_b.emplace_back(parent[c], position(crossings[c].b, crossings[c].sb));
+        }
+    std::vector<double> run_a(n, 0.0), run_b(n, 0.0);
+    covered_run(on_a, false, run_a);
+    covered_run(on_b, true, run_b);
+    std::vector<char> drop(n, 0);
+    bool dropped = false;
+    for (size_t c = 0; c < n; ++c) {
+        const auto g = static_cast<size_t>(parent[c]);
+        drop[c] = run_a[g] > longest_run && run_b[g] > longest_run;
+        dropped |= drop[c] != 0;
+    }
+    if (!dropped) return crossings;
+    std::vector<Crossing> kept;
+    kept.reserve(n);
+    for (size_t c = 0; c < n; ++c)
+        if (!drop[c]) kept.push_back(crossings[c]);
+    return kept;
 }
 
 // Greedy leader clustering: a crossing joins the nearest node seed within the
@@ -620,12 +748,14 @@ Result<Network> build_network(const std::vector<Polyline3>& polylines, const Net
     }
     net.centroid = pass.input_sum / static_cast<double>(vertex_count);
 
-    const std::vector<Crossing> crossings = find_crossings(net.polylines, net.tolerance);
+    const ArcTable arcs(net.polylines);
+    const std::vector<Crossing> crossings =
+        drop_tangential_runs(find_crossings(net.polylines, net.tolerance), net.polylines, arcs, 10.0 * net.tolerance);
     std::vector<Vec3> seeds;
     const std::vector<int32_t> node_of = cluster_crossings(crossings, net.tolerance, seeds);
 
     std::vector<size_t> split_end;
-    const std::vector<SplitRequest> splits = split_requests(net, crossings, node_of, seeds, split_end);
+    const std::vector<SplitRequest> splits = split_requests(net, crossings, node_of, seeds, arcs, split_end);
 
     // Nodes are numbered by seed; a seed whose incidences all collapsed onto
     // one polyline pass would be a node of degree < 2 and is dropped below.
