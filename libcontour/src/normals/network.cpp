@@ -334,20 +334,14 @@ std::vector<Crossing> drop_tangential_runs(std::vector<Crossing> crossings, cons
                                            const ArcTable& arcs, double longest_run)
 {
     const size_t n = crossings.size();
-    const auto follows = [&](const SegmentRef& later, const SegmentRef& earlier) {
-        const int32_t count = lines[static_cast<size_t>(earlier.polyline)].segment_count();
-        return later.segment == earlier.segment + 1 ||
-               (lines[static_cast<size_t>(earlier.polyline)].closed && earlier.segment == count - 1 && later.segment == 0);
-    };
+    // On the same polyline, the same or the next segment either way (across a closed one's seam too).
     const auto adjacent = [&](const SegmentRef& x, const SegmentRef& y) {
-        return x.polyline == y.polyline && (x.segment == y.segment || follows(x, y) || follows(y, x));
+        if (x.polyline != y.polyline) return false;
+        const int32_t gap = std::abs(x.segment - y.segment);
+        return gap <= 1 || (lines[static_cast<size_t>(x.polyline)].closed &&
+                            gap == lines[static_cast<size_t>(x.polyline)].segment_count() - 1);
     };
-    // Union-find over crossings of the same two polylines on neighbouring segments of both.
-    // Crossings come sorted by (polyline a, segment a, polyline b, segment b), so a crossing's
-    // neighbours on the next segment of a follow it closely; only a closed polyline's seam
-    // needs a look back to the start of its run.
     std::vector<int32_t> parent(n);
-    std::iota(parent.begin(), parent.end(), 0);
     const auto root = [&parent](int32_t x) {
         while (parent[static_cast<size_t>(x)] != x)
             x = parent[static_cast<size_t>(x)] = parent[static_cast<size_t>(parent[static_cast<size_t>(x)])];
@@ -357,6 +351,24 @@ std::vector<Crossing> drop_tangential_runs(std::vector<Crossing> crossings, cons
         const int32_t rx = root(static_cast<int32_t>(x)), ry = root(static_cast<int32_t>(y));
         if (rx != ry) parent[static_cast<size_t>(std::max(rx, ry))] = std::min(rx, ry);
     };
+    // The arc positions on a and on b of each group of at least three. The run a group covers is
+    // the shortest arc holding them all (around the seam of a closed polyline); their extremes
+    // bound it, so only groups whose extremes are far apart on both polylines are measured exactly.
+    struct Extent {
+        int32_t count = 0;
+        bool seen = false;
+        double a_min = 0.0, a_max = 0.0, b_min = 0.0, b_max = 0.0;
+    };
+    const auto far_apart = [longest_run](const Extent& e) {
+        return e.count > 2 && e.a_max - e.a_min > longest_run && e.b_max - e.b_min > longest_run;
+    };
+    const auto position = [&arcs](const SegmentRef& ref, double t) { return arcs.position(ref.polyline, ref.segment, t); };
+    std::vector<Extent> extent(n);
+    // Union-find over crossings of the same two polylines on neighbouring segments of both.
+    // Crossings come sorted by (polyline a, segment a, polyline b, segment b), so a crossing's
+    // neighbours on the next segment of a follow it closely; only a closed polyline's seam needs a
+    // look back to the start of its run.
+    std::iota(parent.begin(), parent.end(), 0);
     size_t polyline_start = 0;
     for (size_t c = 0; c < n; ++c) {
         const Crossing& x = crossings[c];
@@ -369,26 +381,21 @@ std::vector<Crossing> drop_tangential_runs(std::vector<Crossing> crossings, cons
             for (size_t d = polyline_start; d < c && crossings[d].a.segment == 0; ++d)
                 if (adjacent(crossings[d].b, x.b)) join(c, d);
     }
-    // Each group's arc positions on a and on b. The run a group covers is the shortest arc holding
-    // them all (around the seam of a closed polyline); their extremes bound it, so only groups
-    // whose extremes are far apart on both polylines are measured exactly.
-    struct Extent {
-        int32_t count = 0;
-        double a_min = 0.0, a_max = 0.0, b_min = 0.0, b_max = 0.0;
-    };
-    const auto far_apart = [longest_run](const Extent& e) {
-        return e.count > 2 && e.a_max - e.a_min > longest_run && e.b_max - e.b_min > longest_run;
-    };
-    const auto position = [&arcs](const SegmentRef& ref, double t) { return arcs.position(ref.polyline, ref.segment, t); };
-    std::vector<Extent> extent(n);
     bool any = false;
     for (size_t c = 0; c < n; ++c) {
         parent[c] = root(static_cast<int32_t>(c));
+        any |= ++extent[static_cast<size_t>(parent[c])].count > 2;
+    }
+    if (!any) return crossings;  // no group of three
+    any = false;
+    for (size_t c = 0; c < n; ++c) {
         Extent& e = extent[static_cast<size_t>(parent[c])];
+        if (e.count < 3) continue;
         const double pa = position(crossings[c].a, crossings[c].sa), pb = position(crossings[c].b, crossings[c].sb);
-        if (e.count++ == 0) {
+        if (!e.seen) {
             e.a_min = e.a_max = pa;
             e.b_min = e.b_max = pb;
+            e.seen = true;
         } else {
             e.a_min = std::min(e.a_min, pa), e.a_max = std::max(e.a_max, pa);
             e.b_min = std::min(e.b_min, pb), e.b_max = std::max(e.b_max, pb);
