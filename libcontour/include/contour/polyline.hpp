@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -21,8 +22,15 @@ using Vec3 = Eigen::Vector3d;
 // differences and cubed distances of such coordinates cannot overflow a double.
 inline constexpr double max_coordinate_magnitude = 1e12;
 
-// Finite and within max_coordinate_magnitude on every axis.
-inline bool is_usable_point(const Vec3& p) { return p.allFinite() && p.cwiseAbs().maxCoeff() <= max_coordinate_magnitude; }
+// Finite and within max_coordinate_magnitude on every axis. Three comparisons, combined without
+// branches: each fails for NaN (every comparison with it is false) and for an infinity.
+inline bool is_usable_point(const Vec3& p)
+{
+    const int x = std::abs(p.x()) <= max_coordinate_magnitude;
+    const int y = std::abs(p.y()) <= max_coordinate_magnitude;
+    const int z = std::abs(p.z()) <= max_coordinate_magnitude;
+    return (x & y & z) != 0;
+}
 
 // What a traced line is, when known. Values are stable (they cross the C ABI).
 enum class LineKind : int32_t {

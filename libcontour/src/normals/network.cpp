@@ -21,16 +21,6 @@ namespace {
 
 std::string where(const Polyline3& line) { return "polyline " + std::to_string(line.id); }
 
-// is_usable_point in three comparisons, combined without branches: each
-// fails for NaN (every comparison with it is false) and for an infinity.
-inline bool within_coordinate_limits(const Vec3& p)
-{
-    const int x = std::abs(p.x()) <= max_coordinate_magnitude;
-    const int y = std::abs(p.y()) <= max_coordinate_magnitude;
-    const int z = std::abs(p.z()) <= max_coordinate_magnitude;
-    return (x & y & z) != 0;
-}
-
 // What the pass of clean_polyline learns on its way, so that no later step
 // passes over the points again for it.
 struct CleanPass {
@@ -723,7 +713,7 @@ Result<Network> build_network(const std::vector<Polyline3>& polylines, const Net
     Eigen::AlignedBox3d box;
     for (const Polyline3& line : polylines)
         for (size_t i = 0; i < line.points.size(); ++i) {
-            if (!within_coordinate_limits(line.points[i]))
+            if (!is_usable_point(line.points[i]))
                 return Status::error(Errc::invalid_argument, "polyline " + std::to_string(line.id) + " vertex " +
                                                                  std::to_string(i) + " has a non-finite coordinate or one beyond 1e12");
             box.extend(line.points[i]);
