@@ -26,14 +26,17 @@ ALL_PREFIXES='core|io|normals|model|mesh|georef|vectorize|synth|pipeline|capi|ca
 # CI: every core and C ABI prefix but pipeline (docs/ARM.md: which tests are in and out, and the
 # time of each set), and the programs those tests run.
 CI_PREFIXES='core|io|normals|model|mesh|georef|vectorize|capi'
-CI_TARGETS='contour_capi capi_smoke core_tests io_tests normals_tests model_tests mesh_tests georef_tests vectorize_tests capi_model_tests'
+CI_TARGETS='contour_capi capi_smoke core_tests io_tests normals_tests model_tests hermite_tests mesh_tests georef_tests vectorize_tests
+    capi_model_tests'
 # Left to the full run: the eleven whole-body solves that take 35 s to 1.7 min each under qemu
-# (the dense solver on every update, the big bodies, the shared data's largest loop). The same
-# suites run in CI on the partition of unity and on the smaller bodies.
+# (the dense solver on every update, the big bodies, the shared data's largest loop), and the two
+# Hermite comparisons (four dense fits and eight surface distances each). The same suites run in
+# CI on the partition of unity and on the smaller bodies, the Hermite fit on its own tests.
 CI_EXCLUDED='^model\.(Solvers/RbfUpdates\.[A-Za-z]+/dense'
 CI_EXCLUDED+='|RbfModel\.(TheThreadCountChangesNoValue|MineGridCoordinatesGiveTheSameSurfaceAsTheOrigin'
 CI_EXCLUDED+='|RecoversAnEllipsoidSampledLikeAMine|PartitionOfUnityAgreesWithTheDenseSolution)'
-CI_EXCLUDED+='|Files/OrexData\.ThePartitionOfUnityAgreesWithTheDenseSolution/Heart)( |$)'
+CI_EXCLUDED+='|Files/OrexData\.ThePartitionOfUnityAgreesWithTheDenseSolution/Heart'
+CI_EXCLUDED+='|HermiteLenses/HermiteVersusOffSurface\.[A-Za-z]+/[a-z_]+)( |$)'
 # What qemu-user cannot do here, each with its reason in docs/ARM.md: start
 # another arm64 program (no binfmt_misc), or load the arm64 library into the
 # build machine's Python; the ABI baseline describes the x86-64 library.
