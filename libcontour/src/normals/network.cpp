@@ -346,8 +346,7 @@ std::vector<Crossing> drop_tangential_runs(std::vector<Crossing> crossings, cons
     // bound it, so only groups whose extremes are far apart on both polylines are measured exactly.
     struct Extent {
         int32_t count = 0;
-        bool seen = false;
-        double a_min = 0.0, a_max = 0.0, b_min = 0.0, b_max = 0.0;
+        double a_min = INFINITY, a_max = -INFINITY, b_min = INFINITY, b_max = -INFINITY;
     };
     const auto far_apart = [longest_run](const Extent& e) {
         return e.count > 2 && e.a_max - e.a_min > longest_run && e.b_max - e.b_min > longest_run;
@@ -382,14 +381,8 @@ std::vector<Crossing> drop_tangential_runs(std::vector<Crossing> crossings, cons
         Extent& e = extent[static_cast<size_t>(parent[c])];
         if (e.count < 3) continue;
         const double pa = position(crossings[c].a, crossings[c].sa), pb = position(crossings[c].b, crossings[c].sb);
-        if (!e.seen) {
-            e.a_min = e.a_max = pa;
-            e.b_min = e.b_max = pb;
-            e.seen = true;
-        } else {
-            e.a_min = std::min(e.a_min, pa), e.a_max = std::max(e.a_max, pa);
-            e.b_min = std::min(e.b_min, pb), e.b_max = std::max(e.b_max, pb);
-        }
+        e.a_min = std::min(e.a_min, pa), e.a_max = std::max(e.a_max, pa);
+        e.b_min = std::min(e.b_min, pb), e.b_max = std::max(e.b_max, pb);
         any |= far_apart(e);
     }
     if (!any) return crossings;
@@ -421,19 +414,14 @@ std::vector<Crossing> drop_tangential_runs(std::vector<Crossing> crossings, cons
     std::vector<double> run_a(n, 0.0), run_b(n, 0.0);
     covered_run(on_a, false, run_a);
     covered_run(on_b, true, run_b);
-    std::vector<char> drop(n, 0);
-    bool dropped = false;
+    // The others keep their order (the clustering's first-on-ties rule depends on it).
+    size_t kept = 0;
     for (size_t c = 0; c < n; ++c) {
         const auto g = static_cast<size_t>(parent[c]);
-        drop[c] = run_a[g] > longest_run && run_b[g] > longest_run;
-        dropped |= drop[c] != 0;
+        if (!(run_a[g] > longest_run && run_b[g] > longest_run)) crossings[kept++] = crossings[c];
     }
-    if (!dropped) return crossings;
-    std::vector<Crossing> kept;
-    kept.reserve(n);
-    for (size_t c = 0; c < n; ++c)
-        if (!drop[c]) kept.push_back(crossings[c]);
-    return kept;
+    crossings.resize(kept);
+    return crossings;
 }
 
 // Greedy leader clustering: a crossing joins the nearest node seed within the
