@@ -1,4 +1,5 @@
 #include "dense_rbf.hpp"
+#include "eigen_index.hpp"
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>
@@ -13,11 +14,6 @@ namespace {
 using Index = Eigen::Index;
 using Array = Eigen::ArrayXd;
 using ConstArrayMap = Eigen::Map<const Array>;
-
-Index idx(size_t i)
-{
-    return static_cast<Index>(i);
-}
 
 // Relative tolerances for a degenerate polynomial part (all points on a line / in a plane).
 constexpr double kCollinear = 1e-9;

@@ -3,6 +3,7 @@
 // conjugate gradients preconditioned by B's kept factor converge in a few iterations, each costing
 // two triangular solves (2 n^2 flops) and the change (4 n k) instead of a refit's n^3 / 3.
 #include "dense_rbf.hpp"
+#include "eigen_index.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -12,11 +13,6 @@ namespace contour::model_detail {
 namespace {
 
 using Index = Eigen::Index;
-
-Index idx(size_t i)
-{
-    return static_cast<Index>(i);
-}
 
 }  // namespace
 

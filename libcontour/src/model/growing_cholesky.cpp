@@ -1,4 +1,5 @@
 #include "growing_cholesky.hpp"
+#include "eigen_index.hpp"
 
 #include <Eigen/Cholesky>
 
@@ -11,11 +12,6 @@ namespace contour::model_detail {
 namespace {
 
 using Index = Eigen::Index;
-
-Index idx(size_t i)
-{
-    return static_cast<Index>(i);
-}
 
 // A new row whose Schur complement keeps less than this fraction of its diagonal is (numerically)
 // a combination of the rows before it: a duplicate constraint, not new information.

@@ -1,4 +1,5 @@
 #include "hermite_rbf.hpp"
+#include "eigen_index.hpp"
 
 #include <Eigen/LU>
 
@@ -11,11 +12,6 @@ namespace contour::model_detail {
 namespace {
 
 using Index = Eigen::Index;
-
-Index idx(size_t i)
-{
-    return static_cast<Index>(i);
-}
 
 // The interpolation conditions must hold to this fraction of gradient_magnitude after the solve.
 constexpr double kMaxRelativeResidual = 1e-7;
