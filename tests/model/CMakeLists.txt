@@ -1,6 +1,7 @@
 # tests/model: constraints, the dense and partition-of-unity RBF solvers, model updates.
 contour_add_gtest(model_tests PREFIX model.
   SOURCES
+    append_constraints_test.cpp
     constraints_test.cpp
     dense_rbf_test.cpp
     growing_cholesky_test.cpp

@@ -1,5 +1,6 @@
 #include "contour/model/constraints.hpp"
 
+#include "constraint_sampling.hpp"
 #include "kd_tree.hpp"
 
 #include <cmath>
@@ -19,14 +20,6 @@ bool finite(const Vec3& v)
     return v.allFinite();
 }
 
-// An on-surface sample before merging, in the local frame.
-struct Sample {
-    Vec3 position;
-    Vec3 normal;  // unit
-    int64_t polyline_id;
-    uint32_t index;
-};
-
 Vec3 blend_normals(const Vec3& a, const Vec3& b, double t)
 {
     const Vec3 n = (1 - t) * a + t * b;
@@ -36,7 +29,10 @@ Vec3 blend_normals(const Vec3& a, const Vec3& b, double t)
     return n / length;
 }
 
-// Samples every vertex and, on segments longer than the spacing, evenly spaced points between.
+}  // namespace
+
+namespace model_detail {
+
 void sample_polyline(const OrientedPolyline& polyline, const ModelFrame& frame, std::vector<Sample>& out)
 {
     const auto& points = polyline.line.points;
@@ -68,7 +64,6 @@ void sample_polyline(const OrientedPolyline& polyline, const ModelFrame& frame, 
     if (!polyline.line.closed) emit(vertex(count - 1), normal(count - 1));
 }
 
-// The number of samples sample_polyline would emit, computed before anything is allocated.
 double sample_count(const OrientedPolyline& polyline, double spacing)
 {
     const auto& points = polyline.line.points;
@@ -83,8 +78,8 @@ double sample_count(const OrientedPolyline& polyline, double spacing)
 
 // Carr et al.'s rule: an off-surface point must be nearer to its own sample than to any other, or
 // it lands on the wrong side of a neighbouring surface. Halve eps until it is, at most three times.
-bool place_offset(const model_detail::KdTree& tree, const std::vector<Vec3>& kept, uint32_t self, const Vec3& normal,
-                  double sign, const ModelFrame& frame, Vec3& position, double& value, std::vector<uint32_t>& scratch)
+bool place_offset(const KdTree& tree, std::span<const Vec3> kept, uint32_t self, const Vec3& normal, double sign,
+                  const ModelFrame& frame, Vec3& position, double& value, std::vector<uint32_t>& scratch)
 {
     double eps = frame.offset;
     for (int attempt = 0; attempt < 4; ++attempt, eps *= 0.5) {
@@ -104,7 +99,49 @@ bool place_offset(const model_detail::KdTree& tree, const std::vector<Vec3>& kep
     return false;
 }
 
-}  // namespace
+Status check_constraint_inputs(std::span<const OrientedPolyline> polylines, const ModelFrame& frame)
+{
+    if (!(frame.scale > 0) || !(frame.spacing > 0) || !(frame.offset > 0) || !(frame.merge_radius >= 0) ||
+        !std::isfinite(frame.scale * frame.spacing * frame.offset * frame.merge_radius) || !frame.origin.allFinite())
+        return Status::error(Errc::invalid_argument, "model frame has a non-positive or non-finite distance");
+    CT_RETURN_IF_ERROR(validate_oriented_polylines(polylines));
+    double expected = 0;
+    for (const OrientedPolyline& polyline : polylines) expected += sample_count(polyline, frame.spacing);
+    if (expected > static_cast<double>(kMaxConstraintSamples))
+        return Status::error(Errc::out_of_memory, "a spacing of " + std::to_string(frame.spacing) + " m gives " +
+                                                      std::to_string(static_cast<size_t>(expected)) +
+                                                      " samples, more than the limit of " +
+                                                      std::to_string(kMaxConstraintSamples));
+    return Status::success();
+}
+
+void add_sample_constraints(const KdTree& kept_tree, std::span<const Vec3> kept, uint32_t k, const Sample& sample,
+                            const ModelFrame& frame, ConstraintSet& set, std::vector<uint32_t>& scratch)
+{
+    set.constraints.push_back({kept[k], 0.0, {sample.polyline_id, sample.index, ConstraintKind::on_surface}});
+    for (const auto kind : {ConstraintKind::outside, ConstraintKind::inside}) {
+        const double sign = kind == ConstraintKind::outside ? 1.0 : -1.0;
+        Vec3 position;
+        double value = 0;
+        if (!place_offset(kept_tree, kept, k, sample.normal, sign, frame, position, value, scratch)) {
+            ++set.stats.offsets_dropped;
+            continue;
+        }
+        if (std::abs(value) < frame.offset) ++set.stats.offsets_shortened;
+        set.constraints.push_back({position, value, {sample.polyline_id, sample.index, kind}});
+    }
+}
+
+Status check_off_surface(const SampledConstraints& sampled)
+{
+    if (sampled.set.constraints.size() == sampled.kept_sample.size())
+        return Status::error(Errc::degenerate,
+                             "no off-surface constraint survived: every normal points into "
+                             "another surface closer than eps/8");
+    return Status::success();
+}
+
+}  // namespace model_detail
 
 Status validate_oriented_polylines(std::span<const OrientedPolyline> polylines)
 {
@@ -117,12 +154,14 @@ Status validate_oriented_polylines(std::span<const OrientedPolyline> polylines)
                                                              std::to_string(points.size()) + " vertices but " +
                                                              std::to_string(polyline.normals.size()) + " normals");
         for (size_t i = 0; i < points.size(); ++i) {
-            const std::string where = polyline_name(polyline) + " vertex " + std::to_string(i);
-            if (!finite(points[i])) return Status::error(Errc::invalid_argument, where + ": coordinate is not finite");
-            if (!finite(polyline.normals[i]))
-                return Status::error(Errc::invalid_argument, where + ": normal is not finite");
-            if (polyline.normals[i].norm() < 1e-12)
-                return Status::error(Errc::invalid_argument, where + ": normal has zero length");
+            // The location is spelled out only for an error: this runs over every vertex of every update.
+            const char* problem = !finite(points[i])               ? ": coordinate is not finite"
+                                  : !finite(polyline.normals[i])   ? ": normal is not finite"
+                                  : polyline.normals[i].norm() < 1e-12 ? ": normal has zero length"
+                                                                       : nullptr;
+            if (problem != nullptr)
+                return Status::error(Errc::invalid_argument,
+                                     polyline_name(polyline) + " vertex " + std::to_string(i) + problem);
         }
         if (!ids.insert(polyline.line.id).second)
             return Status::error(Errc::invalid_argument,
@@ -181,42 +220,35 @@ Result<ModelFrame> make_model_frame(std::span<const OrientedPolyline> polylines,
     return frame;
 }
 
-Result<ConstraintSet> make_constraints(std::span<const OrientedPolyline> polylines, const ModelFrame& frame)
-{
-    if (!(frame.scale > 0) || !(frame.spacing > 0) || !(frame.offset > 0) || !(frame.merge_radius >= 0) ||
-        !std::isfinite(frame.scale * frame.spacing * frame.offset * frame.merge_radius) || !frame.origin.allFinite())
-        return Status::error(Errc::invalid_argument, "model frame has a non-positive or non-finite distance");
-    CT_RETURN_IF_ERROR(validate_oriented_polylines(polylines));
+namespace model_detail {
 
+Result<SampledConstraints> sample_constraints(std::span<const OrientedPolyline> polylines, const ModelFrame& frame)
+{
+    CT_RETURN_IF_ERROR(check_constraint_inputs(polylines, frame));
+    SampledConstraints sampled;
+    sampled.polylines = polylines.size();
+    std::vector<Sample>& samples = sampled.samples;
     double expected = 0;
     for (const OrientedPolyline& polyline : polylines) expected += sample_count(polyline, frame.spacing);
-    if (expected > static_cast<double>(kMaxConstraintSamples))
-        return Status::error(Errc::out_of_memory, "a spacing of " + std::to_string(frame.spacing) + " m gives " +
-                                                      std::to_string(static_cast<size_t>(expected)) +
-                                                      " samples, more than the limit of " +
-                                                      std::to_string(kMaxConstraintSamples));
-
-    std::vector<Sample> samples;
     samples.reserve(static_cast<size_t>(expected));
     for (const OrientedPolyline& polyline : polylines) sample_polyline(polyline, frame, samples);
-
-    ConstraintSet set;
+    ConstraintSet& set = sampled.set;
     set.stats.samples = samples.size();
 
     // Greedy in input order: a sample near an earlier kept one is dropped, so earlier data always wins.
     std::vector<Vec3> positions(samples.size());
     for (size_t i = 0; i < samples.size(); ++i) positions[i] = samples[i].position;
-    std::vector<uint8_t> keep(samples.size(), 1);
+    sampled.keep.assign(samples.size(), 1);
     {
-        const model_detail::KdTree tree(positions);
+        const KdTree tree(positions);
         std::vector<uint32_t> near;
         const double radius = frame.merge_radius * frame.scale;
         for (size_t i = 0; i < samples.size(); ++i) {
             near.clear();
             tree.within(positions[i], radius, near);
             for (uint32_t j : near)
-                if (j < i && keep[j]) {
-                    keep[i] = 0;
+                if (j < i && sampled.keep[j]) {
+                    sampled.keep[i] = 0;
                     ++set.stats.merged;
                     break;
                 }
@@ -224,39 +256,32 @@ Result<ConstraintSet> make_constraints(std::span<const OrientedPolyline> polylin
     }
 
     std::vector<Vec3> kept;
-    std::vector<uint32_t> kept_sample;
     for (size_t i = 0; i < samples.size(); ++i)
-        if (keep[i]) {
+        if (sampled.keep[i]) {
             kept.push_back(positions[i]);
-            kept_sample.push_back(static_cast<uint32_t>(i));
+            sampled.kept_sample.push_back(static_cast<uint32_t>(i));
         }
 
-    const model_detail::KdTree tree(kept);
+    const KdTree tree(kept);
     std::vector<uint32_t> scratch;
     set.constraints.reserve(3 * kept.size());
-    size_t off_surface = 0;
+    sampled.first_constraint.reserve(kept.size() + 1);
     for (size_t k = 0; k < kept.size(); ++k) {
-        const Sample& sample = samples[kept_sample[k]];
-        set.constraints.push_back({kept[k], 0.0, {sample.polyline_id, sample.index, ConstraintKind::on_surface}});
-        for (const auto kind : {ConstraintKind::outside, ConstraintKind::inside}) {
-            const double sign = kind == ConstraintKind::outside ? 1.0 : -1.0;
-            Vec3 position;
-            double value = 0;
-            if (!place_offset(tree, kept, static_cast<uint32_t>(k), sample.normal, sign, frame, position, value,
-                              scratch)) {
-                ++set.stats.offsets_dropped;
-                continue;
-            }
-            if (std::abs(value) < frame.offset) ++set.stats.offsets_shortened;
-            set.constraints.push_back({position, value, {sample.polyline_id, sample.index, kind}});
-            ++off_surface;
-        }
+        sampled.first_constraint.push_back(set.constraints.size());
+        add_sample_constraints(tree, kept, static_cast<uint32_t>(k), samples[sampled.kept_sample[k]], frame, set,
+                               scratch);
     }
-    if (off_surface == 0)
-        return Status::error(Errc::degenerate,
-                             "no off-surface constraint survived: every normal points into "
-                             "another surface closer than eps/8");
-    return set;
+    sampled.first_constraint.push_back(set.constraints.size());
+    CT_RETURN_IF_ERROR(check_off_surface(sampled));
+    return sampled;
+}
+
+}  // namespace model_detail
+
+Result<ConstraintSet> make_constraints(std::span<const OrientedPolyline> polylines, const ModelFrame& frame)
+{
+    CT_ASSIGN_OR_RETURN(model_detail::SampledConstraints sampled, model_detail::sample_constraints(polylines, frame));
+    return std::move(sampled.set);
 }
 
 }  // namespace contour

@@ -1,6 +1,7 @@
 #include "contour/model/rbf_model.hpp"
 
 #include "../parallel_jobs.hpp"
+#include "constraint_sampling.hpp"
 #include "dense_rbf.hpp"
 #include "partition_of_unity.hpp"
 #include "rbf_terms.hpp"
@@ -20,6 +21,8 @@ struct RbfModel::State {
     ModelFrame frame;
     std::vector<OrientedPolyline> polylines;
     ConstraintSet constraints;
+    // How they were made: polylines appended later need only their own samples (append_constraints).
+    std::optional<model_detail::SampledConstraints> sampled;
     std::vector<uint64_t> ids;  // per constraint; equal ids mean the same constraint across updates
     uint64_t next_id = 1;
     Eigen::AlignedBox3d local_bounds, world_bounds;
@@ -115,6 +118,18 @@ Eigen::AlignedBox3d padded_box(const std::vector<Constraint>& constraints, doubl
     return box;
 }
 
+// Whether `next` is `before` with polylines appended (what only their constraints need be made for).
+bool only_appended(const std::vector<OrientedPolyline>& before, const std::vector<OrientedPolyline>& next)
+{
+    if (next.size() < before.size()) return false;
+    for (size_t i = 0; i < before.size(); ++i) {
+        const Polyline3 &a = before[i].line, &b = next[i].line;
+        if (a.id != b.id || a.closed != b.closed || a.points != b.points || before[i].normals != next[i].normals)
+            return false;
+    }
+    return true;
+}
+
 DenseRbf::Options dense_options(const SolveOptions& solve, const ProgressFn* progress)
 {
     DenseRbf::Options options;
@@ -130,7 +145,11 @@ DenseRbf::Options dense_options(const SolveOptions& solve, const ProgressFn* pro
 Status RbfModel::solve(std::vector<OrientedPolyline> polylines, bool incremental, const ProgressFn* progress)
 {
     State& state = *state_;
-    CT_ASSIGN_OR_RETURN(ConstraintSet set, make_constraints(polylines, state.frame));
+    CT_ASSIGN_OR_RETURN(model_detail::SampledConstraints sampled,
+                        incremental && state.sampled && only_appended(state.polylines, polylines)
+                            ? model_detail::append_constraints(*state.sampled, polylines, state.frame)
+                            : model_detail::sample_constraints(polylines, state.frame));
+    ConstraintSet set = sampled.set;
     uint64_t next_id = state.next_id;
     const MatchTolerance tolerance = match_tolerance(state.frame);
     std::vector<uint64_t> ids =
@@ -262,6 +281,7 @@ Status RbfModel::solve(std::vector<OrientedPolyline> polylines, bool incremental
 
     state.polylines = std::move(polylines);
     state.constraints = std::move(set);
+    state.sampled = std::move(sampled);
     state.ids = std::move(ids);
     state.next_id = next_id;
     state.local_bounds = local_bounds;

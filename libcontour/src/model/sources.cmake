@@ -1,5 +1,6 @@
 # Sources of the model module (paths relative to libcontour/).
 target_sources(contour_core PRIVATE
+    src/model/append_constraints.cpp
     src/model/constraints.cpp
     src/model/dense_rbf.cpp
     src/model/dense_rbf_moved.cpp
