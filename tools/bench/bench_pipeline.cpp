@@ -21,6 +21,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <memory>
 #include <optional>
@@ -133,6 +134,15 @@ BENCHMARK(BM_pipeline_ten_times_sections)->Unit(benchmark::kMillisecond)->UseRea
 void BM_pipeline_paper_size(benchmark::State& state) { run_pipeline(state, paper_size_sections(), "<= 0.5 s"); }
 BENCHMARK(BM_pipeline_paper_size)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// The update and rebuild cases' options: every hardware thread, or CONTOUR_BENCH_THREADS of them
+// (callgrind, run on one, counts the instructions of an update and of a rebuild).
+contour::ModelOptions model_options(contour::ModelOptions options = {})
+{
+    if (const char* threads = std::getenv("CONTOUR_BENCH_THREADS"))
+        options.solve.threads = static_cast<unsigned>(std::strtoul(threads, nullptr, 10));
+    return options;
+}
+
 // A model of `polylines` built from scratch, each iteration.
 void time_rebuild(benchmark::State& state, const std::vector<contour::OrientedPolyline>& polylines,
                   const contour::ModelOptions& options)
@@ -217,7 +227,7 @@ void BM_model_add_section(benchmark::State& state)
 {
     const UpdateCase& c = update_case();
     const std::optional<contour::RbfModel> model =
-        time_update(state, c.before, {}, [&](contour::RbfModel& m) { return m.add_polylines(c.section); });
+        time_update(state, c.before, model_options(), [&](contour::RbfModel& m) { return m.add_polylines(c.section); });
     if (!model) return;
     const contour::UpdateStats& u = model->stats().last_update;
     state.counters["constraints"] = static_cast<double>(model->stats().constraints);
@@ -231,7 +241,7 @@ void BM_model_add_section(benchmark::State& state)
 }
 BENCHMARK(BM_model_add_section)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-void BM_model_rebuild(benchmark::State& state) { time_rebuild(state, update_case().all, {}); }
+void BM_model_rebuild(benchmark::State& state) { time_rebuild(state, update_case().all, model_options()); }
 BENCHMARK(BM_model_rebuild)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // What ct_model_update does after that cross-cut: every normal estimated again (the section's
@@ -272,7 +282,7 @@ const RenormalledCase& renormalled_case()
 
 contour::ModelOptions stable_frame_options()
 {
-    return contour::ModelPipelineOptions{}.model;
+    return model_options(contour::ModelPipelineOptions{}.model);
 }
 
 void BM_model_update_new_normals(benchmark::State& state)
