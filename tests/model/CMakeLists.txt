@@ -5,6 +5,7 @@ contour_add_gtest(model_tests PREFIX model.
     constraints_test.cpp
     dense_rbf_test.cpp
     growing_cholesky_test.cpp
+    id_table_test.cpp
     kd_tree_test.cpp
     partition_test.cpp
     rbf_model_test.cpp

@@ -2,6 +2,7 @@
 
 #include "../parallel_jobs.hpp"
 #include "dense_rbf.hpp"
+#include "id_table.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -83,21 +84,27 @@ std::vector<uint32_t> nearest_first(std::span<const Vec3> points, const Partitio
     return order;
 }
 
-BorderPlan plan_border(const PartitionOfUnity::KeptFactor& kept, const std::vector<uint64_t>& members,
+// cell: the leaf's constraints now (indices, ascending); members: their ids; index_of: id -> index.
+BorderPlan plan_border(const PartitionOfUnity::KeptFactor& kept, const PartitionCell& cell,
+                       const std::vector<uint64_t>& members, const IdTable& index_of,
                        std::span<const uint64_t> member_keys)
 {
     BorderPlan plan;
-    std::vector<uint64_t> now(members), before(kept.ids);
-    std::sort(now.begin(), now.end());
-    std::sort(before.begin(), before.end());
     std::vector<size_t> gone, arrived;
-    for (size_t i = 0; i < kept.ids.size(); ++i)
-        if (!std::binary_search(now.begin(), now.end(), kept.ids[i])) {
-            if (kept.rbf.is_anchor(i)) return plan;  // the projection is built on it: solve afresh
-            gone.push_back(i);
+    std::vector<uint8_t> stayed(members.size(), 0);  // per member: in the kept factor
+    for (size_t i = 0; i < kept.ids.size(); ++i) {
+        const int64_t index = index_of.find(kept.ids[i]);
+        const auto at = index < 0 ? cell.members.end()
+                                  : std::lower_bound(cell.members.begin(), cell.members.end(), static_cast<uint32_t>(index));
+        if (at != cell.members.end() && *at == static_cast<uint32_t>(index)) {
+            stayed[static_cast<size_t>(at - cell.members.begin())] = 1;
+            continue;
         }
+        if (kept.rbf.is_anchor(i)) return plan;  // the projection is built on it: solve afresh
+        gone.push_back(i);
+    }
     for (size_t i = 0; i < members.size(); ++i)
-        if (!std::binary_search(before.begin(), before.end(), members[i])) arrived.push_back(i);
+        if (!stayed[i]) arrived.push_back(i);
     // Pairs of a gone and an arrived constraint with the same key, unique on both sides, are moves.
     std::vector<std::pair<uint64_t, size_t>> gone_keys, arrived_keys;
     if (!kept.pair_keys.empty() && !member_keys.empty()) {
@@ -273,6 +280,8 @@ Result<PartitionOfUnity> PartitionOfUnity::fit(std::span<const Vec3> points, std
     dense.kernel = options.kernel;
     dense.max_points = options.dense_limit;
     dense.min_rcond = options.min_rcond;
+    const bool any_kept = std::any_of(kept_before.begin(), kept_before.end(), [](const auto& k) { return k != nullptr; });
+    const IdTable index_of = any_kept ? IdTable(ids) : IdTable();
     std::vector<BorderPlan> plans(to_solve.size());
     std::vector<double> job_work(to_solve.size());
     double total_work = 0;
@@ -281,7 +290,8 @@ Result<PartitionOfUnity> PartitionOfUnity::fit(std::span<const Vec3> points, std
             std::vector<uint64_t> member_keys;
             if (!pair_keys.empty())
                 for (uint32_t m : cells[to_solve[job]].members) member_keys.push_back(pair_keys[m]);
-            plans[job] = plan_border(*kept_before[job], pu.leaves_[to_solve[job]].members, member_keys);
+            plans[job] = plan_border(*kept_before[job], cells[to_solve[job]], pu.leaves_[to_solve[job]].members,
+                                     index_of, member_keys);
         }
         job_work[job] = plans[job].worth_it ? plans[job].work : fresh_work(cells[to_solve[job]].members.size());
         return true;
