@@ -4,6 +4,7 @@
 #include "analytic_ellipsoid.hpp"
 
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include <vector>
 
@@ -88,6 +89,37 @@ TEST(AppendConstraints, ANewSurfaceNearAnEarlierOneShortensItsOffsetsAsAFreshSam
         if (count == 3) EXPECT_GT(appended->set.stats.merged, 0u);
         sampled = std::move(appended);
     }
+}
+
+TEST(AppendConstraints, EarlierPolylinesWithNewNormalsGetTheirOffsetsPlacedAgain)
+{
+    // As after re-estimated normals: two earlier sections turn a little, and one more arrives.
+    const testing::Ellipsoid body{Vec3(520000, 6700000, 1000), Vec3(75, 25, 12)};
+    const auto sections = testing::mine_sections(body, 12, 15, 120);
+    const auto frame = make_model_frame(sections, {});
+    ASSERT_TRUE(frame.ok());
+    const std::span<const OrientedPolyline> all(sections);
+    const size_t earlier_count = sections.size() - 1;
+    const auto earlier = sample_constraints(all.first(earlier_count), *frame);
+    ASSERT_TRUE(earlier.ok());
+    std::vector<OrientedPolyline> turned(sections);
+    std::vector<uint8_t> renormalled(earlier_count, 0);
+    const Eigen::AngleAxisd turn(0.05, Vec3::UnitZ());
+    for (size_t p : {size_t{0}, earlier_count / 2}) {
+        renormalled[p] = 1;
+        for (Vec3& n : turned[p].normals) n = turn * n;
+    }
+    const auto appended = append_constraints(*earlier, turned, *frame, renormalled);
+    const auto fresh = sample_constraints(turned, *frame);
+    ASSERT_TRUE(appended.ok() && fresh.ok()) << appended.status().to_string();
+    expect_same(*appended, *fresh);
+    // The turned polyline's off-surface points did move: the test sees the placing again.
+    EXPECT_NE(appended->set.constraints[1].position, earlier->set.constraints[1].position);
+    // A renormalled polyline that samples differently is a caller's error, not a silent mix.
+    std::vector<OrientedPolyline> moved(turned);
+    moved[0].line.points.push_back(moved[0].line.points.back() + Vec3(5, 0, 0));
+    moved[0].normals.push_back(moved[0].normals.back());
+    EXPECT_EQ(append_constraints(*earlier, moved, *frame, renormalled).status().code(), Errc::internal);
 }
 
 TEST(AppendConstraints, RefusesWhatItCannotAppendTo)

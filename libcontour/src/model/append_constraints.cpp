@@ -1,12 +1,15 @@
 // append_constraints: the constraints of polylines appended to a model, at the cost of what they add.
 //
 // Why the result equals a fresh sample_constraints bit for bit:
-// - sampling is per polyline, so the earlier polylines' samples are the same;
-// - merging is greedy in input order, so an earlier sample's fate depends on earlier samples only;
-//   the appended ones are checked against everything before them, as a fresh run does;
-// - an off-surface point depends only on the kept samples within eps of where it is tried, and it
-//   is tried within eps of its own sample: a kept sample whose neighbourhood of 2 eps gained no new
-//   sample keeps its constraints; every other one is placed again with the same arithmetic.
+// - sampling is per polyline and a sample's position depends on the vertices alone, so the earlier
+//   polylines' samples are where they were; those of a renormalled one get its new normals;
+// - merging is greedy in input order and looks at positions only, so an earlier sample's fate
+//   depends on earlier samples only; the appended ones are checked against everything before them,
+//   as a fresh run does;
+// - an off-surface point depends on its sample's normal and on the kept samples within eps of where
+//   it is tried, which is within eps of its own sample: a kept sample whose normal stayed and whose
+//   neighbourhood of 2 eps gained no new sample keeps its constraints; every other one is placed
+//   again with the same arithmetic.
 #include "constraint_sampling.hpp"
 
 #include <cmath>
@@ -14,16 +17,35 @@
 namespace contour::model_detail {
 
 Result<SampledConstraints> append_constraints(const SampledConstraints& earlier,
-                                              std::span<const OrientedPolyline> polylines, const ModelFrame& frame)
+                                              std::span<const OrientedPolyline> polylines, const ModelFrame& frame,
+                                              std::span<const uint8_t> renormalled)
 {
     if (earlier.polylines > polylines.size())
         return Status::error(Errc::internal, "appending to constraints of more polylines than given");
+    if (!renormalled.empty() && renormalled.size() != earlier.polylines)
+        return Status::error(Errc::internal, "renormalled flags and earlier polylines differ in number");
     CT_RETURN_IF_ERROR(check_constraint_inputs(polylines, frame));
     SampledConstraints next;
     next.polylines = polylines.size();
     next.samples = earlier.samples;
-    for (const OrientedPolyline& polyline : polylines.subspan(earlier.polylines))
+    next.first_sample.assign(earlier.first_sample.begin(), earlier.first_sample.end() - 1);
+    std::vector<uint8_t> new_normal(earlier.samples.size(), 0);  // per earlier sample
+    std::vector<Sample> resampled;
+    for (size_t p = 0; p < renormalled.size(); ++p) {
+        if (!renormalled[p]) continue;
+        resampled.clear();
+        sample_polyline(polylines[p], frame, resampled);
+        const size_t first = earlier.first_sample[p];
+        if (resampled.size() != earlier.first_sample[p + 1] - first)
+            return Status::error(Errc::internal, "a renormalled polyline sampled differently");
+        for (size_t j = 0; j < resampled.size(); ++j) next.samples[first + j].normal = resampled[j].normal;
+        std::fill_n(new_normal.begin() + static_cast<std::ptrdiff_t>(first), resampled.size(), uint8_t{1});
+    }
+    for (const OrientedPolyline& polyline : polylines.subspan(earlier.polylines)) {
+        next.first_sample.push_back(next.samples.size());
         sample_polyline(polyline, frame, next.samples);
+    }
+    next.first_sample.push_back(next.samples.size());
     const std::vector<Sample>& samples = next.samples;
     const size_t first_new = earlier.samples.size();
     ConstraintSet& set = next.set;
@@ -61,6 +83,7 @@ Result<SampledConstraints> append_constraints(const SampledConstraints& earlier,
     // Earlier kept samples that a new one comes within reach of: a little over 2 eps, the margin
     // only ever placing one more again than needed.
     std::vector<uint8_t> again(kept.size(), 0);
+    for (size_t k = 0; k < earlier_kept; ++k) again[k] = new_normal[next.kept_sample[k]];
     std::vector<uint32_t> scratch;
     const double reach = 2 * frame.offset * frame.scale * (1 + 1e-6);
     for (size_t k = earlier_kept; k < kept.size(); ++k) {

@@ -1,8 +1,10 @@
 // The steps of make_constraints, and what they leave behind for the next
-// update. A model keeps its SampledConstraints: when polylines are appended,
+// update. A model keeps its SampledConstraints: when polylines are appended
+// (and earlier ones given new normals, as re-estimated normals do),
 // append_constraints then samples only the new ones and re-places only the
-// off-surface points that a new sample comes near, with the same arithmetic a
-// fresh make_constraints does, so the two agree bit for bit.
+// off-surface points that a new sample comes near or whose normal changed,
+// with the same arithmetic a fresh make_constraints does, so the two agree
+// bit for bit.
 #pragma once
 
 #include "contour/model/constraints.hpp"
@@ -50,6 +52,7 @@ struct SampledConstraints {
     ConstraintSet set;
     size_t polylines = 0;              // how many polylines, in order, these come from
     std::vector<Sample> samples;       // all of them, before merging
+    std::vector<size_t> first_sample;  // per polyline: its first sample (and one past the end)
     std::vector<uint8_t> keep;         // per sample: not a near-duplicate of an earlier kept one
     std::vector<uint32_t> kept_sample;  // the kept samples, in order
     std::vector<size_t> first_constraint;  // per kept sample: its on-surface constraint in set (and one past the end)
@@ -59,9 +62,12 @@ struct SampledConstraints {
 Result<SampledConstraints> sample_constraints(std::span<const OrientedPolyline> polylines, const ModelFrame& frame);
 
 // What sample_constraints(polylines, frame) gives, where `earlier` came from the first
-// earlier.polylines of `polylines` in the same frame: only the appended polylines are sampled, and
-// only the offsets within reach of their samples placed again.
+// earlier.polylines of `polylines` in the same frame, with the same vertices, and with the same
+// normals but where `renormalled` (empty, or one flag per earlier polyline) says otherwise: only the
+// appended polylines are sampled, and only the offsets within reach of their samples or of a
+// renormalled polyline placed again.
 Result<SampledConstraints> append_constraints(const SampledConstraints& earlier,
-                                              std::span<const OrientedPolyline> polylines, const ModelFrame& frame);
+                                              std::span<const OrientedPolyline> polylines, const ModelFrame& frame,
+                                              std::span<const uint8_t> renormalled = {});
 
 }  // namespace contour::model_detail

@@ -231,7 +231,11 @@ Result<SampledConstraints> sample_constraints(std::span<const OrientedPolyline> 
     double expected = 0;
     for (const OrientedPolyline& polyline : polylines) expected += sample_count(polyline, frame.spacing);
     samples.reserve(static_cast<size_t>(expected));
-    for (const OrientedPolyline& polyline : polylines) sample_polyline(polyline, frame, samples);
+    for (const OrientedPolyline& polyline : polylines) {
+        sampled.first_sample.push_back(samples.size());
+        sample_polyline(polyline, frame, samples);
+    }
+    sampled.first_sample.push_back(samples.size());
     ConstraintSet& set = sampled.set;
     set.stats.samples = samples.size();
 

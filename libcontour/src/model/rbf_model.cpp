@@ -118,14 +118,18 @@ Eigen::AlignedBox3d padded_box(const std::vector<Constraint>& constraints, doubl
     return box;
 }
 
-// Whether `next` is `before` with polylines appended (what only their constraints need be made for).
-bool only_appended(const std::vector<OrientedPolyline>& before, const std::vector<OrientedPolyline>& next)
+// Whether `next` is `before` with polylines appended and, perhaps, new normals (the vertices the
+// same): what append_constraints makes constraints for at the cost of what changed. `renormalled`
+// gets a flag per earlier polyline whose normals differ.
+bool appended_or_renormalled(const std::vector<OrientedPolyline>& before, const std::vector<OrientedPolyline>& next,
+                   std::vector<uint8_t>& renormalled)
 {
     if (next.size() < before.size()) return false;
+    renormalled.assign(before.size(), 0);
     for (size_t i = 0; i < before.size(); ++i) {
         const Polyline3 &a = before[i].line, &b = next[i].line;
-        if (a.id != b.id || a.closed != b.closed || a.points != b.points || before[i].normals != next[i].normals)
-            return false;
+        if (a.id != b.id || a.closed != b.closed || a.points != b.points) return false;
+        renormalled[i] = before[i].normals != next[i].normals;
     }
     return true;
 }
@@ -145,9 +149,10 @@ DenseRbf::Options dense_options(const SolveOptions& solve, const ProgressFn* pro
 Status RbfModel::solve(std::vector<OrientedPolyline> polylines, bool incremental, const ProgressFn* progress)
 {
     State& state = *state_;
+    std::vector<uint8_t> renormalled;
     CT_ASSIGN_OR_RETURN(model_detail::SampledConstraints sampled,
-                        incremental && state.sampled && only_appended(state.polylines, polylines)
-                            ? model_detail::append_constraints(*state.sampled, polylines, state.frame)
+                        incremental && state.sampled && appended_or_renormalled(state.polylines, polylines, renormalled)
+                            ? model_detail::append_constraints(*state.sampled, polylines, state.frame, renormalled)
                             : model_detail::sample_constraints(polylines, state.frame));
     ConstraintSet set = sampled.set;
     uint64_t next_id = state.next_id;
