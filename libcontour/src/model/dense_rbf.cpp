@@ -195,10 +195,11 @@ Status DenseRbf::factor_from(size_t first, size_t block_columns, const Options& 
         kernel_block(start + count, start, count, block);
         // Column sums of |B| while the block is still B: each entry above the diagonal block also
         // belongs to the transposed row.
-        const Eigen::MatrixXd magnitude = block.cwiseAbs();
+        // Summed as expressions: a |block| matrix would be allocated and freed per block, and on
+        // a heap that grows and shrinks with it that costs more than the sums.
         Eigen::Map<Eigen::VectorXd> sums(column_sums_.data(), idx(total));
-        sums.segment(idx(start), idx(count)) = magnitude.colwise().sum().transpose();
-        sums.head(idx(start)) += magnitude.topRows(idx(start)).rowwise().sum();
+        sums.segment(idx(start), idx(count)) = block.cwiseAbs().colwise().sum().transpose();
+        sums.head(idx(start)) += block.topRows(idx(start)).cwiseAbs().rowwise().sum();
         CT_RETURN_IF_ERROR(cholesky_.append(block));
         if (options.progress != nullptr && *options.progress) {
             const double done = std::pow(static_cast<double>(start + count), 3) - begin_work;
