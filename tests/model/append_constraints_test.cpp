@@ -86,7 +86,9 @@ TEST(AppendConstraints, ANewSurfaceNearAnEarlierOneShortensItsOffsetsAsAFreshSam
             EXPECT_GT(appended->set.stats.offsets_shortened, 11u);
             EXPECT_NE(appended->set.constraints[2].value, sampled->set.constraints[2].value);
         }
-        if (count == 3) EXPECT_GT(appended->set.stats.merged, 0u);
+        if (count == 3) {
+            EXPECT_GT(appended->set.stats.merged, 0u);
+        }
         sampled = std::move(appended);
     }
 }

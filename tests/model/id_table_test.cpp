@@ -25,8 +25,11 @@ TEST(IdTable, FindsTheIndexOfEveryIdAndNothingElse)
     for (size_t i = 0; i < ids.size(); ++i) ASSERT_EQ(table.find(ids[i]), static_cast<int64_t>(i));
     std::vector<uint64_t> sorted(ids);
     std::sort(sorted.begin(), sorted.end());
-    for (uint64_t id = 0; id < next + 100; ++id)
-        if (!std::binary_search(sorted.begin(), sorted.end(), id)) ASSERT_EQ(table.find(id), -1) << id;
+    for (uint64_t id = 0; id < next + 100; ++id) {
+        if (!std::binary_search(sorted.begin(), sorted.end(), id)) {
+            ASSERT_EQ(table.find(id), -1) << id;
+        }
+    }
     EXPECT_EQ(table.find(UINT64_MAX), -1);
 }
 

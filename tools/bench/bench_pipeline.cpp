@@ -136,10 +136,16 @@ BENCHMARK(BM_pipeline_paper_size)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The update and rebuild cases' options: every hardware thread, or CONTOUR_BENCH_THREADS of them
 // (callgrind, run on one, counts the instructions of an update and of a rebuild).
-contour::ModelOptions model_options(contour::ModelOptions options = {})
+void use_bench_threads(contour::ModelOptions& options)
 {
     if (const char* threads = std::getenv("CONTOUR_BENCH_THREADS"))
         options.solve.threads = static_cast<unsigned>(std::strtoul(threads, nullptr, 10));
+}
+
+contour::ModelOptions model_options()
+{
+    contour::ModelOptions options;
+    use_bench_threads(options);
     return options;
 }
 
@@ -282,7 +288,9 @@ const RenormalledCase& renormalled_case()
 
 contour::ModelOptions stable_frame_options()
 {
-    return model_options(contour::ModelPipelineOptions{}.model);
+    contour::ModelOptions options = contour::ModelPipelineOptions{}.model;
+    use_bench_threads(options);
+    return options;
 }
 
 void BM_model_update_new_normals(benchmark::State& state)

@@ -56,21 +56,7 @@ Result<SampledConstraints> append_constraints(const SampledConstraints& earlier,
     for (size_t i = 0; i < samples.size(); ++i) positions[i] = samples[i].position;
     next.keep = earlier.keep;
     next.keep.resize(samples.size(), 1);
-    {
-        const KdTree tree(positions);
-        std::vector<uint32_t> near;
-        const double radius = frame.merge_radius * frame.scale;
-        for (size_t i = first_new; i < samples.size(); ++i) {
-            near.clear();
-            tree.within(positions[i], radius, near);
-            for (uint32_t j : near)
-                if (j < i && next.keep[j]) {
-                    next.keep[i] = 0;
-                    ++set.stats.merged;
-                    break;
-                }
-        }
-    }
+    set.stats.merged += merge_near_duplicates(positions, frame.merge_radius * frame.scale, first_new, next.keep);
 
     const size_t earlier_kept = earlier.kept_sample.size();
     next.kept_sample = earlier.kept_sample;

@@ -44,6 +44,10 @@ Status check_constraint_inputs(std::span<const OrientedPolyline> polylines, cons
 void add_sample_constraints(const KdTree& kept_tree, std::span<const Vec3> kept, uint32_t k, const Sample& sample,
                             const ModelFrame& frame, ConstraintSet& set, std::vector<uint32_t>& scratch);
 
+// Greedy in input order from `first` on: a sample within `radius` (local units) of an earlier kept
+// one is dropped (keep[i] = 0), so earlier data always wins. Returns how many were dropped.
+size_t merge_near_duplicates(std::span<const Vec3> positions, double radius, size_t first, std::vector<uint8_t>& keep);
+
 struct SampledConstraints;
 // Errc::degenerate when no off-surface constraint survived.
 Status check_off_surface(const SampledConstraints& sampled);

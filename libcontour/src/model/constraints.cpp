@@ -132,6 +132,24 @@ void add_sample_constraints(const KdTree& kept_tree, std::span<const Vec3> kept,
     }
 }
 
+size_t merge_near_duplicates(std::span<const Vec3> positions, double radius, size_t first, std::vector<uint8_t>& keep)
+{
+    const KdTree tree(positions);
+    std::vector<uint32_t> near;
+    size_t merged = 0;
+    for (size_t i = first; i < positions.size(); ++i) {
+        near.clear();
+        tree.within(positions[i], radius, near);
+        for (uint32_t j : near)
+            if (j < i && keep[j]) {
+                keep[i] = 0;
+                ++merged;
+                break;
+            }
+    }
+    return merged;
+}
+
 Status check_off_surface(const SampledConstraints& sampled)
 {
     if (sampled.set.constraints.size() == sampled.kept_sample.size())
@@ -243,21 +261,7 @@ Result<SampledConstraints> sample_constraints(std::span<const OrientedPolyline> 
     std::vector<Vec3> positions(samples.size());
     for (size_t i = 0; i < samples.size(); ++i) positions[i] = samples[i].position;
     sampled.keep.assign(samples.size(), 1);
-    {
-        const KdTree tree(positions);
-        std::vector<uint32_t> near;
-        const double radius = frame.merge_radius * frame.scale;
-        for (size_t i = 0; i < samples.size(); ++i) {
-            near.clear();
-            tree.within(positions[i], radius, near);
-            for (uint32_t j : near)
-                if (j < i && sampled.keep[j]) {
-                    sampled.keep[i] = 0;
-                    ++set.stats.merged;
-                    break;
-                }
-        }
-    }
+    set.stats.merged = merge_near_duplicates(positions, frame.merge_radius * frame.scale, 0, sampled.keep);
 
     std::vector<Vec3> kept;
     for (size_t i = 0; i < samples.size(); ++i)
