@@ -87,6 +87,20 @@ TEST(MeshFile, FloatFormatsRebaseAbsoluteVertices)
     }
 }
 
+TEST(MeshFile, FloatFormatsRefuseAMeshBeyondTheirRange)
+{
+    // What a PLY reader accepts (double coordinates) may lie farther apart than floats reach: the
+    // float writers refuse it by name instead of writing a file whose coordinates read back as inf.
+    Mesh wide = lens();
+    wide.vertices[3] = Vec3(0, 0, 1e243);
+    for (const char* format : {"PLY", "STL"}) {
+        const Result<std::string> bytes = std::string(format) == "PLY" ? encode_ply(wide) : encode_stl(wide);
+        ASSERT_FALSE(bytes.ok()) << format;
+        EXPECT_EQ(bytes.status().code(), Errc::invalid_argument);
+        EXPECT_NE(bytes.status().message().find("vertex"), std::string::npos) << bytes.status().message();
+    }
+}
+
 TEST(MeshFile, ExtensionChoosesTheFormat)
 {
     EXPECT_EQ(*mesh_format_from_path("a/b/Model.PLY"), MeshFormat::ply);

@@ -185,6 +185,7 @@ Result<std::string> encode_ply(const Mesh& mesh)
 {
     CT_RETURN_IF_ERROR(validate_mesh(mesh));
     const Vec3 shift = detail::float_frame_shift(mesh);
+    CT_RETURN_IF_ERROR(detail::check_float_coordinates(mesh, -shift, "PLY"));
     const Vec3 origin = mesh.origin + shift;
     const bool normals = !mesh.normals.empty();
     std::string out = "ply\nformat binary_little_endian 1.0\ncomment written by libcontour\ncomment contour_origin ";

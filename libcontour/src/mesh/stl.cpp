@@ -35,6 +35,7 @@ Result<std::string> encode_stl(const Mesh& mesh)
     // Whole metres, so the origin fits the header in full.
     const Vec3 origin = (mesh.origin + shift).array().round();
     const Vec3 to_file = mesh.origin - origin;
+    CT_RETURN_IF_ERROR(detail::check_float_coordinates(mesh, to_file, "STL"));
     std::string header = "contour_origin";
     for (int a = 0; a < 3; ++a) {
         header += ' ';
