@@ -137,5 +137,91 @@ TEST(GrowingCholesky, InverseNormEstimateFromAnEarlierColumnFindsABorderedWeakne
     }
 }
 
+TEST(GrowingCholesky, ACopyBorderedApartLeavesTheOriginalAsItWas)
+{
+    // Copies share their panels: bordering one must not disturb the other, whichever grows first.
+    const Eigen::MatrixXd b = random_spd(150, 9);
+    GrowingCholesky original;
+    ASSERT_TRUE(append_columns(original, b, 0, 100).ok());
+    const size_t bytes = original.memory_bytes();
+    GrowingCholesky copy = original;
+    ASSERT_TRUE(append_columns(copy, b, 100, 50).ok());
+    EXPECT_EQ(original.size(), 100u);
+    EXPECT_EQ(original.memory_bytes(), bytes);
+    const Eigen::VectorXd rhs = Eigen::VectorXd::LinSpaced(100, -2, 1);
+    EXPECT_LT((solve(original, rhs) - b.topLeftCorner(100, 100).llt().solve(rhs)).norm(), 1e-12 * rhs.norm());
+
+    // The original grows another way; the copy still solves its own system.
+    Eigen::MatrixXd other = b.topLeftCorner(101, 101);
+    other.col(100).head(100) = b.col(120).head(100) * 0.3;
+    other.row(100).head(100) = other.col(100).head(100).transpose();
+    other(100, 100) = 500;
+    Eigen::MatrixXd border = other.col(100);
+    ASSERT_TRUE(original.append(border).ok());
+    const Eigen::VectorXd rhs150 = Eigen::VectorXd::LinSpaced(150, 1, 2);
+    EXPECT_LT((solve(copy, rhs150) - b.llt().solve(rhs150)).norm(), 1e-12 * rhs150.norm());
+    const Eigen::VectorXd rhs101 = Eigen::VectorXd::LinSpaced(101, 1, 2);
+    EXPECT_LT((solve(original, rhs101) - other.llt().solve(rhs101)).norm(), 1e-12 * rhs101.norm());
+
+    // Deleting rows of the copy rewrites them, in a copy of its own.
+    const std::vector<size_t> removed = {3, 140};
+    copy.remove(removed);
+    EXPECT_EQ(copy.size(), 148u);
+    EXPECT_LT((solve(original, rhs101) - other.llt().solve(rhs101)).norm(), 1e-12 * rhs101.norm());
+}
+
+TEST(GrowingCholesky, ManyThinBordersSolveAndMultiplyLikeOneFactor)
+{
+    // Rows bordered one or two at a time are gathered into panels of a few dozen: the factor
+    // stays exact, and holds the lower triangle and the panels' corners, not the square.
+    const Eigen::MatrixXd b = random_spd(300, 10);
+    GrowingCholesky factor;
+    ASSERT_TRUE(append_columns(factor, b, 0, 192).ok());
+    for (Eigen::Index first = 192; first < 300;) {
+        const Eigen::Index count = std::min<Eigen::Index>(first % 2 == 0 ? 1 : 2, 300 - first);
+        ASSERT_TRUE(append_columns(factor, b, first, count).ok());
+        first += count;
+    }
+    ASSERT_EQ(factor.size(), 300u);
+    const Eigen::VectorXd x = Eigen::VectorXd::LinSpaced(300, -1, 1);
+    Eigen::VectorXd product;
+    factor.multiply(x, product);
+    EXPECT_LT((product - b * x).norm(), 1e-12 * (b * x).norm());
+    EXPECT_LT((solve(factor, x) - b.llt().solve(x)).norm(), 1e-12 * b.llt().solve(x).norm());
+    const Eigen::MatrixXd l = b.llt().matrixL();
+    EXPECT_NEAR(factor.min_pivot(), l.diagonal().minCoeff(), 1e-12 * l.diagonal().maxCoeff());
+    EXPECT_NEAR(factor.max_pivot(), l.diagonal().maxCoeff(), 1e-12 * l.diagonal().maxCoeff());
+    EXPECT_LE(factor.memory_bytes(), GrowingCholesky::memory_bytes_of(300, 192));
+    EXPECT_GE(factor.memory_bytes(), sizeof(double) * 300 * 301 / 2);
+}
+
+TEST(GrowingCholesky, TruncatingWithinAPanelKeepsItsLeadingRows)
+{
+    const Eigen::MatrixXd b = random_spd(90, 11);
+    GrowingCholesky factor;
+    ASSERT_TRUE(append_columns(factor, b, 0, 60).ok());
+    ASSERT_TRUE(append_columns(factor, b, 60, 30).ok());
+    GrowingCholesky shared = factor;
+    factor.truncate(45);  // inside the first panel
+    ASSERT_EQ(factor.size(), 45u);
+    const Eigen::VectorXd rhs = Eigen::VectorXd::LinSpaced(45, 0, 1);
+    EXPECT_LT((solve(factor, rhs) - b.topLeftCorner(45, 45).llt().solve(rhs)).norm(), 1e-12 * rhs.norm());
+    // The copy that shared the panel still has all of it, and the shortened factor grows again.
+    const Eigen::VectorXd rhs90 = Eigen::VectorXd::LinSpaced(90, 0, 1);
+    EXPECT_LT((solve(shared, rhs90) - b.llt().solve(rhs90)).norm(), 1e-12 * rhs90.norm());
+    ASSERT_TRUE(append_columns(factor, b, 45, 45).ok());
+    EXPECT_LT((solve(factor, rhs90) - b.llt().solve(rhs90)).norm(), 1e-12 * rhs90.norm());
+}
+
+TEST(GrowingCholesky, MemoryOfAFitMatchesItsEstimate)
+{
+    const Eigen::MatrixXd b = random_spd(500, 12);
+    GrowingCholesky factor;
+    for (Eigen::Index first = 0; first < 500; first += 192)
+        ASSERT_TRUE(append_columns(factor, b, first, std::min<Eigen::Index>(192, 500 - first)).ok());
+    EXPECT_EQ(factor.memory_bytes(), GrowingCholesky::memory_bytes_of(500, 192));
+    EXPECT_EQ(GrowingCholesky::memory_bytes_of(500, 192), sizeof(double) * (192 * 192 + 192 * 384 + 116 * 500));
+}
+
 }  // namespace
 }  // namespace contour::model_detail

@@ -133,7 +133,6 @@ Result<DenseRbf> DenseRbf::fit(std::span<const Vec3> points, std::span<const dou
         rest_values.push_back(values[i]);
     }
     rbf.add_factor_points(rest_points, rest_values);
-    rbf.cholesky_.reserve(std::max(rest_points.size(), options.factor_capacity));
     CT_RETURN_IF_ERROR(rbf.factor_from(0, kColumnBlock, options));
     CT_RETURN_IF_ERROR(rbf.finish(options));
     return rbf;
@@ -348,27 +347,6 @@ void DenseRbf::erase_points(std::span<const size_t> indices)
     to_anchors_.conservativeResize(idx(kept_rows), 4);
 }
 
-DenseRbf DenseRbf::copy_without_factor() const
-{
-    DenseRbf copy;
-    copy.kernel_ = kernel_;
-    copy.sign_ = sign_;
-    copy.points_ = points_;
-    copy.values_ = values_;
-    copy.anchors_ = anchors_;
-    copy.factor_index_ = factor_index_;
-    copy.barycentric_ = barycentric_;
-    copy.anchor_kernel_ = anchor_kernel_;
-    copy.anchor_values_ = anchor_values_;
-    copy.fx_ = fx_, copy.fy_ = fy_, copy.fz_ = fz_, copy.fvalue_ = fvalue_;
-    copy.lambda_ = lambda_;
-    copy.to_anchors_ = to_anchors_;
-    copy.column_sums_ = column_sums_;
-    copy.rcond_ = rcond_;
-    copy.rcond_column_ = rcond_column_;
-    return copy;
-}
-
 Result<DenseRbf> DenseRbf::updated(std::span<const size_t> removed, std::span<const Vec3> points,
                                    std::span<const double> values, const Options& options) const
 {
@@ -382,10 +360,7 @@ Result<DenseRbf> DenseRbf::updated(std::span<const size_t> removed, std::span<co
         return Status::error(Errc::out_of_memory, std::to_string(result_size) +
                                                       " constraints exceed the dense solver's limit of " +
                                                       std::to_string(options.max_points));
-    DenseRbf next = copy_without_factor();
-    // Rows are deleted in place before the new ones border the factor: room for the larger of the two.
-    next.cholesky_ = cholesky_.copy_with_capacity(
-        fx_.size() + (points.size() > removed.size() ? points.size() - removed.size() : 0));
+    DenseRbf next = *this;  // shares the factor's panels: deleting rows copies them, bordering adds its own
     next.erase_points(removed);
     const size_t old_rows = next.fx_.size();
     next.points_.insert(next.points_.end(), points.begin(), points.end());
@@ -400,23 +375,23 @@ Result<DenseRbf> DenseRbf::updated(std::span<const size_t> removed, std::span<co
 namespace {
 
 // Per point: position, value, factor index, its term; per factor row: coordinates, value, column
-// sum, lambda and phi to the anchors; and the factor's storage.
-size_t memory_bytes_for(size_t points, size_t rows, size_t capacity)
+// sum, lambda and phi to the anchors. The factor's panels come on top.
+size_t memory_bytes_for(size_t points, size_t rows)
 {
-    return sizeof(double) * (capacity * capacity + 9 * points + 13 * rows);
+    return sizeof(double) * (9 * points + 13 * rows);
 }
 
 }  // namespace
 
 size_t DenseRbf::memory_bytes() const
 {
-    return memory_bytes_for(points_.size(), fx_.size(), cholesky_.capacity());
+    return memory_bytes_for(points_.size(), fx_.size()) + cholesky_.memory_bytes();
 }
 
 size_t DenseRbf::memory_bytes_of_fit(size_t points)
 {
     const size_t rows = points > 4 ? points - 4 : 0;
-    return memory_bytes_for(points, rows, rows);
+    return memory_bytes_for(points, rows) + GrowingCholesky::memory_bytes_of(rows, kColumnBlock);
 }
 
 }  // namespace contour::model_detail

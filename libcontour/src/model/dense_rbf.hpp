@@ -29,9 +29,6 @@ public:
         size_t max_points = 4000;
         double min_rcond = 1e-14;
         const ProgressFn* progress = nullptr;
-        // Rows to reserve in the factor at fit (at least the fitted ones): appends up to it border the
-        // factor in place instead of first copying it into a larger one.
-        size_t factor_capacity = 0;
     };
 
     // Interpolates values at points (local coordinates, ideally centred and of size ~1). Anchors are
@@ -47,8 +44,8 @@ public:
     Status remove(std::span<const size_t> indices, const Options& options);
 
     // A copy with the points at `removed` (ascending unique indices, no anchor) deleted and `points`
-    // appended, *this unchanged: one copy of the factor into storage of the size needed, then rank
-    // updates and bordering, O(n^2 (r + k)) instead of a refit's O(n^3).
+    // appended, *this unchanged: rank updates (on a copy of the factor) and bordering (in new panels,
+    // the kept ones shared), O(n^2 (r + k)) instead of a refit's O(n^3).
     Result<DenseRbf> updated(std::span<const size_t> removed, std::span<const Vec3> points,
                              std::span<const double> values, const Options& options) const;
 
@@ -74,15 +71,13 @@ public:
     bool is_anchor(size_t index) const;
     const RbfTerms& terms() const { return terms_; }
     double rcond() const { return rcond_; }
-    // Heap bytes held (the factor's storage dominates: 8 n^2), and what fit() of `points` points holds.
+    // Heap bytes held (the factor's panels dominate: about 4 n^2), and what fit() of `points` points holds.
     size_t memory_bytes() const;
     static size_t memory_bytes_of_fit(size_t points);
 
 private:
     static constexpr size_t kColumnBlock = 192;
 
-    // Every member but the factor, which updated() copies itself at its new size.
-    DenseRbf copy_without_factor() const;
     // Deletes the points at ascending unique indices (none an anchor) from the factor and the arrays;
     // the column sums lose the deleted rows' entries.
     void erase_points(std::span<const size_t> indices);

@@ -29,7 +29,7 @@ Result<DenseRbf::MovedSolve> DenseRbf::solve_moved(std::span<const size_t> moved
     const size_t n = fx_.size(), k = moved.size();
 
     // The moved system's per-row data: only the moved rows differ.
-    DenseRbf next = copy_without_factor();
+    DenseRbf next = *this;  // the factor's panels are shared, not copied
     std::vector<size_t> rows(k);
     for (size_t c = 0; c < k; ++c) {
         const size_t r = static_cast<size_t>(factor_index_[moved[c]]);

@@ -2,6 +2,14 @@
 // deleting rows, without refactoring: appending k rows to an n x n factor
 // costs O(n^2 k), deleting k rows O(k n^2) instead of O(n^3) for a fresh one.
 // The dense RBF solver keeps its projected kernel matrix this way.
+//
+// L is held as row panels, each the rows one append added: rows [first,
+// first + k) of L, columns [0, first + k). A panel never changes once written
+// (the leading part of a Cholesky factor does not depend on the rows after
+// it), so copies of a factor share their panels, and bordering a copy writes
+// only its new rows: an update of a partition cell costs its n k new entries,
+// not a copy of the n^2 / 2 it keeps. The panels also hold only the lower
+// triangle, half the square a dense matrix would take.
 #pragma once
 
 #include "contour/status.hpp"
@@ -9,18 +17,19 @@
 #include <Eigen/Core>
 
 #include <cstdint>
+#include <memory>
 #include <span>
+#include <vector>
 
 namespace contour::model_detail {
 
 class GrowingCholesky {
 public:
     size_t size() const { return n_; }
-    size_t capacity() const { return static_cast<size_t>(storage_.rows()); }
-    void reserve(size_t capacity);
-    // A copy with room for `capacity` rows (at least size()): one pass over the factor, where a copy
-    // followed by reserve() would make two.
-    GrowingCholesky copy_with_capacity(size_t capacity) const;
+    // Heap bytes of the panels (shared ones counted in full), and what a factor of `rows` rows
+    // appended `block` at a time holds.
+    size_t memory_bytes() const;
+    static size_t memory_bytes_of(size_t rows, size_t block);
 
     // Borders the factor with k new rows and columns. `column_block` ((n + k) x k) holds the new
     // columns of B: rows [0, n) against the existing rows, rows [n, n + k) the new diagonal block
@@ -32,6 +41,7 @@ public:
     void truncate(size_t n);
 
     // Deletes rows and columns (ascending, unique indices) by rank-one updates of the trailing factor.
+    // The rotations change rows in place: the factor is first copied out of its shared panels.
     void remove(std::span<const size_t> indices);
 
     // out := B x.
@@ -53,9 +63,23 @@ public:
     double max_pivot() const;
 
 private:
-    auto factor() const { return storage_.topLeftCorner(static_cast<Eigen::Index>(n_), static_cast<Eigen::Index>(n_)); }
+    using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+    struct Panel {
+        size_t first = 0;  // its first row of L
+        RowMajor rows;     // k x (first + k): L[first, first + k) x [0, first + k), lower triangle at the right
+        Eigen::Index size() const { return rows.rows(); }
+        auto left() const { return rows.leftCols(static_cast<Eigen::Index>(first)); }
+        auto diagonal_block() const { return rows.rightCols(rows.rows()); }
+    };
 
-    Eigen::MatrixXd storage_;  // L in the lower triangle of the leading n x n block
+    // X := L^{-1} X for the X rows at or after `from` (those above are zero: L^{-1} keeps them so).
+    template <class Block>
+    void forward_solve(Block&& x, size_t from = 0) const;
+    // The whole factor as one dense lower triangle (n x n), and back into panels of `block` rows.
+    Eigen::MatrixXd dense() const;
+    void assign_dense(const Eigen::MatrixXd& lower, size_t block);
+
+    std::vector<std::shared_ptr<const Panel>> panels_;
     size_t n_ = 0;
 };
 

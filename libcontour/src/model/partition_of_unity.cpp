@@ -40,7 +40,8 @@ constexpr size_t kChunk = 2048;
 // Bordering k rows onto a kept factor of n costs n^2 k + n k^2 + k^3 / 3 flops, deleting its row p
 // about 2 (n - p)^2 (rotations), against n^3 / 3 for a fresh solve. Each kernel entry costs about
 // this many flops to compute (measured with callgrind): the fresh solve needs n^2 / 2 of them, the
-// border n k. The factor copy and the condition estimate cost O(n^2) either way.
+// border n k. The condition estimate and the residual check cost O(n^2) either way (a bordered
+// factor shares its kept rows instead of copying them).
 constexpr double kKernelEntryWork = 45;
 double fresh_work(size_t members)
 {

@@ -217,10 +217,7 @@ Status RbfModel::solve(std::vector<OrientedPolyline> polylines, bool incremental
             std::vector<uint8_t> on_surface(constraints.size());
             for (size_t i = 0; i < constraints.size(); ++i)
                 on_surface[i] = constraints[i].key.kind == ConstraintKind::on_surface;
-            // Room for the sections that follow, so that the next updates need not copy the factor.
-            DenseRbf::Options fit_options = options;
-            fit_options.factor_capacity = std::min(solve.dense_limit, constraints.size() + constraints.size() / 2);
-            CT_ASSIGN_OR_RETURN(DenseRbf fitted, DenseRbf::fit(points, values, on_surface, fit_options));
+            CT_ASSIGN_OR_RETURN(DenseRbf fitted, DenseRbf::fit(points, values, on_surface, options));
             dense = std::move(fitted);
             dense_order = ids;
             update.constraints_added = constraints.size();

@@ -37,8 +37,9 @@ struct PartitionOptions {
     double overlap = 1.2;
     // Bytes of Cholesky factors kept for updates, as estimated before solving (0: none). A leaf whose
     // constraints change a little then borders its factor (O(n^2 k)) instead of solving again
-    // (O(n^3)). About 8 n^2 bytes per leaf of n constraints, kept for the largest leaves first; an
-    // update holds the old and the new factors until it commits, so at most about twice this at its
+    // (O(n^3)). About 4 n^2 bytes per leaf of n constraints (the lower triangle), kept for the largest
+    // leaves first. A bordered factor shares its kept rows with the old one; a refitted or trimmed
+    // one is new, and the update holds both until it commits, so at most about twice this at its
     // peak (docs/MODEL_QUALITY.md).
     size_t factor_budget = size_t{128} << 20;
 };
