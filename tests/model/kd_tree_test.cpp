@@ -40,6 +40,31 @@ TEST(KdTree, WithinFindsExactlyThePointsOfBruteForce)
     }
 }
 
+TEST(KdTree, TwoThreadsBuildTheTreeOneThreadBuilds)
+{
+    // Large enough that the halves are built in parallel; the point order of the answers (the
+    // tree's leaf order) must match too, as callers that do not sort would see it.
+    for (size_t n : {4096u, 5000u, 9999u}) {
+        const auto points = random_points(n, 3);
+        const KdTree serial(points, 1), parallel(points, 2);
+        std::mt19937 rng(4);
+        std::uniform_real_distribution<double> u(-1.2, 1.2), r(0, 0.4);
+        for (int q = 0; q < 100; ++q) {
+            const Vec3 centre(u(rng), u(rng), u(rng));
+            const double radius = r(rng);
+            std::vector<uint32_t> a, b;
+            serial.within(centre, radius, a);
+            parallel.within(centre, radius, b);
+            ASSERT_EQ(a, b) << n << " points, query " << q;
+            std::vector<uint32_t> expected;
+            for (uint32_t i = 0; i < points.size(); ++i)
+                if ((points[i] - centre).norm() <= radius) expected.push_back(i);
+            std::sort(b.begin(), b.end());
+            ASSERT_EQ(b, expected) << n << " points, query " << q;
+        }
+    }
+}
+
 TEST(KdTree, DuplicatePointsAndZeroRadius)
 {
     const std::vector<Vec3> points(50, Vec3(1, 2, 3));

@@ -5,7 +5,8 @@
 //     and the vein's sections sqrt(10) times denser, target <= 5 s;
 //   - an update after one more section against a full rebuild, target <= 20 % of the rebuild
 //     (of the RBF model: the pipeline itself has no update path, see BM_model_add_section;
-//     BM_model_update_new_normals is what the C ABI's ct_model_update solves).
+//     BM_model_update_new_normals is what the C ABI's ct_model_update solves), and after one
+//     more drift round's sketch on the ten-times data (BM_model_add_sketch_ten_times).
 // Peak memory: the pipeline's resident high-water mark, and its growth over what the process
 // already held before the case (getrusage), so the cases run largest first.
 #include "contour/normals/network_bounds.hpp"
@@ -249,6 +250,53 @@ BENCHMARK(BM_model_add_section)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_model_rebuild(benchmark::State& state) { time_rebuild(state, update_case().all, model_options()); }
 BENCHMARK(BM_model_rebuild)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The field case at ten times the paper's data: the demo's drift windows, the model built from
+// every mapped round but one, then that round's sketch (its ribs, back and face: the arcs of four
+// consecutive windows) added, against building the model of everything. The round is the one
+// mapped at the middle of the data, so that it lands among the others, not at an edge.
+const UpdateCase& sketch_update_case()
+{
+    static const UpdateCase c = [] {
+        UpdateCase u;
+        const std::vector<Polyline3> lines = drift_window_arcs();
+        if (lines.empty()) return u;
+        auto normals = contour::estimate_normals(lines, {});
+        if (!normals.ok()) return u;
+        const std::vector<contour::OrientedPolyline> oriented = contour::oriented_polylines(lines, *normals);
+        // Windows come four to a round (left rib, right rib, back, face): sketch_id / 4 is the round.
+        const int64_t round = oriented[oriented.size() / 2].line.provenance.sketch_id / 4;
+        for (const auto& p : oriented) (p.line.provenance.sketch_id / 4 == round ? u.section : u.before).push_back(p);
+        u.all = u.before;
+        u.all.insert(u.all.end(), u.section.begin(), u.section.end());
+        return u;
+    }();
+    return c;
+}
+
+void BM_model_add_sketch_ten_times(benchmark::State& state)
+{
+    const UpdateCase& c = sketch_update_case();
+    const std::optional<contour::RbfModel> model =
+        time_update(state, c.before, model_options(), [&](contour::RbfModel& m) { return m.add_polylines(c.section); });
+    if (!model) return;
+    const contour::UpdateStats& u = model->stats().last_update;
+    state.counters["arcs_added"] = static_cast<double>(c.section.size());
+    state.counters["constraints"] = static_cast<double>(model->stats().constraints);
+    state.counters["added"] = static_cast<double>(u.constraints_added);
+    state.counters["cells_solved"] = static_cast<double>(u.cells_solved);
+    state.counters["cells_reused"] = static_cast<double>(u.cells_reused);
+    state.counters["cells_bordered"] = static_cast<double>(u.cells_bordered);
+    state.counters["incremental"] = u.incremental ? 1 : 0;
+    state.SetLabel("<= 20 % of BM_model_rebuild_ten_times");
+}
+BENCHMARK(BM_model_add_sketch_ten_times)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_model_rebuild_ten_times(benchmark::State& state)
+{
+    time_rebuild(state, sketch_update_case().all, model_options());
+}
+BENCHMARK(BM_model_rebuild_ten_times)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // What ct_model_update does after that cross-cut: every normal estimated again (the section's
 // crossings turn the levels' normals near it, so their off-surface constraints move too), then

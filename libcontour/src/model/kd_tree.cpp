@@ -1,5 +1,7 @@
 #include "kd_tree.hpp"
 
+#include "../parallel_jobs.hpp"
+
 #include <algorithm>
 #include <numeric>
 
@@ -7,42 +9,75 @@ namespace contour::model_detail {
 namespace {
 
 constexpr uint32_t kLeafSize = 8;
+// Fewer points than this build faster on one thread than the second one takes to start.
+constexpr uint32_t kParallelBuild = 4096;
+
+// The nodes build() makes for `count` points: the tree's shape depends on the count alone, so
+// each subtree's place in the node array is known before it is built.
+uint32_t subtree_nodes(uint32_t count)
+{
+    return count <= kLeafSize ? 1 : 1 + subtree_nodes(count / 2) + subtree_nodes(count - count / 2);
+}
 
 }  // namespace
 
-KdTree::KdTree(std::span<const Vec3> points) : points_(points.begin(), points.end()), index_(points.size())
+KdTree::KdTree(std::span<const Vec3> points, unsigned threads)
+    : points_(points.begin(), points.end()), index_(points.size())
 {
     std::iota(index_.begin(), index_.end(), 0u);
     if (points_.empty()) return;
-    nodes_.reserve(2 * (points_.size() / kLeafSize + 1));
-    build(0, static_cast<uint32_t>(points_.size()));
+    const auto count = static_cast<uint32_t>(points_.size());
+    nodes_.resize(subtree_nodes(count));
+    if (threads != 1 && count >= kParallelBuild) {
+        // The root's split here, its two halves on two threads: they write disjoint node ranges
+        // and index ranges, and the same nodes as one thread would.
+        const uint32_t mid = split(0, count, 0);
+        const uint32_t right = 1 + subtree_nodes(mid);
+        nodes_[0].left = 1;
+        nodes_[0].right = right;
+        detail::run_parallel_jobs(2, threads, [&](size_t half) {
+            if (half == 0)
+                build(0, mid, 1);
+            else
+                build(mid, count, right);
+            return true;
+        });
+    } else {
+        build(0, count, 0);
+    }
     // build() sorted index_ only; put the points in the same order for cache-friendly leaves.
     std::vector<Vec3> ordered(points_.size());
     for (size_t i = 0; i < index_.size(); ++i) ordered[i] = points[index_[i]];
     points_ = std::move(ordered);
 }
 
-uint32_t KdTree::build(uint32_t begin, uint32_t end)
+uint32_t KdTree::split(uint32_t begin, uint32_t end, uint32_t id)
 {
-    const auto id = static_cast<uint32_t>(nodes_.size());
-    nodes_.emplace_back();
     Eigen::AlignedBox3d box;
     for (uint32_t i = begin; i < end; ++i) box.extend(points_[index_[i]]);
-    nodes_[id].box = box;
-    nodes_[id].begin = begin;
-    nodes_[id].end = end;
-    if (end - begin <= kLeafSize) return id;
+    Node& node = nodes_[id];
+    node.box = box;
+    node.begin = begin;
+    node.end = end;
+    if (end - begin <= kLeafSize) return end;
 
     Eigen::Index axis = 0;
     box.sizes().maxCoeff(&axis);
     const uint32_t mid = begin + (end - begin) / 2;
     std::nth_element(index_.begin() + begin, index_.begin() + mid, index_.begin() + end,
                      [&](uint32_t a, uint32_t b) { return points_[a][axis] < points_[b][axis]; });
-    const uint32_t left = build(begin, mid);
-    const uint32_t right = build(mid, end);
-    nodes_[id].left = left;
+    return mid;
+}
+
+uint32_t KdTree::build(uint32_t begin, uint32_t end, uint32_t id)
+{
+    const uint32_t mid = split(begin, end, id);
+    if (mid == end) return id + 1;
+    // Preorder: the left subtree right after its parent, the right one after that.
+    const uint32_t right = build(begin, mid, id + 1);
+    nodes_[id].left = id + 1;
     nodes_[id].right = right;
-    return id;
+    return build(mid, end, right);
 }
 
 template <class Visit>

@@ -15,7 +15,8 @@ namespace contour::model_detail {
 
 class KdTree {
 public:
-    explicit KdTree(std::span<const Vec3> points);
+    // threads: for the build (0: every hardware thread); the tree is the same on any number.
+    explicit KdTree(std::span<const Vec3> points, unsigned threads = 1);
 
     size_t size() const { return points_.size(); }
 
@@ -32,7 +33,11 @@ private:
         uint32_t left = 0, right = 0;  // children; 0 for a leaf (the root is never a child)
     };
 
-    uint32_t build(uint32_t begin, uint32_t end);
+    // Fills node `id` with the range's box and, unless it is a leaf, splits the range at its middle
+    // along the box's longest axis: returns the middle, or `end` for a leaf.
+    uint32_t split(uint32_t begin, uint32_t end, uint32_t id);
+    // Builds the subtree of [begin, end) at node `id`; returns the node after the subtree.
+    uint32_t build(uint32_t begin, uint32_t end, uint32_t id);
     template <class Visit>
     void visit_within(const Vec3& centre, double radius, Visit&& visit) const;
 

@@ -177,7 +177,7 @@ Result<PartitionOfUnity> PartitionOfUnity::fit(std::span<const Vec3> points, std
 {
     if (!pair_keys.empty() && pair_keys.size() != ids.size())
         return Status::error(Errc::internal, "pair keys and ids differ in number");
-    const KdTree tree(points);
+    const KdTree tree(points, options.threads);
     // Where the constraints changed since `previous`: only cells that can see those are recomputed.
     std::vector<int64_t> index_now;
     std::vector<Vec3> changed;
