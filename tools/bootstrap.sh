@@ -95,14 +95,16 @@ test)
     # runtime) and the per-body surface-quality measurements of tests/pipeline
     # and of the Hermite comparison (pure numerics over code the model and mesh
     # tests already run under the sanitizers; 2 to 9 minutes each there).
-    # SolversAgree and the other Hermite tests stay.
+    # SolversAgree and the other Hermite tests stay. The tablet app's scripted
+    # session runs at one screen size here (the 1920x1200 run at scale 1.5 draws
+    # the same screens through the same code, 70 s under the sanitizers).
     # Built with clang so that the libFuzzer harnesses (fuzz.*: a few seconds of
     # fuzzing each, then the past crashes) come from this same build. Warnings are
     # errors in the build above only.
     build "$root/build-asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCONTOUR_SANITIZE=ON -DCONTOUR_BUILD_BENCH=OFF \
         -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DCONTOUR_BUILD_FUZZERS=ON
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-        run_tests "$root/build-asan" --exclude-regex '^package\.|^pipeline\.Bodies/(Pipeline|ModelOnTrueNormals)\.|^model\.HermiteLenses/'
+        run_tests "$root/build-asan" --exclude-regex '^package\.|^pipeline\.Bodies/(Pipeline|ModelOnTrueNormals)\.|^model\.HermiteLenses/|^tablet_app\.TabletSizes/.*/1920x1200'
     # arm64: cross-built and run under qemu, the CI subset (docs/ARM.md: which tests, how long).
     bash "$root/tools/build_arm64.sh" ci
     say "all tests passed (plain, ASan+UBSan and arm64 builds)"
