@@ -174,13 +174,16 @@ void DenseRbf::kernel_block(size_t rows, size_t first, size_t count, Eigen::Matr
         else
             out.col(idx(c)) = (sign_ * d2.sqrt()).matrix();
     }
-    // B = K - A_I lambda_J^T - lambda_I (A_J^T - A_aa lambda_J^T), A_* being the kernel to the anchors.
+    // B = K - A_I lambda_J^T - lambda_I (A_J^T - A_aa lambda_J^T), A_* being the kernel to the anchors:
+    // one product of depth 8, [A_I lambda_I] [lambda_J^T; A_J^T - A_aa lambda_J^T], where two of depth
+    // 4 would each read and write the whole block (at that depth the product is bound by that).
     const auto lambda_cols = lambda_.middleRows(idx(first), idx(count));
     const auto anchor_cols = to_anchors_.middleRows(idx(first), idx(count));
-    out.noalias() -= to_anchors_.topRows(idx(rows)) * lambda_cols.transpose();
-    const Eigen::Matrix<double, 4, Eigen::Dynamic> mixed =
-        anchor_cols.transpose() - anchor_kernel_ * lambda_cols.transpose();
-    out.noalias() -= lambda_.topRows(idx(rows)) * mixed;
+    Eigen::Matrix<double, Eigen::Dynamic, 8> left(idx(rows), 8);
+    left << to_anchors_.topRows(idx(rows)), lambda_.topRows(idx(rows));
+    Eigen::Matrix<double, 8, Eigen::Dynamic> right(8, idx(count));
+    right << lambda_cols.transpose(), anchor_cols.transpose() - anchor_kernel_ * lambda_cols.transpose();
+    out.noalias() -= left * right;
 }
 
 Status DenseRbf::factor_from(size_t first, size_t block_columns, const Options& options)
