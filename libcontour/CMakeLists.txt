@@ -12,6 +12,7 @@ configure_file(src/version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.cpp @ONLY)
 
 add_library(contour_core STATIC
     src/atomic_file.cpp
+    src/freed_memory.cpp
     src/image.cpp
     src/image_header.cpp
     src/parallel_jobs.cpp

@@ -21,6 +21,7 @@ file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 contour_add_gtest(core_tests PREFIX core.
   SOURCES
     core/atomic_file_test.cpp
+    core/freed_memory_test.cpp
     core/image_header_test.cpp
     core/image_io_test.cpp
     core/image_test.cpp

@@ -1,10 +1,12 @@
 // contour_tablet_demo DIR: writes the demo photos and the session script.
 #include "demo_sketches.hpp"
+#include "contour/freed_memory.hpp"
 
 #include <cstdio>
 
 int main(int argc, char** argv)
 {
+    contour::keep_freed_memory();  // reuse what each stage frees (contour/freed_memory.hpp)
     if (argc != 2) {
         std::fputs("usage: contour_tablet_demo DIR\n", stderr);
         return 2;

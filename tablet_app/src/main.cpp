@@ -6,6 +6,7 @@
 // in its window, writes a PNG of each "screenshot", and exits 0, or 1 with
 // the failing line on standard error.
 #include "screens.hpp"
+#include "contour/freed_memory.hpp"
 #include "screenshot.hpp"
 #include "script_runner.hpp"
 #include "theme.hpp"
@@ -299,6 +300,7 @@ int run(const Options& options)
 
 int main(int argc, char** argv)
 {
+    contour::keep_freed_memory();  // reuse what each stage frees (contour/freed_memory.hpp)
     Options options;
     for (int i = 1; i < argc; ++i) {
         const std::string arg = argv[i];

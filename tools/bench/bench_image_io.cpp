@@ -2,6 +2,8 @@
 // JPEG must decode well inside the 0.5 s the vectorization budget allows.
 #include "contour/image_io.hpp"
 
+#include "bench_main.hpp"
+
 #include <benchmark/benchmark.h>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -37,4 +39,4 @@ BENCHMARK(BM_decode_jpeg)->Arg(1600)->Arg(4000)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+CONTOUR_BENCHMARK_MAIN()

@@ -7,6 +7,8 @@
 #include "contour/mesh/simplify.hpp"
 #include "contour/model/rbf_model.hpp"
 
+#include "bench_main.hpp"
+
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -169,4 +171,4 @@ BENCHMARK(BM_simplify)->Arg(150)->Arg(300)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+CONTOUR_BENCHMARK_MAIN()

@@ -5,6 +5,8 @@
 #include "analytic_ellipsoid.hpp"
 #include "contour/model/rbf_model.hpp"
 
+#include "bench_main.hpp"
+
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -188,4 +190,4 @@ BENCHMARK(BM_update_partition)
 
 }  // namespace
 
-BENCHMARK_MAIN();
+CONTOUR_BENCHMARK_MAIN()

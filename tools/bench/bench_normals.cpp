@@ -6,6 +6,8 @@
 // mine's levels and cross-cuts cut an orebody.
 #include "contour/normals/normal_estimator.hpp"
 
+#include "bench_main.hpp"
+
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -140,4 +142,4 @@ BENCHMARK(BM_normals_repin_10k)->Arg(0)->Arg(1)->ArgName("read_result")->Unit(be
 
 }  // namespace
 
-BENCHMARK_MAIN();
+CONTOUR_BENCHMARK_MAIN()

@@ -16,6 +16,8 @@
 #include "contour/synth/mine_sections.hpp"
 #include "contour/synth/noise.hpp"
 
+#include "bench_main.hpp"
+
 #include <benchmark/benchmark.h>
 
 #include <sys/resource.h>
@@ -388,4 +390,4 @@ BENCHMARK(BM_model_rebuild_new_normals)->Unit(benchmark::kMillisecond)->UseRealT
 
 }  // namespace
 
-BENCHMARK_MAIN();
+CONTOUR_BENCHMARK_MAIN()

@@ -9,6 +9,8 @@
 #include "contour/vectorize/thinning.hpp"
 #include "contour/vectorize/vectorize.hpp"
 
+#include "bench_main.hpp"
+
 #include <benchmark/benchmark.h>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/ximgproc.hpp>
@@ -131,4 +133,4 @@ BENCHMARK(BM_thinning_ximgproc)->Args({0, 0})->Args({1, 0})->Args({1, 1})->Itera
 
 }  // namespace
 
-BENCHMARK_MAIN();
+CONTOUR_BENCHMARK_MAIN()

@@ -11,6 +11,7 @@
 // and turned into a Status. Points go to CGAL relative to the data's centre, so the mine grid's
 // large coordinates cost no precision.
 #include "synthetic_cases.hpp"
+#include "contour/freed_memory.hpp"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -189,4 +190,4 @@ int run(int argc, char** argv)
 }  // namespace
 }  // namespace contour::bench
 
-int main(int argc, char** argv) { return contour::bench::run(argc, argv); }
+int main(int argc, char** argv) { contour::keep_freed_memory(); return contour::bench::run(argc, argv); }

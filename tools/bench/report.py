@@ -29,6 +29,12 @@ TARGETS = [
     ("BM_pipeline_ten_times_sections", "the same vein cut sqrt(10) times denser: ten times the pieces", "<= 5 s"),
     ("BM_pipeline_ten_times", "the same with ten times the data (the demo's drift windows)", "<= 5 s"),
     ("BM_model_add_section", "the implicit model after adding one section", "<= 20 % of BM_model_rebuild"),
+    ("BM_model_add_sketch_ten_times", "the model of the demo's drift windows after adding one round's sketch",
+     "<= 20 % of BM_model_rebuild_ten_times"),
+    ("BM_model_update_new_normals", "the model after that section with every normal re-estimated "
+     "(what ct_model_update solves)", "(context: against BM_model_rebuild_new_normals)"),
+    ("BM_model_rebuild_ten_times", "the drift windows' model rebuilt from scratch", "(context)"),
+    ("BM_model_rebuild_new_normals", "the re-estimated model rebuilt from scratch", "(context)"),
     ("BM_model_rebuild", "the implicit model rebuilt from scratch", "(context)"),
     ("BM_vectorize_photo", "a whole 12 MP photo to polylines", "<= 0.5 s"),
     ("BM_decode_and_vectorize", "the same from the JPEG bytes", "(context)"),
@@ -231,6 +237,22 @@ def to_ns(value, unit):
     return value * {"ns": 1, "us": 1e3, "ms": 1e6, "s": 1e9}[unit]
 
 
+# (update, rebuild it is held against): their wall times come from the same run.
+UPDATE_PAIRS = [
+    ("BM_model_add_section", "BM_model_rebuild"),
+    ("BM_model_add_sketch_ten_times", "BM_model_rebuild_ten_times"),
+    ("BM_model_update_new_normals", "BM_model_rebuild_new_normals"),
+]
+
+
+def print_update_ratios(rows):
+    walls = {name.split("/")[0]: wall for name, wall, _, _ in rows}
+    lines = [f"- `{u}` / `{r}`: {100 * walls[u] / walls[r]:.1f} %" for u, r in UPDATE_PAIRS if u in walls and r in walls]
+    if lines:
+        print("\nUpdates against rebuilds (wall times of the rows above; target 20 % for an added section or sketch):\n")
+        print("\n".join(lines))
+
+
 def main():
     results_dir, root = sys.argv[1], sys.argv[2]
     rows = []
@@ -285,6 +307,7 @@ def main():
         target = next((t for prefix, _, t in TARGETS if name.startswith(prefix)), "")
         size = ", ".join(f"{k} {v:,.1f}" if k == "megapixels" else f"{k} {v:,.0f}" for k, v in counters.items())
         print(f"| `{name}` | {fmt_time(wall)} | {fmt_time(cpu)} | {size} | {target} |")
+    print_update_ratios(rows)
     print("\nWhat each row answers:\n")
     for prefix, what, target in TARGETS:
         print(f"- `{prefix}`: {what} (target {target}).")

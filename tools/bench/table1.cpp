@@ -13,6 +13,7 @@
 // arc not pinned yet. Peak memory is the child's resident high-water mark
 // (getrusage) right after the pinned pipeline ran, before anything measured it.
 #include "synthetic_cases.hpp"
+#include "contour/freed_memory.hpp"
 
 #include "contour/mesh/mesh_distance.hpp"
 #include "contour/normals/network_bounds.hpp"
@@ -373,4 +374,4 @@ int run(int argc, char** argv)
 }  // namespace
 }  // namespace contour::bench
 
-int main(int argc, char** argv) { return contour::bench::run(argc, argv); }
+int main(int argc, char** argv) { contour::keep_freed_memory(); return contour::bench::run(argc, argv); }

@@ -4,6 +4,7 @@
 // options and file formats exactly as the issues define them.
 #ifdef CONTOUR_WITH_CAPTURE
 #include "capture_command.hpp"
+#include "contour/freed_memory.hpp"
 #endif
 #include "georef_command.hpp"
 #include "model_command.hpp"
@@ -34,6 +35,7 @@ const char kUsage[] =
 
 int main(int argc, char** argv)
 {
+    contour::keep_freed_memory();  // reuse what each stage frees (contour/freed_memory.hpp)
     if (argc < 2 || std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0 ||
         std::strcmp(argv[1], "help") == 0) {
         std::fputs(kUsage, argc < 2 ? stderr : stdout);

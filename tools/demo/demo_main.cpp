@@ -8,6 +8,7 @@
 //       questions (which side is ore) and scores the model at the end; the
 //       pipeline itself reads only the photos and their SKETCH.json.
 #include "contour/demo/field_run.hpp"
+#include "contour/freed_memory.hpp"
 #include "contour/demo/sketch_photos.hpp"
 #include "contour/demo/truth_error.hpp"
 #include "contour/mesh/mesh_checks.hpp"
@@ -160,6 +161,7 @@ int run(int argc, char** argv)
 
 int main(int argc, char** argv)
 {
+    contour::keep_freed_memory();  // reuse what each stage frees (contour/freed_memory.hpp)
     std::setvbuf(stdout, nullptr, _IOLBF, 0);  // each summary line as soon as it is known
     if (argc < 2) return usage();
     const std::string_view command = argv[1];
