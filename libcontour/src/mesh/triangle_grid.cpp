@@ -14,13 +14,6 @@ TriangleGrid::TriangleGrid(const Mesh& mesh) : mesh_(mesh)
         edge_sum += (mesh.vertices[t[1]] - mesh.vertices[t[0]]).norm();
     }
     box_ = box;
-    spheres_.reserve(mesh.triangles.size());
-    for (const auto& t : mesh.triangles) {
-        const Vec3 centre = (mesh.vertices[t[0]] + mesh.vertices[t[1]] + mesh.vertices[t[2]]) / 3;
-        double radius = 0;
-        for (uint32_t v : t) radius = std::max(radius, (mesh.vertices[v] - centre).norm());
-        spheres_.emplace_back(centre.x(), centre.y(), centre.z(), radius);
-    }
     // About two mean edge lengths per cell, doubled until the cells are not many more
     // than the triangles (a flat or needle-like mesh would otherwise ask for billions).
     const double mean_edge = edge_sum / static_cast<double>(mesh.triangles.size());
@@ -78,9 +71,6 @@ TriangleGrid::Nearest TriangleGrid::nearest(const Vec3& p, double enough) const
                     if (!on_ring || i < 0 || j < 0 || k < 0 || i >= dims_[0] || j >= dims_[1] || k >= dims_[2]) continue;
                     const size_t c = linear(i, j, k);
                     for (size_t n = cells_[c]; n < cells_[c + 1]; ++n) {
-                        const Eigen::Vector4d& sphere = spheres_[ids_[n]];
-                        const double reach = best.distance + sphere[3];  // infinite until a first distance
-                        if ((p - sphere.head<3>()).squaredNorm() >= reach * reach) continue;
                         const double d = distance_to(p, ids_[n]);
                         if (d < best.distance) best = {d, ids_[n]};
                         if (best.distance <= enough) return best;

@@ -50,10 +50,6 @@ private:
     std::vector<size_t> cells_;  // offsets into ids_
     std::vector<size_t> fill_;
     std::vector<uint32_t> ids_;
-    // Per triangle: the centroid and the distance to its farthest corner. A triangle whose sphere
-    // is farther than the best distance found cannot beat it: one norm instead of the exact
-    // distance, for most of the triangles a query visits.
-    std::vector<Eigen::Vector4d> spheres_;
 };
 
 // max_surface_distance(from, to.mesh(), options, stop_above) on a grid built before; `from` valid,
