@@ -232,13 +232,14 @@ const UpdateCase& update_case()
     return c;
 }
 
-void BM_model_add_section(benchmark::State& state)
+// Times adding c.section to the model of c.before, and reports what the update did.
+void time_added_polylines(benchmark::State& state, const UpdateCase& c, const char* target)
 {
-    const UpdateCase& c = update_case();
     const std::optional<contour::RbfModel> model =
         time_update(state, c.before, model_options(), [&](contour::RbfModel& m) { return m.add_polylines(c.section); });
     if (!model) return;
     const contour::UpdateStats& u = model->stats().last_update;
+    state.counters["polylines_added"] = static_cast<double>(c.section.size());
     state.counters["constraints"] = static_cast<double>(model->stats().constraints);
     state.counters["added"] = static_cast<double>(u.constraints_added);
     state.counters["cells_solved"] = static_cast<double>(u.cells_solved);
@@ -246,7 +247,12 @@ void BM_model_add_section(benchmark::State& state)
     state.counters["cells_bordered"] = static_cast<double>(u.cells_bordered);
     state.counters["factor_MiB"] = static_cast<double>(model->stats().factor_bytes) / (1024.0 * 1024.0);
     state.counters["incremental"] = u.incremental ? 1 : 0;
-    state.SetLabel("<= 20 % of BM_model_rebuild");
+    state.SetLabel(target);
+}
+
+void BM_model_add_section(benchmark::State& state)
+{
+    time_added_polylines(state, update_case(), "<= 20 % of BM_model_rebuild");
 }
 BENCHMARK(BM_model_add_section)->Unit(benchmark::kMillisecond)->UseRealTime();
 
@@ -278,19 +284,7 @@ const UpdateCase& sketch_update_case()
 
 void BM_model_add_sketch_ten_times(benchmark::State& state)
 {
-    const UpdateCase& c = sketch_update_case();
-    const std::optional<contour::RbfModel> model =
-        time_update(state, c.before, model_options(), [&](contour::RbfModel& m) { return m.add_polylines(c.section); });
-    if (!model) return;
-    const contour::UpdateStats& u = model->stats().last_update;
-    state.counters["arcs_added"] = static_cast<double>(c.section.size());
-    state.counters["constraints"] = static_cast<double>(model->stats().constraints);
-    state.counters["added"] = static_cast<double>(u.constraints_added);
-    state.counters["cells_solved"] = static_cast<double>(u.cells_solved);
-    state.counters["cells_reused"] = static_cast<double>(u.cells_reused);
-    state.counters["cells_bordered"] = static_cast<double>(u.cells_bordered);
-    state.counters["incremental"] = u.incremental ? 1 : 0;
-    state.SetLabel("<= 20 % of BM_model_rebuild_ten_times");
+    time_added_polylines(state, sketch_update_case(), "<= 20 % of BM_model_rebuild_ten_times");
 }
 BENCHMARK(BM_model_add_sketch_ten_times)->Unit(benchmark::kMillisecond)->UseRealTime();
 
