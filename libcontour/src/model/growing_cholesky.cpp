@@ -120,7 +120,7 @@ Eigen::MatrixXd GrowingCholesky::dense() const
     return lower;
 }
 
-void GrowingCholesky::assign_dense(const Eigen::MatrixXd& lower, size_t block)
+void GrowingCholesky::assign_dense(const Eigen::Ref<const Eigen::MatrixXd>& lower, size_t block)
 {
     panels_.clear();
     n_ = static_cast<size_t>(lower.rows());

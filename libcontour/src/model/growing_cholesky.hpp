@@ -77,7 +77,7 @@ private:
     void forward_solve(Block&& x, size_t from = 0) const;
     // The whole factor as one dense lower triangle (n x n), and back into panels of `block` rows.
     Eigen::MatrixXd dense() const;
-    void assign_dense(const Eigen::MatrixXd& lower, size_t block);
+    void assign_dense(const Eigen::Ref<const Eigen::MatrixXd>& lower, size_t block);
 
     std::vector<std::shared_ptr<const Panel>> panels_;
     size_t n_ = 0;
