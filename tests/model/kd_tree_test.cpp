@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <functional>
 #include <random>
 
 namespace contour::model_detail {
@@ -63,6 +64,58 @@ TEST(KdTree, TwoThreadsBuildTheTreeOneThreadBuilds)
             ASSERT_EQ(b, expected) << n << " points, query " << q;
         }
     }
+}
+
+// The brute-force answer nearest() must give: ordered by squared distance, then index.
+std::vector<uint32_t> nearest_by_brute_force(const std::vector<Vec3>& points, const Vec3& centre, size_t count,
+                                             const std::function<bool(uint32_t)>& accept)
+{
+    std::vector<std::pair<double, uint32_t>> keyed;
+    for (uint32_t i = 0; i < points.size(); ++i)
+        if (accept(i)) keyed.emplace_back((points[i] - centre).squaredNorm(), i);
+    std::sort(keyed.begin(), keyed.end());
+    std::vector<uint32_t> order;
+    for (size_t k = 0; k < std::min(count, keyed.size()); ++k) order.push_back(keyed[k].second);
+    return order;
+}
+
+TEST(KdTree, NearestFindsTheNearestOfBruteForceTiesByIndex)
+{
+    // Points on a coarse lattice, each twice: many exact ties in distance, and duplicates.
+    std::mt19937 rng(5);
+    std::uniform_int_distribution<int> cell(-6, 6);
+    std::vector<Vec3> points;
+    for (int i = 0; i < 1500; ++i) points.emplace_back(0.1 * cell(rng), 0.1 * cell(rng), 0.05 * cell(rng));
+    const std::vector<Vec3> twice = points;
+    points.insert(points.end(), twice.begin(), twice.end());
+    const KdTree tree(points);
+    std::uniform_int_distribution<int> centre_cell(-8, 8);
+    for (int q = 0; q < 200; ++q) {
+        const Vec3 centre(0.1 * centre_cell(rng), 0.1 * centre_cell(rng), 0.05 * centre_cell(rng));
+        const size_t count = std::uniform_int_distribution<size_t>(1, 400)(rng);
+        // Every point, and those above a plane (as the partition asks for points off a section).
+        const std::function<bool(uint32_t)> all = [](uint32_t) { return true; };
+        const std::function<bool(uint32_t)> above = [&](uint32_t i) { return points[i].z() > 0.1; };
+        for (const auto* accept : {&all, &above}) {
+            std::vector<uint32_t> found = {7};  // appended to, not replaced
+            tree.nearest(centre, count, [&](uint32_t i, double d2) {
+                EXPECT_EQ(d2, (points[i] - centre).squaredNorm());
+                return (*accept)(i);
+            }, found);
+            ASSERT_FALSE(found.empty());
+            EXPECT_EQ(found.front(), 7u);
+            found.erase(found.begin());
+            ASSERT_EQ(found, nearest_by_brute_force(points, centre, count, *accept)) << "query " << q;
+        }
+    }
+    // More wanted than there are: all of them.
+    std::vector<uint32_t> everything;
+    tree.nearest(Vec3::Zero(), points.size() + 10, [](uint32_t, double) { return true; }, everything);
+    EXPECT_EQ(everything.size(), points.size());
+    std::vector<uint32_t> none;
+    tree.nearest(Vec3::Zero(), 0, [](uint32_t, double) { return true; }, none);
+    KdTree(std::vector<Vec3>{}).nearest(Vec3::Zero(), 5, [](uint32_t, double) { return true; }, none);
+    EXPECT_TRUE(none.empty());
 }
 
 TEST(KdTree, DuplicatePointsAndZeroRadius)

@@ -107,6 +107,88 @@ TEST(PartitionCells, AHistoryGivesTheSamePartitionForLessWork)
     }
 }
 
+// The partition of `before` with `added` appended, computed from before's partition and afresh:
+// they must be the same.
+void expect_history_gives_the_fresh_partition(const std::vector<Vec3>& before, const std::vector<Vec3>& added)
+{
+    const KdTree before_tree(before);
+    auto earlier = partition_cells(before, before_tree, domain(), 1.0, small_cells());
+    ASSERT_TRUE(earlier.ok()) << earlier.status().to_string();
+    std::vector<Vec3> after = before;
+    after.insert(after.end(), added.begin(), added.end());
+    std::vector<int64_t> index_now(before.size());
+    for (size_t i = 0; i < index_now.size(); ++i) index_now[i] = static_cast<int64_t>(i);
+    const KdTree changes(added);
+    const PartitionHistory history{&*earlier, index_now, &changes};
+    const KdTree tree(after);
+    auto updated = partition_cells(after, tree, domain(), 1.0, small_cells(), &history);
+    auto fresh = partition_cells(after, tree, domain(), 1.0, small_cells());
+    ASSERT_TRUE(updated.ok() && fresh.ok());
+    EXPECT_GT(updated->leaves_kept, 0u);
+    EXPECT_EQ(updated->splits, fresh->splits);
+    ASSERT_EQ(updated->leaves.size(), fresh->leaves.size());
+    for (size_t i = 0; i < fresh->leaves.size(); ++i) {
+        EXPECT_EQ(updated->leaves[i].key, fresh->leaves[i].key);
+        EXPECT_EQ(updated->leaves[i].members, fresh->leaves[i].members) << "leaf " << i;
+        EXPECT_EQ(updated->leaves[i].searched, fresh->leaves[i].searched) << "leaf " << i;
+    }
+}
+
+// A level's loop: points in the plane z = 0, which leave the cells along it flat.
+std::vector<Vec3> flat_section(int n)
+{
+    std::vector<Vec3> points;
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) points.emplace_back(-1 + 2.0 * i / (n - 1), -1 + 2.0 * j / (n - 1), 0);
+    return points;
+}
+
+TEST(PartitionCells, FlatCellsTakeTheNearestPointsOffTheirPlane)
+{
+    // A second level above the first: the flat cells of each take their extras from the other.
+    std::vector<Vec3> before = flat_section(16);
+    for (Vec3 p : flat_section(16)) before.push_back(p + Vec3(0.03, 0.02, 0.4));
+    const KdTree tree(before);
+    auto partition = partition_cells(before, tree, domain(), 1.0, small_cells());
+    ASSERT_TRUE(partition.ok());
+    size_t flat_cells = 0;
+    for (const PartitionCell& cell : partition->leaves) {
+        std::vector<uint32_t> off_plane;  // members of the other level than the cell's nearest point
+        std::vector<uint32_t> near = cell.members;
+        std::sort(near.begin(), near.end(), [&](uint32_t a, uint32_t b) {
+            return (before[a] - cell.centre).squaredNorm() < (before[b] - cell.centre).squaredNorm();
+        });
+        const double own_z = before[near.front()].z();
+        for (uint32_t m : cell.members)
+            if (before[m].z() != own_z) off_plane.push_back(m);
+        if (off_plane.empty() || off_plane.size() == cell.members.size()) continue;
+        // The extras are the nearest of the other level: none of it nearer is left out.
+        double farthest_extra = 0;
+        for (uint32_t m : off_plane) farthest_extra = std::max(farthest_extra, (before[m] - cell.centre).norm());
+        for (uint32_t i = 0; i < before.size(); ++i) {
+            if (before[i].z() == own_z || (before[i] - cell.centre).norm() >= farthest_extra) continue;
+            EXPECT_TRUE(std::binary_search(cell.members.begin(), cell.members.end(), i));
+        }
+        ++flat_cells;
+    }
+    EXPECT_GT(flat_cells, 4u);
+
+    // A point beyond every member of the flat cells changes none of them; one on the other level
+    // near a cell displaces its farthest extra.
+    expect_history_gives_the_fresh_partition(before, {Vec3(1.15, 1.15, -0.45)});
+    expect_history_gives_the_fresh_partition(before, {Vec3(-0.5, 0.1, 0.4), Vec3(0.2, -0.3, 0.4)});
+}
+
+TEST(PartitionCells, WhereFewPointsLieOffThePlaneEveryOneCounts)
+{
+    // One level and only three points off it, fewer than a flat cell asks for: each cell takes all
+    // of them, so one more anywhere is a member too, however far (here beyond the domain).
+    std::vector<Vec3> before = flat_section(16);
+    for (const Vec3& p : {Vec3(-0.9, -0.9, 0.3), Vec3(0.9, -0.9, 0.3), Vec3(0, 0.9, 0.3)}) before.push_back(p);
+    expect_history_gives_the_fresh_partition(before, {Vec3(1.15, 1.15, -0.48)});
+    expect_history_gives_the_fresh_partition(before, {Vec3(4, 4, 0.3)});
+}
+
 TEST(PartitionCells, AllConstraintsInOnePlaneAreRefused)
 {
     Sheet flat = wavy_sheet(10);

@@ -7,8 +7,10 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cstdint>
 #include <span>
+#include <utility>
 #include <vector>
 
 namespace contour::model_detail {
@@ -25,6 +27,12 @@ public:
 
     // Whether more than `limit` points lie within radius of centre; stops counting early.
     bool more_than(const Vec3& centre, double radius, size_t limit) const;
+
+    // Appends to `out` the indices of the `count` points nearest to centre among those that
+    // accept(index, squared distance) takes, nearest first, ties by index (fewer if fewer are
+    // taken). Searches the nodes nearest first and stops at the first farther than the count-th.
+    template <class Accept>
+    void nearest(const Vec3& centre, size_t count, Accept&& accept, std::vector<uint32_t>& out) const;
 
 private:
     struct Node {
@@ -45,5 +53,48 @@ private:
     std::vector<uint32_t> index_;  // tree order -> caller's index
     std::vector<Node> nodes_;
 };
+
+template <class Accept>
+void KdTree::nearest(const Vec3& centre, size_t count, Accept&& accept, std::vector<uint32_t>& out) const
+{
+    if (nodes_.empty() || count == 0) return;
+    using Found = std::pair<double, uint32_t>;  // squared distance, index: ordered as the result is
+    std::vector<Found> found;                   // a max-heap of the best so far
+    found.reserve(count + 1);
+    using Pending = std::pair<double, uint32_t>;  // a node's squared distance from centre, its id
+    std::vector<Pending> pending{{nodes_[0].box.squaredExteriorDistance(centre), 0u}};
+    const auto nearer_first = [](const Pending& a, const Pending& b) { return a.first > b.first; };
+    // A node no nearer than the count-th point found may still hold a tie with a smaller index.
+    const auto beyond = [&](double d2) { return found.size() == count && d2 > found.front().first; };
+    while (!pending.empty()) {
+        std::pop_heap(pending.begin(), pending.end(), nearer_first);
+        const auto [node_d2, id] = pending.back();
+        pending.pop_back();
+        if (beyond(node_d2)) break;
+        const Node& node = nodes_[id];
+        if (node.left != 0) {
+            for (uint32_t child : {node.left, node.right}) {
+                const double d2 = nodes_[child].box.squaredExteriorDistance(centre);
+                if (beyond(d2)) continue;
+                pending.emplace_back(d2, child);
+                std::push_heap(pending.begin(), pending.end(), nearer_first);
+            }
+            continue;
+        }
+        for (uint32_t i = node.begin; i < node.end; ++i) {
+            const Found candidate{(points_[i] - centre).squaredNorm(), index_[i]};
+            if (found.size() == count && !(candidate < found.front())) continue;
+            if (!accept(candidate.second, candidate.first)) continue;
+            found.push_back(candidate);
+            std::push_heap(found.begin(), found.end());
+            if (found.size() > count) {
+                std::pop_heap(found.begin(), found.end());
+                found.pop_back();
+            }
+        }
+    }
+    std::sort_heap(found.begin(), found.end());
+    for (const Found& f : found) out.push_back(f.second);
+}
 
 }  // namespace contour::model_detail

@@ -16,16 +16,12 @@ namespace {
 // Cells never get smaller than this fraction of the coarsest (depth 14): a pile of identical points
 // cannot split forever.
 constexpr int kMaxLevel = 14;
-// The search radius for a leaf's nearest constraints grows by this factor per step (the members
-// chosen do not depend on it: they are the nearest among all that were found).
-constexpr double kGrowth = 1.5;
 
 struct Builder {
     std::span<const Vec3> points;
     const KdTree& tree;
     double coarsest;
     const PartitionOptions& options;
-    double domain_diagonal;
     const PartitionHistory* history;
     Partition result;
     // Leaves to compute afresh, after the traversal and in parallel: key, centre, support.
@@ -91,8 +87,8 @@ struct Builder {
     }
 
     // Thread-safe: reads only the points and the tree.
-    Result<PartitionCell> make_leaf(const CellKey& key, const Vec3& centre, double support,
-                                    std::vector<uint32_t>& scratch) const
+    PartitionCell make_leaf(const CellKey& key, const Vec3& centre, double support,
+                            std::vector<uint32_t>& scratch) const
     {
         // The local interpolant uses every constraint in its support (so that it interpolates all the
         // constraints where it has weight), topped up with the nearest ones to min_points. Where those
@@ -102,51 +98,42 @@ struct Builder {
         scratch.clear();
         tree.within(centre, support, scratch);
         const size_t wanted = std::max(scratch.size(), std::min(options.min_points, points.size()));
-        const size_t extra_wanted = (wanted + 3) / 4;
-        double reach = support;
-        bool flat = false;
         std::vector<uint32_t> members;
-        for (bool first = true;; first = false) {
-            if (!first) {
-                scratch.clear();
-                tree.within(centre, reach, scratch);
-            }
-            const bool everything = scratch.size() == points.size();
-            if (scratch.size() >= wanted) {
-                nearest_first(centre, scratch.begin(), scratch.end(), wanted);
-                const auto base = std::span(scratch).first(wanted);
-                const Flatness shape = flatness(points, base);
-                const double required = options.min_thickness * std::min(support, shape.extent);
-                members.assign(base.begin(), base.end());
-                if (shape.thickness >= required) break;
-                flat = true;
-                // Off the plane by enough that a quarter as many points give the required spread.
-                const auto off_plane = std::partition(
-                    scratch.begin() + static_cast<std::ptrdiff_t>(wanted), scratch.end(),
-                    [&](uint32_t i) { return std::abs((points[i] - shape.mean).dot(shape.normal)) >= 2.5 * required; });
-                const auto available =
-                    static_cast<size_t>(off_plane - (scratch.begin() + static_cast<std::ptrdiff_t>(wanted)));
-                if (available >= extra_wanted || everything) {
-                    const size_t extra = std::min(available, extra_wanted);
-                    nearest_first(centre, scratch.begin() + static_cast<std::ptrdiff_t>(wanted), off_plane, extra);
-                    members.insert(members.end(), scratch.begin() + static_cast<std::ptrdiff_t>(wanted),
-                                   scratch.begin() + static_cast<std::ptrdiff_t>(wanted + extra));
-                    // All the data and still flat: the dense solver decides whether it is flat beyond use.
-                    break;
-                }
-            }
-            if (reach > 4 * domain_diagonal)
-                return Status::error(Errc::internal, "a partition cell found no data within its reach");
-            reach *= kGrowth;
+        members.reserve(wanted + (wanted + 3) / 4);
+        if (scratch.size() == wanted) {
+            nearest_first(centre, scratch.begin(), scratch.end(), wanted);
+            members.assign(scratch.begin(), scratch.end());
+        } else {
+            tree.nearest(centre, wanted, [](uint32_t, double) { return true; }, members);
+        }
+        const Flatness shape = flatness(points, members);
+        const double required = options.min_thickness * std::min(support, shape.extent);
+        bool all_off_plane = false;  // the extras are every constraint off the plane there is
+        if (!(shape.thickness >= required)) {
+            // Off the plane by enough that a quarter as many points give the required spread, and
+            // beyond the nearest `wanted` (ordered by distance, then index, as the search orders).
+            const size_t extra_wanted = (wanted + 3) / 4;
+            const uint32_t last = members.back();
+            const double last_d2 = (points[last] - centre).squaredNorm();
+            const size_t base = members.size();
+            tree.nearest(
+                centre, extra_wanted,
+                [&](uint32_t i, double d2) {
+                    return (d2 > last_d2 || (d2 == last_d2 && i > last)) &&
+                           std::abs((points[i] - shape.mean).dot(shape.normal)) >= 2.5 * required;
+                },
+                members);
+            // All of them and still flat: the dense solver decides whether it is flat beyond use.
+            all_off_plane = members.size() - base < extra_wanted;
         }
         double farthest = support;
         for (uint32_t i : members) farthest = std::max(farthest, (points[i] - centre).norm());
         std::sort(members.begin(), members.end());
-        // What the members depend on: where they are the nearest `wanted` and not flat, only the
-        // constraints out to the farthest of them (one farther cannot displace it, one within the
-        // support would be a member); a flat base's extras depend on everything searched; and
-        // where every constraint was wanted, on how many there are anywhere.
-        const double depends_on = wanted == points.size() ? INFINITY : flat ? reach : farthest;
+        // What the members depend on: the constraints out to the farthest of them (one farther
+        // cannot displace the nearest `wanted`, nor, while those stay, the plane and the nearest
+        // off it; one within the support would be a member). Where every constraint was wanted, or
+        // every one off the plane, they depend on how many there are anywhere.
+        const double depends_on = wanted == points.size() || all_off_plane ? INFINITY : farthest;
         return PartitionCell{key, centre, support, farthest, depends_on, std::move(members)};
     }
 
@@ -210,7 +197,7 @@ Result<Partition> partition_cells(std::span<const Vec3> points, const KdTree& tr
         return Status::error(Errc::numerical,
                              "the constraints lie in one plane: the linear polynomial is "
                              "undetermined across it (add data off that plane)");
-    Builder builder{points, tree, coarsest, options, domain.diagonal().norm(), history, {}, {}};
+    Builder builder{points, tree, coarsest, options, history, {}, {}};
     const Eigen::Array3d low = (domain.min().array() / coarsest).floor();
     const Eigen::Array3d high = (domain.max().array() / coarsest).floor();
     for (auto i = static_cast<int64_t>(low.x()); i <= static_cast<int64_t>(high.x()); ++i)
@@ -220,18 +207,12 @@ Result<Partition> partition_cells(std::span<const Vec3> points, const KdTree& tr
     // The new leaves are independent of each other: their member searches spread over the threads.
     const size_t first_new = builder.result.leaves.size();
     builder.result.leaves.resize(first_new + builder.pending.size());
-    std::vector<Status> failures(builder.pending.size());
     detail::run_parallel_jobs(builder.pending.size(), threads, [&](size_t job) {
         std::vector<uint32_t> scratch;
         const auto& cell = builder.pending[job];
-        auto leaf = builder.make_leaf(cell.key, cell.centre, cell.support, scratch);
-        if (leaf.ok())
-            builder.result.leaves[first_new + job] = std::move(leaf).value();
-        else
-            failures[job] = leaf.status();
+        builder.result.leaves[first_new + job] = builder.make_leaf(cell.key, cell.centre, cell.support, scratch);
         return true;
     });
-    for (const Status& failure : failures) CT_RETURN_IF_ERROR(failure);
     std::sort(builder.result.leaves.begin(), builder.result.leaves.end(),
               [](const PartitionCell& a, const PartitionCell& b) { return a.key < b.key; });
     std::sort(builder.result.splits.begin(), builder.result.splits.end());
