@@ -361,7 +361,7 @@ TEST(PartitionOfUnity, KeptFactorsStayWithinTheirBudget)
     // The largest leaves come first: the largest of all keeps its factor, and some leaf has none.
     const auto& leaves = limited->leaves();
     const auto largest = std::max_element(leaves.begin(), leaves.end(), [](const auto& a, const auto& b) {
-        return a.members.size() < b.members.size();
+        return a.member_count < b.member_count;
     });
     EXPECT_TRUE(largest->factor != nullptr);
     EXPECT_TRUE(std::any_of(leaves.begin(), leaves.end(), [](const auto& leaf) { return leaf.factor == nullptr; }));

@@ -224,8 +224,7 @@ Result<PartitionOfUnity> PartitionOfUnity::fit(std::span<const Vec3> points, std
         leaf.centre = cell.centre;
         leaf.radius = cell.support;
         leaf.reach = cell.reach;
-        leaf.members.reserve(cell.members.size());
-        for (uint32_t m : cell.members) leaf.members.push_back(ids[m]);
+        leaf.member_count = cell.members.size();
 
         std::shared_ptr<const KeptFactor> kept;
         if (previous != nullptr) {
@@ -234,7 +233,10 @@ Result<PartitionOfUnity> PartitionOfUnity::fit(std::span<const Vec3> points, std
             if (previous_at < old.size() && old[previous_at].key == cell.key &&
                 old[previous_at].radius == cell.support) {
                 const Leaf& before = old[previous_at];
-                if (before.reach == cell.reach && before.members == leaf.members) {
+                const std::vector<uint32_t>& before_members = previous->partition_.leaves[previous_at].members;
+                const auto same_id = [&](uint32_t a, uint32_t b) { return previous->ids_[a] == ids[b]; };
+                if (before.reach == cell.reach && std::equal(before_members.begin(), before_members.end(),
+                                                             cell.members.begin(), cell.members.end(), same_id)) {
                     leaf.fit = before.fit;
                     leaf.factor = before.factor;
                     leaf.rcond = before.rcond;
@@ -288,11 +290,13 @@ Result<PartitionOfUnity> PartitionOfUnity::fit(std::span<const Vec3> points, std
     double total_work = 0;
     detail::run_parallel_jobs(to_solve.size(), options.threads, [&](size_t job) {
         if (kept_before[job] != nullptr) {
-            std::vector<uint64_t> member_keys;
+            const PartitionCell& cell = cells[to_solve[job]];
+            std::vector<uint64_t> member_ids, member_keys;
+            member_ids.reserve(cell.members.size());
+            for (uint32_t m : cell.members) member_ids.push_back(ids[m]);
             if (!pair_keys.empty())
-                for (uint32_t m : cells[to_solve[job]].members) member_keys.push_back(pair_keys[m]);
-            plans[job] = plan_border(*kept_before[job], cells[to_solve[job]], pu.leaves_[to_solve[job]].members,
-                                     index_of, member_keys);
+                for (uint32_t m : cell.members) member_keys.push_back(pair_keys[m]);
+            plans[job] = plan_border(*kept_before[job], cell, member_ids, index_of, member_keys);
         }
         job_work[job] = plans[job].worth_it ? plans[job].work : fresh_work(cells[to_solve[job]].members.size());
         return true;
@@ -327,7 +331,7 @@ Result<PartitionOfUnity> PartitionOfUnity::fit(std::span<const Vec3> points, std
                 std::vector<Vec3> new_points;
                 std::vector<double> new_values;
                 KeptFactor next;
-                next.ids.reserve(leaf.members.size());
+                next.ids.reserve(cell.members.size());
                 const bool keyed = !before.pair_keys.empty() && !pair_keys.empty();
                 for (size_t i = 0, r = 0; i < before.ids.size(); ++i) {
                     if (r < plan.removed.size() && plan.removed[r] == i) {

@@ -44,7 +44,7 @@ public:
         Vec3 centre = Vec3::Zero();
         double radius = 0;                    // support
         double reach = 0;                     // see PartitionCell
-        std::vector<uint64_t> members;        // identities of its constraints, in canonical order
+        size_t member_count = 0;              // its constraints (which: the partition's cell)
         std::shared_ptr<const RbfTerms> fit;  // in (x - centre) / radius coordinates; shared when reused
         std::shared_ptr<const KeptFactor> factor;  // null where the memory budget left none
         double rcond = 1;

@@ -98,11 +98,16 @@ std::vector<uint64_t> assign_ids(std::vector<Constraint>& next, const std::vecto
     // Polylines with ascending ids give constraints in key order already.
     if (!std::is_sorted(by_key.begin(), by_key.end(), by_key_order)) std::sort(by_key.begin(), by_key.end(), by_key_order);
     std::vector<uint64_t> ids(next.size());
+    // The constraints of the polylines kept come in the order they had: the one after the last
+    // match is tried before a search.
+    auto hint = by_key.begin();
     for (size_t i = 0; i < next.size(); ++i) {
-        const auto it = std::lower_bound(by_key.begin(), by_key.end(), next[i].key,
-                                         [&](size_t p, const ConstraintKey& key) { return previous[p].key < key; });
+        auto it = hint;
+        if (it == by_key.end() || !(previous[*it].key == next[i].key))
+            it = std::lower_bound(by_key.begin(), by_key.end(), next[i].key,
+                                  [&](size_t p, const ConstraintKey& key) { return previous[p].key < key; });
         const bool kept = it != by_key.end() && same_constraint(previous[*it], next[i], tolerance);
-        if (kept) next[i] = previous[*it];
+        if (kept) next[i] = previous[*it], hint = it + 1;
         ids[i] = kept ? previous_ids[*it] : next_id++;
     }
     return ids;
@@ -272,9 +277,9 @@ Status RbfModel::solve(std::vector<OrientedPolyline> polylines, bool incremental
         stats.cells = partition->leaves().size();
         double total = 0;
         for (const auto& leaf : partition->leaves()) {
-            stats.largest_cell = std::max(stats.largest_cell, leaf.members.size());
+            stats.largest_cell = std::max(stats.largest_cell, leaf.member_count);
             stats.rcond = std::min(stats.rcond, leaf.rcond);
-            total += static_cast<double>(leaf.members.size());
+            total += static_cast<double>(leaf.member_count);
         }
         stats.mean_cell = total / static_cast<double>(std::max<size_t>(1, stats.cells));
     }
