@@ -3,7 +3,6 @@
 #include "../parallel_jobs.hpp"
 
 #include <algorithm>
-#include <numeric>
 
 namespace contour::model_detail {
 namespace {
@@ -22,39 +21,40 @@ uint32_t subtree_nodes(uint32_t count)
 }  // namespace
 
 KdTree::KdTree(std::span<const Vec3> points, unsigned threads)
-    : points_(points.begin(), points.end()), index_(points.size())
 {
-    std::iota(index_.begin(), index_.end(), 0u);
-    if (points_.empty()) return;
-    const auto count = static_cast<uint32_t>(points_.size());
+    if (points.empty()) return;
+    // The build moves the points themselves, with their indices, rather than indices into them:
+    // the boxes and partial sorts then read memory in order.
+    std::vector<Entry> entries(points.size());
+    for (size_t i = 0; i < points.size(); ++i) entries[i] = {points[i], static_cast<uint32_t>(i)};
+    const auto count = static_cast<uint32_t>(points.size());
     nodes_.resize(subtree_nodes(count));
     if (threads != 1 && count >= kParallelBuild) {
         // The root's split here, its two halves on two threads: they write disjoint node ranges
-        // and index ranges, and the same nodes as one thread would.
-        const uint32_t mid = split(0, count, 0);
+        // and entry ranges, and the same nodes as one thread would.
+        const uint32_t mid = split(entries, 0, count, 0);
         const uint32_t right = 1 + subtree_nodes(mid);
         nodes_[0].left = 1;
         nodes_[0].right = right;
         detail::run_parallel_jobs(2, threads, [&](size_t half) {
             if (half == 0)
-                build(0, mid, 1);
+                build(entries, 0, mid, 1);
             else
-                build(mid, count, right);
+                build(entries, mid, count, right);
             return true;
         });
     } else {
-        build(0, count, 0);
+        build(entries, 0, count, 0);
     }
-    // build() sorted index_ only; put the points in the same order for cache-friendly leaves.
-    std::vector<Vec3> ordered(points_.size());
-    for (size_t i = 0; i < index_.size(); ++i) ordered[i] = points[index_[i]];
-    points_ = std::move(ordered);
+    points_.resize(entries.size());
+    index_.resize(entries.size());
+    for (size_t i = 0; i < entries.size(); ++i) points_[i] = entries[i].point, index_[i] = entries[i].index;
 }
 
-uint32_t KdTree::split(uint32_t begin, uint32_t end, uint32_t id)
+uint32_t KdTree::split(std::vector<Entry>& entries, uint32_t begin, uint32_t end, uint32_t id)
 {
     Eigen::AlignedBox3d box;
-    for (uint32_t i = begin; i < end; ++i) box.extend(points_[index_[i]]);
+    for (uint32_t i = begin; i < end; ++i) box.extend(entries[i].point);
     Node& node = nodes_[id];
     node.box = box;
     node.begin = begin;
@@ -64,20 +64,20 @@ uint32_t KdTree::split(uint32_t begin, uint32_t end, uint32_t id)
     Eigen::Index axis = 0;
     box.sizes().maxCoeff(&axis);
     const uint32_t mid = begin + (end - begin) / 2;
-    std::nth_element(index_.begin() + begin, index_.begin() + mid, index_.begin() + end,
-                     [&](uint32_t a, uint32_t b) { return points_[a][axis] < points_[b][axis]; });
+    std::nth_element(entries.begin() + begin, entries.begin() + mid, entries.begin() + end,
+                     [axis](const Entry& a, const Entry& b) { return a.point[axis] < b.point[axis]; });
     return mid;
 }
 
-uint32_t KdTree::build(uint32_t begin, uint32_t end, uint32_t id)
+uint32_t KdTree::build(std::vector<Entry>& entries, uint32_t begin, uint32_t end, uint32_t id)
 {
-    const uint32_t mid = split(begin, end, id);
+    const uint32_t mid = split(entries, begin, end, id);
     if (mid == end) return id + 1;
     // Preorder: the left subtree right after its parent, the right one after that.
-    const uint32_t right = build(begin, mid, id + 1);
+    const uint32_t right = build(entries, begin, mid, id + 1);
     nodes_[id].left = id + 1;
     nodes_[id].right = right;
-    return build(mid, end, right);
+    return build(entries, mid, end, right);
 }
 
 template <class Visit>

@@ -41,11 +41,15 @@ private:
         uint32_t left = 0, right = 0;  // children; 0 for a leaf (the root is never a child)
     };
 
+    struct Entry {
+        Vec3 point;
+        uint32_t index;
+    };
     // Fills node `id` with the range's box and, unless it is a leaf, splits the range at its middle
     // along the box's longest axis: returns the middle, or `end` for a leaf.
-    uint32_t split(uint32_t begin, uint32_t end, uint32_t id);
+    uint32_t split(std::vector<Entry>& entries, uint32_t begin, uint32_t end, uint32_t id);
     // Builds the subtree of [begin, end) at node `id`; returns the node after the subtree.
-    uint32_t build(uint32_t begin, uint32_t end, uint32_t id);
+    uint32_t build(std::vector<Entry>& entries, uint32_t begin, uint32_t end, uint32_t id);
     template <class Visit>
     void visit_within(const Vec3& centre, double radius, Visit&& visit) const;
 

@@ -100,21 +100,29 @@ struct Builder {
         const size_t wanted = std::max(scratch.size(), std::min(options.min_points, points.size()));
         std::vector<uint32_t> members;
         members.reserve(wanted + (wanted + 3) / 4);
+        // The last of the nearest `wanted` in the order of squared distance, then index.
+        uint32_t last = 0;
+        double last_d2 = -1;
         if (scratch.size() == wanted) {
-            nearest_first(centre, scratch.begin(), scratch.end(), wanted);
             members.assign(scratch.begin(), scratch.end());
+            for (uint32_t i : members) {
+                const double d2 = (points[i] - centre).squaredNorm();
+                if (d2 > last_d2 || (d2 == last_d2 && i > last)) last = i, last_d2 = d2;
+            }
         } else {
             tree.nearest(centre, wanted, [](uint32_t, double) { return true; }, members);
+            last = members.back();
+            last_d2 = (points[last] - centre).squaredNorm();
         }
+        std::sort(members.begin(), members.end());
         const Flatness shape = flatness(points, members);
         const double required = options.min_thickness * std::min(support, shape.extent);
+        double farthest_d2 = last_d2;
         bool all_off_plane = false;  // the extras are every constraint off the plane there is
         if (!(shape.thickness >= required)) {
             // Off the plane by enough that a quarter as many points give the required spread, and
-            // beyond the nearest `wanted` (ordered by distance, then index, as the search orders).
+            // beyond the nearest `wanted`.
             const size_t extra_wanted = (wanted + 3) / 4;
-            const uint32_t last = members.back();
-            const double last_d2 = (points[last] - centre).squaredNorm();
             const size_t base = members.size();
             tree.nearest(
                 centre, extra_wanted,
@@ -125,31 +133,18 @@ struct Builder {
                 members);
             // All of them and still flat: the dense solver decides whether it is flat beyond use.
             all_off_plane = members.size() - base < extra_wanted;
+            if (members.size() > base) farthest_d2 = (points[members.back()] - centre).squaredNorm();
+            const auto extras = members.begin() + static_cast<std::ptrdiff_t>(base);
+            std::sort(extras, members.end());
+            std::inplace_merge(members.begin(), extras, members.end());
         }
-        double farthest = support;
-        for (uint32_t i : members) farthest = std::max(farthest, (points[i] - centre).norm());
-        std::sort(members.begin(), members.end());
+        const double farthest = std::max(support, std::sqrt(farthest_d2));
         // What the members depend on: the constraints out to the farthest of them (one farther
         // cannot displace the nearest `wanted`, nor, while those stay, the plane and the nearest
         // off it; one within the support would be a member). Where every constraint was wanted, or
         // every one off the plane, they depend on how many there are anywhere.
         const double depends_on = wanted == points.size() || all_off_plane ? INFINITY : farthest;
         return PartitionCell{key, centre, support, farthest, depends_on, std::move(members)};
-    }
-
-    // Moves the `count` constraints of [first, last) nearest to centre to its front, nearest first
-    // (ties by index, so that the choice does not depend on the tree's order); the rest follow in no
-    // particular order. Each distance is computed once, not at every comparison.
-    void nearest_first(const Vec3& centre, std::vector<uint32_t>::iterator first, std::vector<uint32_t>::iterator last,
-                       size_t count) const
-    {
-        std::vector<std::pair<double, uint32_t>> keyed;
-        keyed.reserve(static_cast<size_t>(last - first));
-        for (auto it = first; it != last; ++it) keyed.emplace_back((points[*it] - centre).squaredNorm(), *it);
-        const auto middle = keyed.begin() + static_cast<std::ptrdiff_t>(count);
-        if (middle != keyed.end()) std::nth_element(keyed.begin(), middle, keyed.end());
-        std::sort(keyed.begin(), middle);
-        for (const auto& entry : keyed) *first++ = entry.second;
     }
 };
 
@@ -167,7 +162,10 @@ Flatness flatness(std::span<const Vec3> points, std::span<const uint32_t> member
         covariance += d * d.transpose();
     }
     covariance /= static_cast<double>(members.size());
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(covariance);
+    // The closed form: the iterative solver costs several times more, and only the flat-or-not
+    // judgement (at a few per cent of the extent) and the plane depend on it.
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
+    eigen.computeDirect(covariance);
     return {std::sqrt(std::max(0.0, eigen.eigenvalues()[0])), std::sqrt(std::max(0.0, eigen.eigenvalues()[2])), mean,
             eigen.eigenvectors().col(0)};
 }
