@@ -211,8 +211,38 @@ std::optional<contour::RbfModel> time_update(benchmark::State& state,
 struct UpdateCase {
     std::vector<contour::OrientedPolyline> before;
     std::vector<contour::OrientedPolyline> section;
-    std::vector<contour::OrientedPolyline> all;
+    std::vector<contour::OrientedPolyline> all;  // before, then section: the polylines of the updated model
+    // The model of `before`'s frame, which the update keeps: the rebuild it must equal is in it.
+    std::optional<contour::ModelFrame> frame;
 };
+
+// The frame of the model of c.before, for the rebuild that an update of it must equal.
+void set_frame_of_before(UpdateCase& c)
+{
+    auto before = contour::RbfModel::build(c.before, model_options());
+    if (before.ok()) c.frame = before->frame();
+}
+
+// The largest difference between `model` and the model of `polylines` built afresh in its frame,
+// at every 5th constraint and 1 m off it, relative to the largest |value| there (issue 4 asks
+// for 1e-6); -1 if the rebuild fails.
+double rebuild_difference(const contour::RbfModel& model, const std::vector<contour::OrientedPolyline>& polylines,
+                          contour::ModelOptions options)
+{
+    options.frame = model.frame();
+    auto rebuilt = contour::RbfModel::build(polylines, options);
+    if (!rebuilt.ok()) return -1;
+    double worst = 0, largest = 0;
+    const std::span<const contour::Constraint> constraints = model.constraints();
+    for (size_t i = 0; i < constraints.size(); i += 5)
+        for (const contour::Vec3& off : {contour::Vec3(0, 0, 0), contour::Vec3(0.6, -0.5, 0.6)}) {
+            const contour::Vec3 p = model.frame().to_world(constraints[i].position) + off;
+            const double rebuilt_value = rebuilt->value(p);
+            worst = std::max(worst, std::abs(model.value(p) - rebuilt_value));
+            largest = std::max(largest, std::abs(rebuilt_value));
+        }
+    return worst / largest;
+}
 
 const UpdateCase& update_case()
 {
@@ -227,6 +257,9 @@ const UpdateCase& update_case()
         u.before = u.all;
         u.section = {u.before[added]};
         u.before.erase(u.before.begin() + static_cast<std::ptrdiff_t>(added));
+        u.all = u.before;
+        u.all.insert(u.all.end(), u.section.begin(), u.section.end());
+        set_frame_of_before(u);
         return u;
     }();
     return c;
@@ -247,7 +280,16 @@ void time_added_polylines(benchmark::State& state, const UpdateCase& c, const ch
     state.counters["cells_bordered"] = static_cast<double>(u.cells_bordered);
     state.counters["factor_MiB"] = static_cast<double>(model->stats().factor_bytes) / (1024.0 * 1024.0);
     state.counters["incremental"] = u.incremental ? 1 : 0;
+    state.counters["rebuild_difference"] = rebuild_difference(*model, c.all, model_options());
     state.SetLabel(target);
+}
+
+// The rebuild an update of c.before by c.section must equal: all the polylines, in its frame.
+void time_rebuild_of(benchmark::State& state, const UpdateCase& c)
+{
+    contour::ModelOptions options = model_options();
+    options.frame = c.frame;
+    time_rebuild(state, c.all, options);
 }
 
 void BM_model_add_section(benchmark::State& state)
@@ -256,7 +298,7 @@ void BM_model_add_section(benchmark::State& state)
 }
 BENCHMARK(BM_model_add_section)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-void BM_model_rebuild(benchmark::State& state) { time_rebuild(state, update_case().all, model_options()); }
+void BM_model_rebuild(benchmark::State& state) { time_rebuild_of(state, update_case()); }
 BENCHMARK(BM_model_rebuild)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The field case at ten times the paper's data: the demo's drift windows, the model built from
@@ -277,6 +319,7 @@ const UpdateCase& sketch_update_case()
         for (const auto& p : oriented) (p.line.provenance.sketch_id / 4 == round ? u.section : u.before).push_back(p);
         u.all = u.before;
         u.all.insert(u.all.end(), u.section.begin(), u.section.end());
+        set_frame_of_before(u);
         return u;
     }();
     return c;
@@ -288,10 +331,7 @@ void BM_model_add_sketch_ten_times(benchmark::State& state)
 }
 BENCHMARK(BM_model_add_sketch_ten_times)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-void BM_model_rebuild_ten_times(benchmark::State& state)
-{
-    time_rebuild(state, sketch_update_case().all, model_options());
-}
+void BM_model_rebuild_ten_times(benchmark::State& state) { time_rebuild_of(state, sketch_update_case()); }
 BENCHMARK(BM_model_rebuild_ten_times)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // What ct_model_update does after that cross-cut: every normal estimated again (the section's
@@ -353,25 +393,8 @@ void BM_model_update_new_normals(benchmark::State& state)
     state.counters["cells_moved"] = static_cast<double>(u.cells_moved);
     state.counters["moved_iterations"] = static_cast<double>(u.moved_iterations);
     state.counters["incremental"] = u.incremental ? 1 : 0;
-    // Untimed: the update against a rebuild in its frame, at every 5th constraint and 1 m off it,
-    // relative to the largest |value| there (issue 4 asks for 1e-6).
-    contour::ModelOptions in_frame = stable_frame_options();
-    in_frame.frame = model->frame();
-    auto rebuilt = contour::RbfModel::build(c.after, in_frame);
-    if (!rebuilt.ok()) {
-        state.SkipWithError(rebuilt.status().message().c_str());
-        return;
-    }
-    double worst = 0, largest = 0;
-    const std::span<const contour::Constraint> constraints = model->constraints();
-    for (size_t i = 0; i < constraints.size(); i += 5)
-        for (const contour::Vec3& off : {contour::Vec3(0, 0, 0), contour::Vec3(0.6, -0.5, 0.6)}) {
-            const contour::Vec3 p = model->frame().to_world(constraints[i].position) + off;
-            const double rebuilt_value = rebuilt->value(p);
-            worst = std::max(worst, std::abs(model->value(p) - rebuilt_value));
-            largest = std::max(largest, std::abs(rebuilt_value));
-        }
-    state.counters["rebuild_difference"] = worst / largest;
+    // Untimed: the update against a rebuild in its frame.
+    state.counters["rebuild_difference"] = rebuild_difference(*model, c.after, stable_frame_options());
     state.SetLabel("<= 20 % of BM_model_rebuild_new_normals");
 }
 BENCHMARK(BM_model_update_new_normals)->Unit(benchmark::kMillisecond)->UseRealTime();
