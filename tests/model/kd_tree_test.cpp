@@ -118,6 +118,33 @@ TEST(KdTree, NearestFindsTheNearestOfBruteForceTiesByIndex)
     EXPECT_TRUE(none.empty());
 }
 
+TEST(KdTree, ATreeOfSomePointsAnswersTheirIndicesInTheWhole)
+{
+    const auto points = random_points(2000, 6);
+    std::vector<Vec3> some;
+    std::vector<uint32_t> indices;
+    for (uint32_t i = 0; i < points.size(); i += 3) some.push_back(points[i]), indices.push_back(i);
+    const KdTree tree(some, indices);
+    EXPECT_EQ(tree.size(), some.size());
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(-1.2, 1.2), r(0, 0.4);
+    for (int q = 0; q < 100; ++q) {
+        const Vec3 centre(u(rng), u(rng), u(rng));
+        const double radius = r(rng);
+        std::vector<uint32_t> found;
+        tree.within(centre, radius, found);
+        std::sort(found.begin(), found.end());
+        std::vector<uint32_t> expected;
+        for (uint32_t i = 0; i < points.size(); i += 3)
+            if ((points[i] - centre).norm() <= radius) expected.push_back(i);
+        ASSERT_EQ(found, expected) << "query " << q;
+        std::vector<uint32_t> nearest;
+        tree.nearest(centre, 20, [](uint32_t, double) { return true; }, nearest);
+        const auto brute = nearest_by_brute_force(points, centre, 20, [](uint32_t i) { return i % 3 == 0; });
+        ASSERT_EQ(nearest, brute) << "query " << q;
+    }
+}
+
 TEST(KdTree, DuplicatePointsAndZeroRadius)
 {
     const std::vector<Vec3> points(50, Vec3(1, 2, 3));

@@ -64,14 +64,26 @@ Result<SampledConstraints> append_constraints(const SampledConstraints& earlier,
         if (next.keep[i]) next.kept_sample.push_back(static_cast<uint32_t>(i));
     std::vector<Vec3> kept(next.kept_sample.size());
     for (size_t k = 0; k < kept.size(); ++k) kept[k] = positions[next.kept_sample[k]];
-    const KdTree tree(kept);
 
     // Earlier kept samples that a new one comes within reach of: a little over 2 eps, the margin
     // only ever placing one more again than needed.
     std::vector<uint8_t> again(kept.size(), 0);
     for (size_t k = 0; k < earlier_kept; ++k) again[k] = new_normal[next.kept_sample[k]];
-    std::vector<uint32_t> scratch;
     const double reach = 2 * frame.offset * frame.scale * (1 + 1e-6);
+    // The searches all lie within reach of a new or renormalled sample (which are placed again,
+    // with their neighbours), and placing one looks within 2 eps of it: a tree of the kept samples
+    // in the box of those, widened by twice that, answers them all as a tree of every one would.
+    Eigen::AlignedBox3d box;
+    for (size_t k = 0; k < kept.size(); ++k)
+        if (k >= earlier_kept || again[k]) box.extend(kept[k]);
+    box.min().array() -= 2 * reach;
+    box.max().array() += 2 * reach;
+    std::vector<Vec3> near_points;
+    std::vector<uint32_t> near_indices;
+    for (size_t k = 0; k < kept.size(); ++k)
+        if (box.contains(kept[k])) near_points.push_back(kept[k]), near_indices.push_back(static_cast<uint32_t>(k));
+    const KdTree tree(near_points, near_indices);
+    std::vector<uint32_t> scratch;
     for (size_t k = earlier_kept; k < kept.size(); ++k) {
         again[k] = 1;
         scratch.clear();

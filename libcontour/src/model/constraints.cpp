@@ -134,7 +134,19 @@ void add_sample_constraints(const KdTree& kept_tree, std::span<const Vec3> kept,
 
 size_t merge_near_duplicates(std::span<const Vec3> positions, double radius, size_t first, std::vector<uint8_t>& keep)
 {
-    const KdTree tree(positions);
+    // Only those within radius of [first, end) can merge one of them: the kept ones before first
+    // in the box of those, widened by radius, and all of those themselves (each one's fate is
+    // decided in order).
+    Eigen::AlignedBox3d box;
+    for (size_t i = first; i < positions.size(); ++i) box.extend(positions[i]);
+    box.min().array() -= radius;
+    box.max().array() += radius;
+    std::vector<Vec3> near_points;
+    std::vector<uint32_t> near_indices;
+    for (size_t i = 0; i < positions.size(); ++i)
+        if (i >= first || (keep[i] && box.contains(positions[i])))
+            near_points.push_back(positions[i]), near_indices.push_back(static_cast<uint32_t>(i));
+    const KdTree tree(near_points, near_indices);
     std::vector<uint32_t> near;
     size_t merged = 0;
     for (size_t i = first; i < positions.size(); ++i) {

@@ -22,12 +22,24 @@ uint32_t subtree_nodes(uint32_t count)
 
 KdTree::KdTree(std::span<const Vec3> points, unsigned threads)
 {
-    if (points.empty()) return;
     // The build moves the points themselves, with their indices, rather than indices into them:
     // the boxes and partial sorts then read memory in order.
     std::vector<Entry> entries(points.size());
     for (size_t i = 0; i < points.size(); ++i) entries[i] = {points[i], static_cast<uint32_t>(i)};
-    const auto count = static_cast<uint32_t>(points.size());
+    build_from(entries, threads);
+}
+
+KdTree::KdTree(std::span<const Vec3> points, std::span<const uint32_t> indices)
+{
+    std::vector<Entry> entries(std::min(points.size(), indices.size()));
+    for (size_t i = 0; i < entries.size(); ++i) entries[i] = {points[i], indices[i]};
+    build_from(entries, 1);
+}
+
+void KdTree::build_from(std::vector<Entry>& entries, unsigned threads)
+{
+    if (entries.empty()) return;
+    const auto count = static_cast<uint32_t>(entries.size());
     nodes_.resize(subtree_nodes(count));
     if (threads != 1 && count >= kParallelBuild) {
         // The root's split here, its two halves on two threads: they write disjoint node ranges

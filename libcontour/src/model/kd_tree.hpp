@@ -19,6 +19,8 @@ class KdTree {
 public:
     // threads: for the build (0: every hardware thread); the tree is the same on any number.
     explicit KdTree(std::span<const Vec3> points, unsigned threads = 1);
+    // A tree of some points of a larger set: it answers indices[i] for points[i].
+    KdTree(std::span<const Vec3> points, std::span<const uint32_t> indices);
 
     size_t size() const { return points_.size(); }
 
@@ -50,6 +52,7 @@ private:
     uint32_t split(std::vector<Entry>& entries, uint32_t begin, uint32_t end, uint32_t id);
     // Builds the subtree of [begin, end) at node `id`; returns the node after the subtree.
     uint32_t build(std::vector<Entry>& entries, uint32_t begin, uint32_t end, uint32_t id);
+    void build_from(std::vector<Entry>& entries, unsigned threads);
     template <class Visit>
     void visit_within(const Vec3& centre, double radius, Visit&& visit) const;
 
