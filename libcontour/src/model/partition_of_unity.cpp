@@ -72,6 +72,18 @@ constexpr double kFlatAnchors = 0.2;
 // leaves about this much too, far below the 1e-6 an update must match a rebuild to.
 constexpr double kMovedTolerance = 1e-9;
 
+// An update's cell with a kept factor of `kept` rows, now of `members`, before its plan is made
+// (by the solve itself, which knows what left and what moved): bordering on the rows beyond
+// `kept`, and the iterations of moved constraints, which re-estimated normals bring to most.
+double estimated_border_work(size_t kept, size_t members)
+{
+    const auto n = static_cast<double>(std::min(kept, members));
+    const auto fresh = static_cast<double>(members);
+    const double k = fresh - n;
+    return n * n * k + n * k * k + k * k * k / 3 + kKernelEntryWork * fresh * k +
+           (2 * kPlannedIterations + 4) * fresh * fresh;
+}
+
 // The cell's members ordered by distance from its centre (ties by index).
 std::vector<uint32_t> nearest_first(std::span<const Vec3> points, const PartitionCell& cell)
 {
@@ -285,23 +297,19 @@ Result<PartitionOfUnity> PartitionOfUnity::fit(std::span<const Vec3> points, std
     dense.min_rcond = options.min_rcond;
     const bool any_kept = std::any_of(kept_before.begin(), kept_before.end(), [](const auto& k) { return k != nullptr; });
     const IdTable index_of = any_kept ? IdTable(ids) : IdTable();
+    // Each job plans its border itself, so that the plans need no parallel pass of their own; the
+    // hand-out order and the progress go by an estimate: the border of the kept factor if its
+    // constraints stayed and the rest came new, the fresh solve where that would cost less.
     std::vector<BorderPlan> plans(to_solve.size());
     std::vector<double> job_work(to_solve.size());
     double total_work = 0;
-    detail::run_parallel_jobs(to_solve.size(), options.threads, [&](size_t job) {
-        if (kept_before[job] != nullptr) {
-            const PartitionCell& cell = cells[to_solve[job]];
-            std::vector<uint64_t> member_ids, member_keys;
-            member_ids.reserve(cell.members.size());
-            for (uint32_t m : cell.members) member_ids.push_back(ids[m]);
-            if (!pair_keys.empty())
-                for (uint32_t m : cell.members) member_keys.push_back(pair_keys[m]);
-            plans[job] = plan_border(*kept_before[job], cell, member_ids, index_of, member_keys);
-        }
-        job_work[job] = plans[job].worth_it ? plans[job].work : fresh_work(cells[to_solve[job]].members.size());
-        return true;
-    });
-    for (double w : job_work) total_work += w;
+    for (size_t job = 0; job < to_solve.size(); ++job) {
+        const size_t members = cells[to_solve[job]].members.size();
+        job_work[job] = kept_before[job] != nullptr ? std::min(fresh_work(members),
+                                                                 estimated_border_work(kept_before[job]->ids.size(), members))
+                                                    : fresh_work(members);
+        total_work += job_work[job];
+    }
     std::vector<Status> failures(to_solve.size());
     std::vector<uint8_t> bordered(to_solve.size(), 0);
     std::vector<size_t> iterations(to_solve.size(), 0);  // of a moved solve; 0 for none
@@ -319,6 +327,14 @@ Result<PartitionOfUnity> PartitionOfUnity::fit(std::span<const Vec3> points, std
         std::optional<KeptFactor> solved;
         std::shared_ptr<const KeptFactor> shared;  // the kept factor itself, when only moves changed the leaf
         std::optional<RbfTerms> moved_terms;
+        if (kept_before[job] != nullptr) {
+            std::vector<uint64_t> member_ids, member_keys;
+            member_ids.reserve(cell.members.size());
+            for (uint32_t m : cell.members) member_ids.push_back(ids[m]);
+            if (!pair_keys.empty())
+                for (uint32_t m : cell.members) member_keys.push_back(pair_keys[m]);
+            plans[job] = plan_border(*kept_before[job], cell, member_ids, index_of, member_keys);
+        }
         if (plans[job].worth_it) {
             // Bordering the kept factor, then solving the moved constraints on it; should either fail,
             // the fresh solve below has the last word.
