@@ -106,6 +106,30 @@ TEST_P(DenseRbfKernels, AppendingEqualsFittingEverything)
     EXPECT_NEAR(std::log10(grown->rcond()), std::log10(whole->rcond()), 0.5);
 }
 
+TEST_P(DenseRbfKernels, TakingTheTermsLeavesAFactorThatStillUpdates)
+{
+    const auto points = random_points(300, 9);
+    const auto values = smooth_values(points);
+    const std::span<const Vec3> p(points);
+    const std::span<const double> v(values);
+    auto rbf = DenseRbf::fit(p.first(250), v.first(250), {}, options_for(GetParam()));
+    ASSERT_TRUE(rbf.ok());
+    const RbfTerms copy = rbf->terms();
+    const size_t bytes = rbf->memory_bytes();
+    EXPECT_LE(bytes, DenseRbf::memory_bytes_of_fit(250));
+    const RbfTerms taken = rbf->take_terms();
+    EXPECT_EQ(taken.w, copy.w);
+    EXPECT_EQ(taken.cx, copy.cx);
+    EXPECT_EQ(rbf->terms().size(), 0u);
+    EXPECT_EQ(rbf->memory_bytes(), bytes - 4 * sizeof(double) * copy.size());
+    // The factor without its terms borders as before: the same interpolant as a fit of everything.
+    auto grown = rbf->updated({}, p.subspan(250), v.subspan(250), options_for(GetParam()));
+    ASSERT_TRUE(grown.ok()) << grown.status().to_string();
+    auto whole = DenseRbf::fit(points, values, {}, options_for(GetParam()));
+    ASSERT_TRUE(whole.ok());
+    EXPECT_LT(max_difference(grown->terms(), whole->terms(), random_points(200, 10)), 1e-8);
+}
+
 TEST_P(DenseRbfKernels, RemovingEqualsFittingTheRest)
 {
     const auto points = random_points(300, 7);

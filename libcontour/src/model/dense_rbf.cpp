@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 namespace contour::model_detail {
 namespace {
@@ -222,6 +223,7 @@ Status DenseRbf::finish(const Options& options)
 
     RbfTerms terms;
     terms.kernel = kernel_;
+    for (auto* column : {&terms.cx, &terms.cy, &terms.cz, &terms.w}) column->reserve(total + 4);
     for (size_t i = 0; i < total; ++i) terms.push(Vec3(fx_[i], fy_[i], fz_[i]), sign_ * z[idx(i)]);
     for (int a = 0; a < 4; ++a) terms.push(points_[anchors_[static_cast<size_t>(a)]], sign_ * anchor_weights[a]);
     terms.poly =
@@ -377,24 +379,32 @@ Result<DenseRbf> DenseRbf::updated(std::span<const size_t> removed, std::span<co
 
 namespace {
 
-// Per point: position, value, factor index, its term; per factor row: coordinates, value, column
-// sum, lambda and phi to the anchors. The factor's panels come on top.
+// Per point: position, value, factor index; per factor row: coordinates, value, column sum,
+// lambda and phi to the anchors. The terms (4 per point, unless taken) and the factor's panels
+// come on top.
 size_t memory_bytes_for(size_t points, size_t rows)
 {
-    return sizeof(double) * (9 * points + 13 * rows);
+    return sizeof(double) * (5 * points + 13 * rows);
 }
 
 }  // namespace
 
 size_t DenseRbf::memory_bytes() const
 {
-    return memory_bytes_for(points_.size(), fx_.size()) + cholesky_.memory_bytes();
+    return memory_bytes_for(points_.size(), fx_.size()) + 4 * sizeof(double) * terms_.size() +
+           cholesky_.memory_bytes();
+}
+
+RbfTerms DenseRbf::take_terms()
+{
+    return std::exchange(terms_, RbfTerms{});
 }
 
 size_t DenseRbf::memory_bytes_of_fit(size_t points)
 {
     const size_t rows = points > 4 ? points - 4 : 0;
-    return memory_bytes_for(points, rows) + GrowingCholesky::memory_bytes_of(rows, kColumnBlock);
+    return memory_bytes_for(points, rows) + 4 * sizeof(double) * points +
+           GrowingCholesky::memory_bytes_of(rows, kColumnBlock);
 }
 
 }  // namespace contour::model_detail

@@ -70,6 +70,9 @@ public:
     size_t rows() const { return fx_.size(); }
     bool is_anchor(size_t index) const;
     const RbfTerms& terms() const { return terms_; }
+    // The terms, leaving none: for a holder that keeps them apart from the factor. Updates of the
+    // factor make their own.
+    RbfTerms take_terms();
     double rcond() const { return rcond_; }
     // Heap bytes held (the factor's panels dominate: about 4 n^2), and what fit() of `points` points holds.
     size_t memory_bytes() const;

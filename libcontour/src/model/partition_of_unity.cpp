@@ -443,7 +443,8 @@ Result<PartitionOfUnity> PartitionOfUnity::fit(std::span<const Vec3> points, std
         }
         // A moved solve's condition is its factor's (a nearby system): far worse would not have converged.
         leaf.rcond = solved ? solved->rbf.rcond() : shared->rbf.rcond();
-        leaf.fit = std::make_shared<const RbfTerms>(moved_terms ? std::move(*moved_terms) : solved->rbf.terms());
+        // The leaf holds the terms; the factor kept for the next update needs none.
+        leaf.fit = std::make_shared<const RbfTerms>(moved_terms ? std::move(*moved_terms) : solved->rbf.take_terms());
         if (keep_factor[c])
             leaf.factor = solved ? std::make_shared<const KeptFactor>(std::move(*solved)) : std::move(shared);
         work.fetch_add(job_work[job]);
