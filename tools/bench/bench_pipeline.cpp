@@ -145,10 +145,12 @@ void use_bench_threads(contour::ModelOptions& options)
         options.solve.threads = static_cast<unsigned>(std::strtoul(threads, nullptr, 10));
 }
 
-contour::ModelOptions model_options()
+// threads: 0 for the bench's setting (above), else that many.
+contour::ModelOptions model_options(unsigned threads = 0)
 {
     contour::ModelOptions options;
     use_bench_threads(options);
+    if (threads != 0) options.solve.threads = threads;
     return options;
 }
 
@@ -265,11 +267,12 @@ const UpdateCase& update_case()
     return c;
 }
 
-// Times adding c.section to the model of c.before, and reports what the update did.
-void time_added_polylines(benchmark::State& state, const UpdateCase& c, const char* target)
+// Times adding c.section to the model of c.before on `threads` threads (0: the bench's setting),
+// and reports what the update did.
+void time_added_polylines(benchmark::State& state, const UpdateCase& c, const char* target, unsigned threads = 0)
 {
-    const std::optional<contour::RbfModel> model =
-        time_update(state, c.before, model_options(), [&](contour::RbfModel& m) { return m.add_polylines(c.section); });
+    const std::optional<contour::RbfModel> model = time_update(
+        state, c.before, model_options(threads), [&](contour::RbfModel& m) { return m.add_polylines(c.section); });
     if (!model) return;
     const contour::UpdateStats& u = model->stats().last_update;
     state.counters["polylines_added"] = static_cast<double>(c.section.size());
@@ -285,9 +288,9 @@ void time_added_polylines(benchmark::State& state, const UpdateCase& c, const ch
 }
 
 // The rebuild an update of c.before by c.section must equal: all the polylines, in its frame.
-void time_rebuild_of(benchmark::State& state, const UpdateCase& c)
+void time_rebuild_of(benchmark::State& state, const UpdateCase& c, unsigned threads = 0)
 {
-    contour::ModelOptions options = model_options();
+    contour::ModelOptions options = model_options(threads);
     options.frame = c.frame;
     time_rebuild(state, c.all, options);
 }
@@ -300,6 +303,17 @@ BENCHMARK(BM_model_add_section)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_model_rebuild(benchmark::State& state) { time_rebuild_of(state, update_case()); }
 BENCHMARK(BM_model_rebuild)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The same pair on one thread: the share of the work, without the parts that run on one thread
+// while the other waits.
+void BM_model_add_section_one_thread(benchmark::State& state)
+{
+    time_added_polylines(state, update_case(), "<= 20 % of BM_model_rebuild_one_thread", 1);
+}
+BENCHMARK(BM_model_add_section_one_thread)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_model_rebuild_one_thread(benchmark::State& state) { time_rebuild_of(state, update_case(), 1); }
+BENCHMARK(BM_model_rebuild_one_thread)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The field case at ten times the paper's data: the demo's drift windows, the model built from
 // every mapped round but one, then that round's sketch (its ribs, back and face: the arcs of four

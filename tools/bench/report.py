@@ -28,6 +28,7 @@ TARGETS = [
      "<= 0.5 s"),
     ("BM_pipeline_ten_times_sections", "the same vein cut sqrt(10) times denser: ten times the pieces", "<= 5 s"),
     ("BM_pipeline_ten_times", "the same with ten times the data (the demo's drift windows)", "<= 5 s"),
+    ("BM_model_add_section_one_thread", "the same update on one thread", "<= 20 % of BM_model_rebuild_one_thread"),
     ("BM_model_add_section", "the implicit model after adding one section", "<= 20 % of BM_model_rebuild"),
     ("BM_model_add_sketch_ten_times", "the model of the demo's drift windows after adding one round's sketch",
      "<= 20 % of BM_model_rebuild_ten_times"),
@@ -35,7 +36,8 @@ TARGETS = [
      "(what ct_model_update solves)", "(context: against BM_model_rebuild_new_normals)"),
     ("BM_model_rebuild_ten_times", "the drift windows' model rebuilt from scratch", "(context)"),
     ("BM_model_rebuild_new_normals", "the re-estimated model rebuilt from scratch", "(context)"),
-    ("BM_model_rebuild", "the implicit model rebuilt from scratch", "(context)"),
+    ("BM_model_rebuild_one_thread", "the same rebuild on one thread", "(context)"),
+    ("BM_model_rebuild", "the implicit model rebuilt from scratch, in the updated model's frame", "(context)"),
     ("BM_vectorize_photo", "a whole 12 MP photo to polylines", "<= 0.5 s"),
     ("BM_decode_and_vectorize", "the same from the JPEG bytes", "(context)"),
     ("BM_thinning_ours", "thinning a 12 MP page", ">= 10x faster than BM_thinning_ximgproc"),
@@ -240,6 +242,7 @@ def to_ns(value, unit):
 # (update, rebuild it is held against): their wall times come from the same run.
 UPDATE_PAIRS = [
     ("BM_model_add_section", "BM_model_rebuild"),
+    ("BM_model_add_section_one_thread", "BM_model_rebuild_one_thread"),
     ("BM_model_add_sketch_ten_times", "BM_model_rebuild_ten_times"),
     ("BM_model_update_new_normals", "BM_model_rebuild_new_normals"),
 ]
