@@ -18,6 +18,24 @@ std::vector<Vec3> random_points(size_t n, unsigned seed)
     return points;
 }
 
+// What within() must find, by brute force: the indices of the points within radius of centre
+// that `counts` takes, ascending; and what it found, ascending.
+std::vector<uint32_t> within_by_brute_force(const std::vector<Vec3>& points, const Vec3& centre, double radius,
+                                            const std::function<bool(uint32_t)>& counts)
+{
+    std::vector<uint32_t> expected;
+    for (uint32_t i = 0; i < points.size(); ++i)
+        if (counts(i) && (points[i] - centre).norm() <= radius) expected.push_back(i);
+    return expected;
+}
+std::vector<uint32_t> sorted_within(const KdTree& tree, const Vec3& centre, double radius)
+{
+    std::vector<uint32_t> found;
+    tree.within(centre, radius, found);
+    std::sort(found.begin(), found.end());
+    return found;
+}
+
 TEST(KdTree, WithinFindsExactlyThePointsOfBruteForce)
 {
     const auto points = random_points(3000, 1);
@@ -27,13 +45,8 @@ TEST(KdTree, WithinFindsExactlyThePointsOfBruteForce)
     for (int q = 0; q < 200; ++q) {
         const Vec3 centre(u(rng), u(rng), u(rng));
         const double radius = r(rng);
-        std::vector<uint32_t> found;
-        tree.within(centre, radius, found);
-        std::sort(found.begin(), found.end());
-        std::vector<uint32_t> expected;
-        for (uint32_t i = 0; i < points.size(); ++i)
-            if ((points[i] - centre).norm() <= radius) expected.push_back(i);
-        ASSERT_EQ(found, expected) << "query " << q;
+        const std::vector<uint32_t> expected = within_by_brute_force(points, centre, radius, [](uint32_t) { return true; });
+        ASSERT_EQ(sorted_within(tree, centre, radius), expected) << "query " << q;
         EXPECT_EQ(tree.more_than(centre, radius, expected.size()), false);
         if (!expected.empty()) {
             EXPECT_EQ(tree.more_than(centre, radius, expected.size() - 1), true);
@@ -57,11 +70,9 @@ TEST(KdTree, TwoThreadsBuildTheTreeOneThreadBuilds)
             serial.within(centre, radius, a);
             parallel.within(centre, radius, b);
             ASSERT_EQ(a, b) << n << " points, query " << q;
-            std::vector<uint32_t> expected;
-            for (uint32_t i = 0; i < points.size(); ++i)
-                if ((points[i] - centre).norm() <= radius) expected.push_back(i);
             std::sort(b.begin(), b.end());
-            ASSERT_EQ(b, expected) << n << " points, query " << q;
+            ASSERT_EQ(b, within_by_brute_force(points, centre, radius, [](uint32_t) { return true; }))
+                << n << " points, query " << q;
         }
     }
 }
@@ -131,17 +142,12 @@ TEST(KdTree, ATreeOfSomePointsAnswersTheirIndicesInTheWhole)
     for (int q = 0; q < 100; ++q) {
         const Vec3 centre(u(rng), u(rng), u(rng));
         const double radius = r(rng);
-        std::vector<uint32_t> found;
-        tree.within(centre, radius, found);
-        std::sort(found.begin(), found.end());
-        std::vector<uint32_t> expected;
-        for (uint32_t i = 0; i < points.size(); i += 3)
-            if ((points[i] - centre).norm() <= radius) expected.push_back(i);
-        ASSERT_EQ(found, expected) << "query " << q;
+        const auto every_third = [](uint32_t i) { return i % 3 == 0; };
+        ASSERT_EQ(sorted_within(tree, centre, radius), within_by_brute_force(points, centre, radius, every_third))
+            << "query " << q;
         std::vector<uint32_t> nearest;
         tree.nearest(centre, 20, [](uint32_t, double) { return true; }, nearest);
-        const auto brute = nearest_by_brute_force(points, centre, 20, [](uint32_t i) { return i % 3 == 0; });
-        ASSERT_EQ(nearest, brute) << "query " << q;
+        ASSERT_EQ(nearest, nearest_by_brute_force(points, centre, 20, every_third)) << "query " << q;
     }
 }
 
