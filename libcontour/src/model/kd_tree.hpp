@@ -1,6 +1,6 @@
-// A static k-d tree over 3D points for radius queries (merging, eps checks,
-// partition cells). Built once per constraint set; queries are const and
-// thread-safe.
+// A static k-d tree over 3D points for radius and nearest-k queries (merging,
+// eps checks, partition cells). Built once per constraint set, or per part of
+// one; queries are const and thread-safe.
 #pragma once
 
 #include "contour/polyline.hpp"

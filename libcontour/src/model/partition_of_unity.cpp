@@ -343,6 +343,9 @@ Result<PartitionOfUnity> PartitionOfUnity::fit(std::span<const Vec3> points, std
             bool ok = true;
             if (plan.removed.empty() && plan.added.empty()) {
                 shared = kept_before[job];
+                // Nothing moved either (members the same, but not reused): the solve below gives the
+                // leaf terms, which the kept factor no longer holds.
+                ok = !plan.moved_from.empty();
             } else {
                 std::vector<Vec3> new_points;
                 std::vector<double> new_values;
@@ -443,8 +446,10 @@ Result<PartitionOfUnity> PartitionOfUnity::fit(std::span<const Vec3> points, std
         }
         // A moved solve's condition is its factor's (a nearby system): far worse would not have converged.
         leaf.rcond = solved ? solved->rbf.rcond() : shared->rbf.rcond();
-        // The leaf holds the terms; the factor kept for the next update needs none.
-        leaf.fit = std::make_shared<const RbfTerms>(moved_terms ? std::move(*moved_terms) : solved->rbf.take_terms());
+        // The leaf holds the terms; the factor kept for the next update needs none (a bordered
+        // factor's, where moves followed, are of the points before the move).
+        RbfTerms terms = solved ? solved->rbf.take_terms() : RbfTerms{};
+        leaf.fit = std::make_shared<const RbfTerms>(moved_terms ? std::move(*moved_terms) : std::move(terms));
         if (keep_factor[c])
             leaf.factor = solved ? std::make_shared<const KeptFactor>(std::move(*solved)) : std::move(shared);
         work.fetch_add(job_work[job]);
