@@ -218,9 +218,12 @@ struct UpdateCase {
     std::optional<contour::ModelFrame> frame;
 };
 
-// The frame of the model of c.before, for the rebuild that an update of it must equal.
-void set_frame_of_before(UpdateCase& c)
+// c.all from c.before and c.section, and the frame of the model of c.before, for the rebuild
+// that an update of it must equal.
+void complete_case(UpdateCase& c)
 {
+    c.all = c.before;
+    c.all.insert(c.all.end(), c.section.begin(), c.section.end());
     auto before = contour::RbfModel::build(c.before, model_options());
     if (before.ok()) c.frame = before->frame();
 }
@@ -259,9 +262,7 @@ const UpdateCase& update_case()
         u.before = u.all;
         u.section = {u.before[added]};
         u.before.erase(u.before.begin() + static_cast<std::ptrdiff_t>(added));
-        u.all = u.before;
-        u.all.insert(u.all.end(), u.section.begin(), u.section.end());
-        set_frame_of_before(u);
+        complete_case(u);
         return u;
     }();
     return c;
@@ -331,9 +332,7 @@ const UpdateCase& sketch_update_case()
         // Windows come four to a round (left rib, right rib, back, face): sketch_id / 4 is the round.
         const int64_t round = oriented[oriented.size() / 2].line.provenance.sketch_id / 4;
         for (const auto& p : oriented) (p.line.provenance.sketch_id / 4 == round ? u.section : u.before).push_back(p);
-        u.all = u.before;
-        u.all.insert(u.all.end(), u.section.begin(), u.section.end());
-        set_frame_of_before(u);
+        complete_case(u);
         return u;
     }();
     return c;

@@ -78,11 +78,7 @@ Result<SampledConstraints> append_constraints(const SampledConstraints& earlier,
         if (k >= earlier_kept || again[k]) box.extend(kept[k]);
     box.min().array() -= 2 * reach;
     box.max().array() += 2 * reach;
-    std::vector<Vec3> near_points;
-    std::vector<uint32_t> near_indices;
-    for (size_t k = 0; k < kept.size(); ++k)
-        if (box.contains(kept[k])) near_points.push_back(kept[k]), near_indices.push_back(static_cast<uint32_t>(k));
-    const KdTree tree(near_points, near_indices);
+    const KdTree tree = tree_of_some(kept, [&](size_t k) { return box.contains(kept[k]); });
     std::vector<uint32_t> scratch;
     for (size_t k = earlier_kept; k < kept.size(); ++k) {
         again[k] = 1;

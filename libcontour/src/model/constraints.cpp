@@ -141,12 +141,8 @@ size_t merge_near_duplicates(std::span<const Vec3> positions, double radius, siz
     for (size_t i = first; i < positions.size(); ++i) box.extend(positions[i]);
     box.min().array() -= radius;
     box.max().array() += radius;
-    std::vector<Vec3> near_points;
-    std::vector<uint32_t> near_indices;
-    for (size_t i = 0; i < positions.size(); ++i)
-        if (i >= first || (keep[i] && box.contains(positions[i])))
-            near_points.push_back(positions[i]), near_indices.push_back(static_cast<uint32_t>(i));
-    const KdTree tree(near_points, near_indices);
+    const KdTree tree =
+        tree_of_some(positions, [&](size_t i) { return i >= first || (keep[i] && box.contains(positions[i])); });
     std::vector<uint32_t> near;
     size_t merged = 0;
     for (size_t i = first; i < positions.size(); ++i) {

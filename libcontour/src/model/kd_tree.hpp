@@ -61,6 +61,17 @@ private:
     std::vector<Node> nodes_;
 };
 
+// A tree of the points that take(i) takes, answering their indices in `points`.
+template <class Take>
+KdTree tree_of_some(std::span<const Vec3> points, Take&& take)
+{
+    std::vector<Vec3> some;
+    std::vector<uint32_t> indices;
+    for (size_t i = 0; i < points.size(); ++i)
+        if (take(i)) some.push_back(points[i]), indices.push_back(static_cast<uint32_t>(i));
+    return KdTree(some, indices);
+}
+
 template <class Accept>
 void KdTree::nearest(const Vec3& centre, size_t count, Accept&& accept, std::vector<uint32_t>& out) const
 {

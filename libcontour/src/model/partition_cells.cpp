@@ -98,8 +98,9 @@ struct Builder {
         scratch.clear();
         tree.within(centre, support, scratch);
         const size_t wanted = std::max(scratch.size(), std::min(options.min_points, points.size()));
+        const size_t extra_wanted = (wanted + 3) / 4;  // where flat: off the plane, beyond those
         std::vector<uint32_t> members;
-        members.reserve(wanted + (wanted + 3) / 4);
+        members.reserve(wanted + extra_wanted);
         // The last of the nearest `wanted` in the order of squared distance, then index.
         uint32_t last = 0;
         double last_d2 = -1;
@@ -122,7 +123,6 @@ struct Builder {
         if (!(shape.thickness >= required)) {
             // Off the plane by enough that a quarter as many points give the required spread, and
             // beyond the nearest `wanted`.
-            const size_t extra_wanted = (wanted + 3) / 4;
             const size_t base = members.size();
             tree.nearest(
                 centre, extra_wanted,

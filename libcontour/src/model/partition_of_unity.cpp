@@ -72,6 +72,13 @@ constexpr double kFlatAnchors = 0.2;
 // leaves about this much too, far below the 1e-6 an update must match a rebuild to.
 constexpr double kMovedTolerance = 1e-9;
 
+// Bordering k rows onto a factor of n, for a leaf of `fresh` constraints: the triangular solve,
+// the Schur complement, its factor, and the new rows' kernel entries.
+double border_work(double n, double k, double fresh)
+{
+    return n * n * k + n * k * k + k * k * k / 3 + kKernelEntryWork * fresh * k;
+}
+
 // An update's cell with a kept factor of `kept` rows, now of `members`, before its plan is made
 // (by the solve itself, which knows what left and what moved): bordering on the rows beyond
 // `kept`, and the iterations of moved constraints, which re-estimated normals bring to most.
@@ -79,9 +86,7 @@ double estimated_border_work(size_t kept, size_t members)
 {
     const auto n = static_cast<double>(std::min(kept, members));
     const auto fresh = static_cast<double>(members);
-    const double k = fresh - n;
-    return n * n * k + n * k * k + k * k * k / 3 + kKernelEntryWork * fresh * k +
-           (2 * kPlannedIterations + 4) * fresh * fresh;
+    return border_work(n, fresh - n, fresh) + (2 * kPlannedIterations + 4) * fresh * fresh;
 }
 
 // The cell's members ordered by distance from its centre (ties by index).
@@ -161,7 +166,7 @@ BorderPlan plan_border(const PartitionOfUnity::KeptFactor& kept, const Partition
     }
     const auto k = static_cast<double>(plan.added.size());
     const double n = static_cast<double>(kept.ids.size() - plan.removed.size()), fresh = static_cast<double>(members.size());
-    plan.work = removal + n * n * k + n * k * k + k * k * k / 3 + kKernelEntryWork * fresh * k;
+    plan.work = removal + border_work(n, k, fresh);
     if (!plan.moved_from.empty()) {
         const auto m = static_cast<double>(plan.moved_from.size());
         const double setup = 2 * kKernelEntryWork * fresh * m + 4 * fresh * fresh;
